@@ -1,0 +1,41 @@
+<?xml version="1.0"?>
+<!-- What a real robot runs: euler_angles + control2. Every parameter and topic name is an arg. -->
+<launch>
+  <arg name="imu_topic" default="imu/data"/>
+  <arg name="cmd_vel_topic" default="cmd_vel"/>
+  <arg name="odom_topic" default="odom"/>
+  <arg name="e_stop_topic" default="e_stop"/>
+  <arg name="mode" default="thesis" doc="thesis | pid | line"/>
+  <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
+  <arg name="gain" default="0.2"/>
+  <arg name="tolerance" default="0.1"/>
+  <arg name="deadband" default="1e-5"/>
+  <arg name="hold_when_stopped" default="true"/>
+  <arg name="distance" default="0.0" doc="m; 0 = unlimited"/>
+  <arg name="rate" default="50.0"/>
+  <arg name="max_angular" default="1.0"/>
+  <arg name="sensor_timeout" default="0.2"/>
+  <arg name="config" default="$(find dynamic_drive)/config/control2.yaml" doc="YAML with the remaining gains"/>
+
+  <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
+    <remap from="imu/data" to="$(arg imu_topic)"/>
+    <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
+    <param name="deadband" value="$(arg deadband)"/>
+    <param name="hold_when_stopped" value="$(arg hold_when_stopped)"/>
+  </node>
+
+  <node pkg="dynamic_drive" type="control2" name="control2" output="screen" required="false">
+    <rosparam command="load" file="$(arg config)"/>
+    <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
+    <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="e_stop" to="$(arg e_stop_topic)"/>
+    <param name="mode" value="$(arg mode)"/>
+    <param name="speed" value="$(arg speed)"/>
+    <param name="gain" value="$(arg gain)"/>
+    <param name="tolerance" value="$(arg tolerance)"/>
+    <param name="distance" value="$(arg distance)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="max_angular" value="$(arg max_angular)"/>
+    <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
+  </node>
+</launch>

@@ -1,0 +1,49 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>dynamic_drive</name>
+  <version>0.1.0</version>
+  <description>
+    Keeps a tracked or differential-drive robot on a straight line over rough, sloped terrain: IMU orientation
+    to roll/pitch/yaw (euler_angles), straight-line control (control2: thesis, pid and line modes), a pybullet
+    stand-in for Gazebo + Husky with the thesis's worlds, and the thesis's experiment campaign.
+  </description>
+  <maintainer email="dynamic-drive@example.com">dynamic_drive developers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend condition="$ROS_PYTHON_VERSION == 3">python3-setuptools</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_depend>dynamic_reconfigure</build_depend>
+  <build_depend>roslaunch</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_msgs</depend>
+
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>diagnostic_updater</exec_depend>
+  <exec_depend>dynamic_reconfigure</exec_depend>
+  <exec_depend>tf</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-tqdm</exec_depend>
+  <!-- pybullet and rosbags have no rosdep keys on every platform: requirements.txt installs them with pip. -->
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>
+
+  <export/>
+</package>

@@ -1,0 +1,8 @@
+"""Python packaging for catkin (catkin_python_setup). Not for pip: see README."""
+from catkin_pkg.python_setup import generate_distutils_setup
+from setuptools import setup
+
+setup(**generate_distutils_setup(
+    packages=["dynamic_drive", "dynamic_drive.nodes", "dynamic_drive.simulation"],
+    package_dir={"": "src"},
+))

@@ -1,0 +1,25 @@
+"""Angle helpers. All angles in radians."""
+import math
+
+TWO_PI = 2.0 * math.pi
+
+
+def wrap_to_pi(angle: float) -> float:
+    """Map ``angle`` (rad) to (-pi, pi]."""
+    wrapped = math.fmod(angle + math.pi, TWO_PI)
+    if wrapped <= 0.0:
+        wrapped += TWO_PI
+    return wrapped - math.pi
+
+
+def angle_diff(a: float, b: float) -> float:
+    """Shortest signed angle from ``b`` to ``a`` (a - b), in (-pi, pi], rad.
+
+    ``angle_diff(3.1, -3.1)`` is about -0.083, not 6.2: headings either side of the +-pi seam are close.
+    """
+    return wrap_to_pi(a - b)
+
+
+def is_finite(*values: float) -> bool:
+    """True when every value is a finite float (no NaN, no inf)."""
+    return all(math.isfinite(v) for v in values)

@@ -1,0 +1,312 @@
+"""Straight-line control core of the ``control2`` node (thesis Annex B, cleaned up, plus better modes).
+
+ROS-free. REP-103: x forward, y left, z up; yaw counter-clockwise positive; rad, m, s. Time is passed in
+(``now``, s, wall or sim clock); nothing here reads a clock.
+
+The intended line starts where control starts and runs along ``yaw_initial``. Its lateral offset is positive
+to the left of the line (looking along it). Modes:
+
+* ``thesis`` -- the state machine of thesis section 4.2 with its intent made right. The lateral offset is
+  dead-reckoned from the yaw error and the commanded speed (the listing's ``cos(yaw in degrees) * v * epoch``
+  was meant to be ``v * sin(yaw error) * elapsed``). A heading deviation is turned back at the thesis's rate,
+  ``|angular| = gain * |linear|``. When the offset exceeds ``tolerance`` the robot RECOVERS: it turns the
+  opposite way (same rate) and holds a heading towards the line, ``sqrt(2 * gain * |offset|)`` capped at
+  ``max_recovery_heading``; once within ``tolerance`` it REALIGNS to ``yaw_initial`` at the same rate. That
+  heading is exactly the one from which the re-alignment turn (at gain * |v|) lands on the line, so the
+  remaining offset is consumed by the turn back.
+* ``pid`` -- PI(D) on the shortest yaw error with conditional-integration anti-windup: holds ``yaw_initial``
+  with zero steady-state error under a constant yaw disturbance (one track slipping).
+* ``line`` -- holds the line itself from ``odom`` position: a Stanley-type law (heading towards the line by
+  ``atan(k_cross * e / (k_soft + |v|))``) plus an integral of the offset and a roll feed-forward that points
+  uphill on a cross slope, so sideways sliding, which no heading controller sees, is corrected too.
+
+Every mode's angular command is rate limited (``max_angular_accel``) and saturated (``max_angular``). The
+command is a zero Twist when data is missing or stale, on e-stop, and after ``distance``.
+"""
+import math
+from dataclasses import dataclass
+from typing import Any, Dict, List, Mapping, Optional
+
+from dynamic_drive.angles import angle_diff, is_finite
+from dynamic_drive.params import ParamSpec, validate
+
+MODES = ("thesis", "pid", "line")
+
+# thesis mode: time constant (s) of the heading turn-back below the rate limit. The listing turns at a fixed
+# rate (bang-bang), which chatters around the target at every tick; inside gain*|v|*tau of the target the
+# turn rate tapers linearly instead.
+THESIS_HEADING_TIME_CONSTANT = 0.5
+# A yaw error at or below this (rad) counts as "on heading": euler_angles snaps yaw inside its deadband to
+# exactly yaw_initial, so in practice the error is 0.0 there.
+ON_HEADING = 1e-12
+# Longest gap (s) between ticks that is integrated; a longer one (paused sim, suspended laptop) is skipped.
+MAX_STEP = 1.0
+
+CONTROL_SPECS: List[ParamSpec] = [
+    ParamSpec("speed", 0.5, "forward speed, m/s (replaces the listing's input()); negative drives in reverse",
+              float, -5.0, 5.0),
+    ParamSpec("mode", "thesis", "control law", str, choices=MODES),
+    ParamSpec("gain", 0.2, "thesis mode: recovery |angular| = gain x |linear| (rad/m; 0.2 chosen in thesis 5.2.1)",
+              float, 0.0, 5.0, min_exclusive=True),
+    ParamSpec("tolerance", 0.1, "thesis mode: lateral offset (m) that starts a recovery", float, 0.0, 10.0,
+              min_exclusive=True),
+    ParamSpec("max_recovery_heading", 0.35, "thesis mode: largest heading off the line while recovering, rad",
+              float, 0.0, 1.5, min_exclusive=True),
+    ParamSpec("max_angular", 1.0, "limit of |angular.z|, rad/s", float, 0.0, 10.0, min_exclusive=True),
+    ParamSpec("max_angular_accel", 4.0, "rate limit of angular.z, rad/s^2", float, 0.0, 1000.0, min_exclusive=True),
+    ParamSpec("distance", 0.0, "stop with a zero Twist after travelling this far along the line, m; 0 = unlimited",
+              float, 0.0),
+    ParamSpec("rate", 50.0, "control rate, Hz (rospy.Timer)", float, 0.0, 1000.0, min_exclusive=True),
+    ParamSpec("sensor_timeout", 0.2, "zero Twist when euler_angles (or odom in line mode) is older than this, s",
+              float, 0.0, 60.0, min_exclusive=True),
+    ParamSpec("kp", 1.5, "pid mode: proportional gain, (rad/s)/rad", float, 0.0, 100.0),
+    ParamSpec("ki", 0.3, "pid mode: integral gain, (rad/s)/(rad s)", float, 0.0, 100.0),
+    ParamSpec("kd", 0.05, "pid mode: derivative gain, (rad/s)/(rad/s)", float, 0.0, 100.0),
+    ParamSpec("integral_limit", 0.5, "pid and line modes: anti-windup bound of the integral term's output, rad/s",
+              float, 0.0, 10.0),
+    ParamSpec("k_cross", 1.0, "line mode: Stanley cross-track gain, 1/s", float, 0.0, 100.0),
+    ParamSpec("k_soft", 0.3, "line mode: Stanley softening speed, m/s", float, 0.0, 10.0, min_exclusive=True),
+    ParamSpec("k_heading", 2.0, "line mode: heading gain, (rad/s)/rad", float, 0.0, 100.0, min_exclusive=True),
+    ParamSpec("ki_cross", 0.1, "line mode: integral of the cross-track error, rad/(m s)", float, 0.0, 100.0),
+    ParamSpec("k_roll", 0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll)",
+              float, 0.0, 10.0),
+]
+# What dynamic_reconfigure may change while running (everything else needs a restart).
+LIVE_PARAMS = ("speed", "gain", "tolerance", "max_recovery_heading", "kp", "ki", "kd", "k_cross", "k_soft",
+               "k_heading", "ki_cross", "k_roll")
+
+
+def default_config(**overrides: Any) -> Dict[str, Any]:
+    """Validated configuration: the defaults with ``overrides`` applied (raises ParameterError)."""
+    raw = {spec.name: spec.default for spec in CONTROL_SPECS}
+    raw.update(overrides)
+    return validate(CONTROL_SPECS, raw)
+
+
+def _sign(value: float) -> float:
+    return -1.0 if value < 0.0 else 1.0
+
+
+def _clamp(value: float, limit: float) -> float:
+    return max(-limit, min(limit, value))
+
+
+@dataclass
+class ControlOutput:
+    """One control cycle: the command and the state behind it (fields of ControllerState.msg)."""
+
+    linear: float          # m/s
+    angular: float         # rad/s
+    mode: str
+    phase: str             # STRAIGHT, DEVIATION, RECOVERING, REALIGNING (thesis); TRACKING (pid, line); STOPPED
+    stop_reason: str       # "" unless phase == STOPPED
+    yaw_error: float       # rad, shortest signed yaw - yaw_initial (0 when unknown)
+    lateral_offset: float  # m, left of the line positive
+    distance: float        # m along the line
+
+
+class StraightLineController:
+    """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
+
+    def __init__(self, config: Optional[Mapping[str, Any]] = None) -> None:
+        self.config: Dict[str, Any] = dict(config) if config is not None else default_config()
+        self.e_stop = False
+        self.rejected_inputs = 0
+        self.clock_jumps_back = 0
+        self._yaw_initial: Optional[float] = None
+        self._euler: Optional[tuple] = None    # (roll, pitch, yaw)
+        self._euler_time: Optional[float] = None
+        self._odom_xy: Optional[tuple] = None
+        self._odom_time: Optional[float] = None
+        self._restart()
+
+    # -- inputs ------------------------------------------------------------------------------------------
+    def set_yaw_initial(self, yaw_initial: float) -> None:
+        """The heading of the line (rad). A new value starts a new line from the current pose."""
+        if not is_finite(yaw_initial):
+            self.rejected_inputs += 1
+            return
+        if self._yaw_initial is None or yaw_initial != self._yaw_initial:
+            self._yaw_initial = yaw_initial
+            self._restart()
+
+    def on_euler(self, roll: float, pitch: float, yaw: float, now: float) -> None:
+        """Orientation (rad) from euler_angles, received at ``now`` (s)."""
+        if not is_finite(roll, pitch, yaw):
+            self.rejected_inputs += 1
+            return
+        self._euler = (roll, pitch, yaw)
+        self._euler_time = now
+
+    def on_odom(self, x: float, y: float, now: float) -> None:
+        """Position (m) in the odom/world frame that shares its yaw reference with the IMU."""
+        if not is_finite(x, y):
+            self.rejected_inputs += 1
+            return
+        self._odom_xy = (x, y)
+        self._odom_time = now
+
+    def set_e_stop(self, stop: bool) -> None:
+        """Latched: True stops the robot until False is received."""
+        self.e_stop = bool(stop)
+
+    def reconfigure(self, changes: Mapping[str, Any]) -> Dict[str, Any]:
+        """Apply live changes (only LIVE_PARAMS). Raises ParameterError and keeps the old config on a bad value."""
+        unknown = set(changes) - set(LIVE_PARAMS)
+        if unknown:
+            raise ValueError("not changeable while running: " + ", ".join(sorted(unknown)))
+        merged = dict(self.config)
+        merged.update(changes)
+        self.config = validate(CONTROL_SPECS, merged)
+        return self.config
+
+    # -- state ---------------------------------------------------------------------------------------------
+    def _restart(self) -> None:
+        """A new line: forget offset, distance, integrators and the phase."""
+        self.phase = "STRAIGHT"
+        self.finished = False
+        self._lateral_dr = 0.0          # dead-reckoned lateral offset, m
+        self._distance_dr = 0.0         # dead-reckoned distance, m
+        self._origin: Optional[tuple] = None   # odom position where this line starts
+        self._integral = 0.0            # pid: integral of yaw error (rad s); line: of cross-track (m s)
+        self._prev_yaw_error: Optional[float] = None
+        self._yaw_rate_filtered = 0.0
+        self._last_linear = 0.0
+        self._last_angular = 0.0
+        self._last_step: Optional[float] = None
+
+    def _fresh(self, stamp: Optional[float], now: float) -> bool:
+        if stamp is None:
+            return False
+        age = now - stamp
+        return 0.0 <= age <= self.config["sensor_timeout"]
+
+    def _line_frame(self) -> Optional[tuple]:
+        """(along, lateral) of the odom position in the line frame, m, or None without odom/origin."""
+        if self._odom_xy is None or self._origin is None or self._yaw_initial is None:
+            return None
+        dx = self._odom_xy[0] - self._origin[0]
+        dy = self._odom_xy[1] - self._origin[1]
+        c, s = math.cos(self._yaw_initial), math.sin(self._yaw_initial)
+        return dx * c + dy * s, -dx * s + dy * c
+
+    def _stopped(self, reason: str, yaw_error: float, lateral: float, distance: float) -> ControlOutput:
+        self._last_linear = 0.0
+        self._last_angular = 0.0
+        return ControlOutput(0.0, 0.0, self.config["mode"], "STOPPED", reason, yaw_error, lateral, distance)
+
+    # -- one tick ------------------------------------------------------------------------------------------
+    def step(self, now: float) -> ControlOutput:
+        """Compute the command for the tick at ``now`` (s). Never NaN; |angular| <= max_angular."""
+        cfg = self.config
+        mode = cfg["mode"]
+        if self._last_step is not None and now < self._last_step:
+            # Clock went backwards (bag loop, sim reset): data stamped "later" than now is stale; wait for new.
+            self.clock_jumps_back += 1
+            self._euler_time = self._odom_time = None
+            self._last_step = None
+        dt = 0.0 if self._last_step is None else now - self._last_step
+        if dt > MAX_STEP:
+            dt = 0.0
+        self._last_step = now
+
+        # Integrate what the robot was told over the last period (before deciding the next command).
+        yaw_error = 0.0
+        if self._yaw_initial is not None and self._euler is not None:
+            yaw_error = angle_diff(self._euler[2], self._yaw_initial)
+        if dt > 0.0 and self._last_linear != 0.0:
+            self._lateral_dr += self._last_linear * math.sin(yaw_error) * dt
+            self._distance_dr += self._last_linear * math.cos(yaw_error) * dt
+        if self._origin is None and self._odom_xy is not None and self._yaw_initial is not None:
+            self._origin = self._odom_xy
+        frame = self._line_frame() if self._fresh(self._odom_time, now) else None
+        distance = abs(frame[0]) if frame is not None else abs(self._distance_dr)
+        lateral = frame[1] if (frame is not None and mode == "line") else self._lateral_dr
+
+        if self.e_stop:
+            return self._stopped("e_stop", yaw_error, lateral, distance)
+        if self.finished or (cfg["distance"] > 0.0 and distance >= cfg["distance"]):
+            self.finished = True
+            return self._stopped("distance_reached", yaw_error, lateral, distance)
+        if self._yaw_initial is None:
+            return self._stopped("no_yaw_initial", yaw_error, lateral, distance)
+        if not self._fresh(self._euler_time, now):
+            return self._stopped("euler_angles_stale", yaw_error, lateral, distance)
+        if mode == "line" and frame is None:
+            return self._stopped("odom_stale", yaw_error, lateral, distance)
+        speed = cfg["speed"]
+        if speed == 0.0:
+            return self._stopped("speed_zero", yaw_error, lateral, distance)
+
+        if mode == "thesis":
+            angular = self._thesis(yaw_error, speed)
+        elif mode == "pid":
+            angular = self._pid(yaw_error, dt)
+            self.phase = "TRACKING"
+        else:
+            angular = self._line(yaw_error, lateral, speed, dt)
+            self.phase = "TRACKING"
+
+        if dt > 0.0:   # rate limit against the previous command
+            max_change = cfg["max_angular_accel"] * dt
+            angular = self._last_angular + _clamp(angular - self._last_angular, max_change)
+        angular = _clamp(angular, cfg["max_angular"])
+        if not math.isfinite(angular):  # unreachable with finite inputs; never let it reach the motors
+            angular = 0.0
+        self._last_linear, self._last_angular = speed, angular
+        return ControlOutput(speed, angular, mode, self.phase, "", yaw_error, lateral, distance)
+
+    def _thesis(self, yaw_error: float, speed: float) -> float:
+        cfg = self.config
+        gain, tolerance = cfg["gain"], cfg["tolerance"]
+        turn_rate = gain * abs(speed)
+        offset = self._lateral_dr
+        if abs(offset) > tolerance:
+            self.phase = "RECOVERING"
+        elif self.phase == "RECOVERING":
+            self.phase = "REALIGNING"
+        if self.phase == "RECOVERING":
+            # Head towards the line; reversing, the same lateral motion needs the opposite heading.
+            heading = min(cfg["max_recovery_heading"], math.sqrt(2.0 * gain * abs(offset)))
+            target = -_sign(offset) * _sign(speed) * heading
+        else:
+            target = 0.0
+        error = target - yaw_error
+        if self.phase != "RECOVERING":
+            if abs(yaw_error) <= ON_HEADING:
+                self.phase = "STRAIGHT"
+            elif self.phase == "STRAIGHT":
+                self.phase = "DEVIATION"
+        return _clamp(error / THESIS_HEADING_TIME_CONSTANT, turn_rate)
+
+    def _pid(self, yaw_error: float, dt: float) -> float:
+        cfg = self.config
+        kp, ki, kd = cfg["kp"], cfg["ki"], cfg["kd"]
+        if dt > 0.0 and self._prev_yaw_error is not None:
+            raw_rate = angle_diff(yaw_error, self._prev_yaw_error) / dt
+            alpha = dt / (dt + 0.05)   # 50 ms low-pass: IMU yaw noise would dominate a raw derivative
+            self._yaw_rate_filtered += alpha * (raw_rate - self._yaw_rate_filtered)
+        self._prev_yaw_error = yaw_error
+        proportional = -(kp * yaw_error + kd * self._yaw_rate_filtered)
+        if dt > 0.0 and ki > 0.0:
+            candidate = self._integral + yaw_error * dt
+            unsaturated = abs(proportional - ki * candidate) < cfg["max_angular"]
+            # Conditional integration: do not wind up while the output is saturated in the same direction.
+            if unsaturated or abs(candidate) < abs(self._integral):
+                self._integral = candidate
+            limit = cfg["integral_limit"] / ki
+            self._integral = _clamp(self._integral, limit)
+        return proportional - ki * self._integral
+
+    def _line(self, yaw_error: float, lateral: float, speed: float, dt: float) -> float:
+        cfg = self.config
+        direction = _sign(speed)
+        if dt > 0.0 and cfg["ki_cross"] > 0.0:
+            limit = cfg["integral_limit"] / cfg["ki_cross"]
+            self._integral = _clamp(self._integral + lateral * dt, limit)
+        roll = self._euler[0] if self._euler is not None else 0.0
+        # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
+        heading = (-math.atan2(cfg["k_cross"] * lateral, cfg["k_soft"] + abs(speed))
+                   - cfg["ki_cross"] * self._integral + cfg["k_roll"] * math.sin(roll))
+        heading = _clamp(heading, 1.2)   # never steer more than ~70 deg off the line
+        return cfg["k_heading"] * (direction * heading - yaw_error)

@@ -1,0 +1,107 @@
+"""``euler_angles`` node: IMU quaternion -> roll, pitch, yaw (thesis Annex A, cleaned up).
+
+Subscribes ``imu/data`` (sensor_msgs/Imu) and ``cmd_vel`` (geometry_msgs/Twist); publishes ``euler_angles``
+(dynamic_drive/EulerAngles, one per valid IMU message, same stamp and frame_id) and ``yaw_initial``
+(std_msgs/Float64, latched). Service ``~reset`` (std_srvs/Trigger) re-captures yaw_initial. Health on
+/diagnostics. All the logic is in :mod:`dynamic_drive.orientation`.
+"""
+import diagnostic_msgs.msg
+import diagnostic_updater
+import rospy
+from geometry_msgs.msg import Twist
+from sensor_msgs.msg import Imu
+from std_msgs.msg import Float64
+from std_srvs.srv import Trigger, TriggerResponse
+
+from dynamic_drive.msg import EulerAngles
+from dynamic_drive.nodes.common import load_params
+from dynamic_drive.orientation import OrientationConfig, OrientationFilter
+from dynamic_drive.params import ParamSpec
+
+EULER_SPECS = [
+    ParamSpec("deadband", 1e-5, "|yaw - yaw_initial| (rad) within which yaw_initial is published (thesis 5.2.2)",
+              float, 0.0, 3.14159),
+    ParamSpec("hold_when_stopped", True, "hold yaw at yaw_initial while the last cmd_vel was a zero Twist", bool),
+    ParamSpec("cmd_timeout", 0.5, "s after which a zero cmd_vel no longer counts as standing still", float,
+              0.0, 3600.0, min_exclusive=True),
+    ParamSpec("norm_tolerance", 0.1, "accepted |quaternion norm - 1| (normalised), else dropped", float,
+              0.0, 0.9, min_exclusive=True),
+    ParamSpec("queue_size", 100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", int, 1, 100000),
+]
+WARN_PERIOD = 5.0  # s between repeated warnings of one kind
+
+
+class EulerAnglesNode:
+    """rospy wiring around OrientationFilter."""
+
+    def __init__(self) -> None:
+        params = load_params(EULER_SPECS)
+        self.core = OrientationFilter(OrientationConfig(
+            deadband=params["deadband"], hold_when_stopped=params["hold_when_stopped"],
+            cmd_timeout=params["cmd_timeout"], norm_tolerance=params["norm_tolerance"]))
+        self.last_yaw = float("nan")
+        self.euler_pub = rospy.Publisher("euler_angles", EulerAngles, queue_size=100)
+        self.yaw_initial_pub = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
+        self.updater = diagnostic_updater.Updater()
+        self.updater.setHardwareID("imu")
+        self.rate_diag = diagnostic_updater.FrequencyStatus(
+            diagnostic_updater.FrequencyStatusParam({"min": 1.0, "max": 10000.0}, 0.1, 10))
+        self.updater.add(self.rate_diag)
+        self.updater.add("orientation", self._diagnose)
+        rospy.Service("~reset", Trigger, self._on_reset)
+        rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=10)
+        rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=params["queue_size"], tcp_nodelay=True)
+        self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.update())
+        rospy.loginfo("euler_angles: deadband %.3g rad, hold_when_stopped %s", params["deadband"],
+                      params["hold_when_stopped"])
+
+    def _on_reset(self, _request: Trigger) -> TriggerResponse:
+        self.core.request_reset()
+        rospy.loginfo("euler_angles: yaw_initial will be re-captured from the next valid IMU message")
+        return TriggerResponse(success=True, message="yaw_initial re-captured from the next valid IMU message")
+
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        if not self.core.on_cmd_vel(msg.linear.x, msg.angular.z, rospy.get_time()):
+            rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: ignored cmd_vel with NaN/inf (%d so far)",
+                                   self.core.cmd_rejected)
+
+    def _on_imu(self, msg: Imu) -> None:
+        q = msg.orientation
+        result = self.core.on_imu(q.x, q.y, q.z, q.w, msg.orientation_covariance[0], rospy.get_time())
+        if result is None:
+            rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: dropped IMU messages %s",
+                                   dict(self.core.rejected))
+            return
+        self.rate_diag.tick()
+        if result.yaw_initial_captured:
+            self.yaw_initial_pub.publish(Float64(result.yaw_initial))
+            rospy.loginfo("euler_angles: yaw_initial = %.6f rad", result.yaw_initial)
+        out = EulerAngles()
+        out.header = msg.header
+        out.roll, out.pitch, out.yaw = result.roll, result.pitch, result.yaw
+        self.euler_pub.publish(out)
+        self.last_yaw = result.yaw
+
+    def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
+        core = self.core
+        if core.yaw_initial is None:
+            stat.summary(diagnostic_msgs.msg.DiagnosticStatus.WARN, "no valid orientation yet")
+        elif core.dropped:
+            stat.summary(diagnostic_msgs.msg.DiagnosticStatus.WARN, "dropping invalid IMU messages")
+        else:
+            stat.summary(diagnostic_msgs.msg.DiagnosticStatus.OK, "ok")
+        stat.add("accepted", str(core.accepted))
+        stat.add("dropped", str(core.dropped))
+        for reason, count in sorted(core.rejected.items()):
+            stat.add("dropped " + reason, str(count))
+        stat.add("time jumps back", str(core.time_jumps_back))
+        stat.add("last yaw (rad)", f"{self.last_yaw:.6f}")
+        stat.add("yaw_initial (rad)", "none" if core.yaw_initial is None else f"{core.yaw_initial:.6f}")
+        return stat
+
+
+def main() -> None:
+    """Entry point of ``rosrun dynamic_drive euler_angles``."""
+    rospy.init_node("euler_angles")
+    EulerAnglesNode()
+    rospy.spin()

@@ -1,0 +1,53 @@
+"""Package smoke tests: the workspace build, generated messages and config, launch files, scripts."""
+import glob
+import os
+import shutil
+import subprocess
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# Debian ships roslaunch-check outside PATH (it is what roslaunch_add_file_check runs).
+ROSLAUNCH_CHECK = shutil.which("roslaunch-check") or "/usr/share/roslaunch/scripts/roslaunch-check"
+LAUNCH_FILES = sorted(glob.glob(os.path.join(ROOT, "launch", "*.launch")))
+
+pytestmark = pytest.mark.ros
+
+
+def test_generated_messages_and_reconfigure_import():
+    from dynamic_drive.cfg import Control2Config
+    from dynamic_drive.msg import ControllerState, EulerAngles
+
+    msg = EulerAngles(roll=0.1, pitch=0.2, yaw=0.3)
+    assert msg._type == "dynamic_drive/EulerAngles" and "header" in msg.__slots__
+    assert set(ControllerState.__slots__) >= {"mode", "phase", "yaw_error", "lateral_offset", "distance"}
+    assert {p["name"] for p in Control2Config.config_description["parameters"]} >= {"speed", "gain"}
+
+
+def test_reconfigure_ranges_match_the_validated_specs():
+    from dynamic_drive.cfg import Control2Config
+    from dynamic_drive.heading_control import CONTROL_SPECS, LIVE_PARAMS
+
+    specs = {spec.name: spec for spec in CONTROL_SPECS}
+    described = {p["name"]: p for p in Control2Config.config_description["parameters"]}
+    assert set(described) == set(LIVE_PARAMS)
+    for name, param in described.items():
+        spec = specs[name]
+        assert param["default"] == spec.default, name
+        spec.check(param["min"])
+        spec.check(param["max"])
+
+
+@pytest.mark.parametrize("launch_file", LAUNCH_FILES, ids=[os.path.basename(f) for f in LAUNCH_FILES])
+def test_launch_file_passes_roslaunch_check(launch_file):
+    proc = subprocess.run([ROSLAUNCH_CHECK, launch_file], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, timeout=120)
+    assert proc.returncode == 0 and "FAILURE" not in proc.stdout, proc.stdout
+
+
+def test_every_script_is_found_by_rosrun():
+    for script in sorted(os.listdir(os.path.join(ROOT, "scripts"))):
+        found = subprocess.run(["catkin_find", "--first-only", "dynamic_drive", script], stdout=subprocess.PIPE,
+                               text=True, timeout=60).stdout.strip()
+        assert found, script
+        assert os.access(os.path.join(ROOT, "scripts", script), os.X_OK), script

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# make setup: Debian's ROS 1 packages, a venv from /usr/bin/python3 with system site packages, and a catkin
+# workspace whose src/dynamic_drive links to this clone. Idempotent; each step is skipped when its inputs
+# did not change (a second run takes a few seconds).
+set -euo pipefail
+DD_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)
+. "$DD_ROOT/tools/common.sh"
+log() { printf '[setup] %s\n' "$*"; }
+SUDO=
+[ "$(id -u)" -eq 0 ] || SUDO=sudo
+
+# 1. Debian packages ---------------------------------------------------------------------------------------
+mapfile -t pkgs < <(grep -vE '^\s*(#|$)' "$DD_ROOT/tools/apt-packages.txt")
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  log "apt: installing ${#missing[@]} packages: ${missing[*]}"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  log "apt: all ${#pkgs[@]} packages present"
+fi
+
+# 2. venv --------------------------------------------------------------------------------------------------
+mkdir -p "$DD_CACHE"
+req_hash=$( (cat "$DD_ROOT/requirements.txt"; /usr/bin/python3 --version) | sha1sum | cut -c1-16)
+if [ ! -x "$DD_VENV/bin/python" ] || [ "$(cat "$DD_VENV/.requirements-hash" 2>/dev/null)" != "$req_hash" ]; then
+  log "venv: $DD_VENV"
+  [ -x "$DD_VENV/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$DD_VENV"
+  # pybullet has wheels for a few Pythons only; elsewhere (3.13) pip compiles it, which takes minutes.
+  # pip's own cache (~/.cache/pip) keeps the built wheel for the next venv.
+  "$DD_VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$DD_ROOT/requirements.txt"
+  echo "$req_hash" > "$DD_VENV/.requirements-hash"
+else
+  log "venv: up to date ($DD_VENV)"
+fi
+
+# 3. catkin workspace ---------------------------------------------------------------------------------------
+mkdir -p "$DD_WS/src"
+ln -sfn "$DD_ROOT" "$DD_WS/src/dynamic_drive"
+build_inputs=$( (cd "$DD_ROOT" && cat CMakeLists.txt package.xml setup.py msg/*.msg cfg/*.cfg; ls scripts) | sha1sum | cut -c1-16)
+if [ ! -f "$DD_WS/devel/setup.bash" ] || [ "$(cat "$DD_WS/.build-hash" 2>/dev/null)" != "$build_inputs" ]; then
+  log "catkin_make in $DD_WS"
+  (
+    cd "$DD_WS"
+    export PATH="$DD_VENV/bin:$PATH"
+    catkin_make -DPYTHON_EXECUTABLE="$DD_VENV/bin/python" -DCATKIN_ENABLE_TESTING=ON > "$DD_CACHE/catkin_make.log" 2>&1 \
+      || { tail -n 40 "$DD_CACHE/catkin_make.log"; exit 1; }
+  )
+  echo "$build_inputs" > "$DD_WS/.build-hash"
+else
+  log "workspace: up to date ($DD_WS)"
+fi
+log "done: source env.sh"
