@@ -1,0 +1,285 @@
+"""The pybullet world: a heightfield terrain, a skid-steered robot, its drive and its sensors. ROS-free.
+
+Sim time starts at 0 when the robot has settled at its start pose and advances by ``1 / physics_rate`` per
+:meth:`Simulation.step`. Nothing here reads a wall clock; the same config and seed give the same run.
+"""
+import contextlib
+import math
+import os
+import sys
+from dataclasses import dataclass, field
+from typing import Optional, Tuple
+
+import pybullet
+from pybullet_utils import bullet_client
+
+from dynamic_drive.simulation.drive import DiffDriveController, Disturbance, WheelOdometry
+from dynamic_drive.simulation.robots import ROBOTS, urdf_path
+from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading, rotate
+from dynamic_drive.simulation.terrain import Location, Terrain, load_world
+
+SETTLE_TIME = 1.0   # s of physics with the brakes on before t = 0, so the run does not start with a drop
+
+
+@dataclass
+class SimConfig:
+    """Everything that defines a run. Units: m, rad, s, Hz."""
+
+    world: str = "empty"
+    location: str = ""                  # a location of the world; "" = its first
+    robot: str = "husky"
+    physics_rate: float = 240.0
+    seed: int = 0
+    gui: bool = False
+    max_linear: Optional[float] = None  # None = the robot's (Husky 1.0 m/s; the thesis drove up to 1.57)
+    cmd_timeout: float = 0.25
+    friction: float = 1.0               # ground-wheel friction coefficient (traction and side grip limits)
+    slip_velocity: float = 0.05         # m/s of slip at which a wheel's force reaches friction * load
+    solver_iterations: int = 10         # Bullet's default 50 costs 2x the time for no visible difference here
+    disturbance: Disturbance = field(default_factory=Disturbance)
+    imu_noise: ImuNoise = field(default_factory=ImuNoise)
+    start: Optional[Tuple[float, float, float]] = None   # (x, y, yaw) instead of the location's
+
+
+@contextlib.contextmanager
+def _quiet_stdout():
+    """Silence what Bullet's C code prints on stdout (``argv[0]=``, ``merge imu_link into base_link!``)."""
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 1)
+            yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+class Simulation:
+    """One robot on one terrain. Call :meth:`set_cmd_vel` whenever a command arrives, :meth:`step` to advance."""
+
+    def __init__(self, config: SimConfig, terrain: Optional[Terrain] = None) -> None:
+        self.config = config
+        self.terrain = terrain or load_world(config.world)
+        self.robot = ROBOTS[config.robot]
+        self.dt = 1.0 / config.physics_rate
+        self.time = 0.0
+        self.steps = 0
+        if config.start is not None:
+            x, y, yaw = config.start
+            self.location = Location("start", x, y, yaw, 0.0)
+        else:
+            locations = list(self.terrain.locations.values())
+            chosen = config.location or (locations[0].name if locations else "")
+            if chosen not in self.terrain.locations:
+                raise ValueError("world {!r} has no location {!r}; it has: {}".format(
+                    self.terrain.name, chosen, ", ".join(self.terrain.locations) or "none"))
+            self.location = self.terrain.locations[chosen]
+        with _quiet_stdout():
+            self.client = bullet_client.BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
+        c = self.client
+        self.cid = c._client   # hot paths call pybullet directly: BulletClient's __getattr__ costs ~10 us a call
+        c.resetSimulation()
+        c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=config.solver_iterations,
+                                    deterministicOverlappingPairs=1)
+        c.setGravity(0.0, 0.0, -9.80665)
+        self._make_terrain()
+        self._make_robot()
+        self.drive = DiffDriveController(self.robot, config.cmd_timeout, config.max_linear,
+                                         Disturbance(**{**config.disturbance.__dict__, "seed": config.seed}))
+        self.imu_model = ImuModel(config.imu_noise, seed=config.seed + 1)
+        x, y, _ = self.position()
+        self.odometry = WheelOdometry(self.robot, x, y, self.location.yaw)
+        self._settle()
+
+    # -- construction --------------------------------------------------------------------------------------
+    def _make_terrain(self) -> None:
+        t, c = self.terrain, self.client
+        nx, ny = t.heights.shape
+        # pybullet reads the data row by row along x: index = i + j * nx for x index i and y index j.
+        data = t.heights.T.reshape(-1).tolist()
+        shape = c.createCollisionShape(c.GEOM_HEIGHTFIELD, meshScale=[t.cell, t.cell, 1.0], heightfieldData=data,
+                                       numHeightfieldRows=nx, numHeightfieldColumns=ny,
+                                       heightfieldTextureScaling=(nx - 1) / 2)
+        # Bullet centres a heightfield on the middle of its height range: lift it back so z is the map's height.
+        z_mid = (float(t.heights.min()) + float(t.heights.max())) / 2.0
+        cx, cy = t.center
+        self.terrain_id = c.createMultiBody(0, shape, basePosition=[cx, cy, z_mid])
+        c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
+        if self.config.gui:
+            c.changeVisualShape(self.terrain_id, -1, rgbaColor=[0.45, 0.6, 0.3, 1.0])
+
+    def _make_robot(self) -> None:
+        c, loc, spec = self.client, self.location, self.robot
+        ground = self.terrain.height_at(loc.x, loc.y)
+        start_z = ground + spec.wheel_radius + 0.02
+        orientation = c.getQuaternionFromEuler([0.0, 0.0, loc.yaw])
+        # Fixed wheel and IMU joints merge into one rigid body with a compound collision shape.
+        with _quiet_stdout():
+            self.robot_id = c.loadURDF(urdf_path(spec.name), [loc.x, loc.y, start_z], orientation,
+                                       flags=c.URDF_USE_INERTIA_FROM_FILE | c.URDF_MERGE_FIXED_LINKS)
+        c.changeDynamics(self.robot_id, -1, lateralFriction=0.0, rollingFriction=0.0, spinningFriction=0.0,
+                         linearDamping=0.0, angularDamping=0.0)
+        # pybullet reports the base's centre of mass; base_link is offset from it by the inertial origin.
+        self._com_in_base = tuple(c.getDynamicsInfo(self.robot_id, -1)[3])
+        self._wheels = [(1 if y > 0 else -1, x, y) for _, x, y in spec.wheels()]
+
+    def _settle(self) -> None:
+        c = self.client
+        for attempt in range(2):
+            for _ in range(int(SETTLE_TIME / self.dt)):
+                self._apply_wheels(0.0, 0.0)
+                c.stepSimulation()
+            if attempt == 0:
+                # Landing on the triangle edges of the heightfield can twist the robot by ~0.02 rad: put the
+                # heading back to the start pose's, keep the settled roll and pitch, and let it rest again.
+                com, orientation = c.getBasePositionAndOrientation(self.robot_id)
+                roll, pitch, _ = c.getEulerFromQuaternion(orientation)
+                c.resetBasePositionAndOrientation(self.robot_id, com,
+                                                  c.getQuaternionFromEuler([roll, pitch, self.location.yaw]))
+                c.resetBaseVelocity(self.robot_id, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+        self.time = 0.0
+        self.steps = 0
+        self._imu_previous_time = None
+        x, y, _ = self.position()
+        self.odometry = WheelOdometry(self.robot, x, y, self.yaw())
+
+    # -- inputs --------------------------------------------------------------------------------------------
+    def set_cmd_vel(self, linear: float, angular: float) -> bool:
+        """A cmd_vel (m/s, rad/s) arriving now. NaN/inf is refused."""
+        return self.drive.set_command(linear, angular, self.time)
+
+    def _apply_wheels(self, left: float, right: float) -> None:
+        """Tyre forces at every wheel in contact, for track speeds ``left``/``right`` (wheel rad/s).
+
+        Bullet's Coulomb friction sticks at small speed differences, so a velocity-driven skid-steer robot
+        does not respond to small steering commands at all (measured: 8 % of a 0.02 rad/s command). Instead the
+        wheels touch the ground without friction and each gets a slip-proportional force, saturated at
+        friction * normal load (a linear-region brush tyre): longitudinal from the track speed minus the
+        ground speed under the wheel, lateral against the wheel's sideways sliding. Gravity, slopes and load
+        transfer stay Bullet's; sliding down a cross slope appears once the side force saturates.
+        """
+        spec, cfg, cid = self.robot, self.config, self.cid
+        (cx, cy, cz), orientation = pybullet.getBasePositionAndOrientation(self.robot_id, physicsClientId=cid)
+        (vx, vy, vz), (wx, wy, wz) = pybullet.getBaseVelocity(self.robot_id, physicsClientId=cid)
+        # Rotation matrix rows of the base orientation (body -> world columns), written out: this loop runs
+        # for every contact at 240 Hz and dominates the simulator's cost.
+        qx, qy, qz, qw = orientation
+        r00, r01, r02 = 1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)
+        r10, r11, r12 = 2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)
+        r20, r21, r22 = 2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)
+        fx0, fy0, fz0 = r00, r10, r20                     # the robot's forward axis in the world
+        stiffness = cfg.friction / cfg.slip_velocity       # (N per N of load) per m/s of slip
+        max_drive = spec.max_wheel_torque / spec.wheel_radius
+        ox, oy, oz = self._com_in_base
+        near = (spec.wheel_radius + 0.02) ** 2
+        friction = cfg.friction
+        left_track, right_track = left * spec.wheel_radius, right * spec.wheel_radius
+        for contact in pybullet.getContactPoints(self.robot_id, self.terrain_id, physicsClientId=cid):
+            load = contact[9]
+            if load <= 0.0:
+                continue
+            (px, py, pz), (nx, ny, nz) = contact[6], contact[7]   # on the terrain; normal towards the robot
+            rx, ry, rz = px - cx, py - cy, pz - cz
+            # Which wheel: the contact lies one radius from its centre (base_link frame); else it is the chassis.
+            bx = r00 * rx + r10 * ry + r20 * rz + ox
+            by = r01 * rx + r11 * ry + r21 * rz + oy
+            bz = r02 * rx + r12 * ry + r22 * rz + oz
+            track = None
+            for side, wheel_x, wheel_y in self._wheels:
+                if (bx - wheel_x) ** 2 + (by - wheel_y) ** 2 + bz * bz <= near:
+                    track = left_track if side > 0 else right_track
+                    break
+            # Contact axes: the forward axis projected on the ground plane, and normal x ahead.
+            d = fx0 * nx + fy0 * ny + fz0 * nz
+            ax, ay, az = fx0 - d * nx, fy0 - d * ny, fz0 - d * nz
+            norm = math.sqrt(ax * ax + ay * ay + az * az) or 1.0
+            ax, ay, az = ax / norm, ay / norm, az / norm
+            sx, sy, sz = ny * az - nz * ay, nz * ax - nx * az, nx * ay - ny * ax
+            # Velocity of the robot's material point at the contact: v + omega x r.
+            ux, uy, uz = vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, vz + wx * ry - wy * rx
+            limit = friction * load
+            f_long = stiffness * load * ((track or 0.0) - (ux * ax + uy * ay + uz * az))
+            f_long = -limit if f_long < -limit else (limit if f_long > limit else f_long)
+            if track is not None:
+                f_long = -max_drive if f_long < -max_drive else (max_drive if f_long > max_drive else f_long)
+            f_side = -stiffness * load * (ux * sx + uy * sy + uz * sz)
+            f_side = -limit if f_side < -limit else (limit if f_side > limit else f_side)
+            pybullet.applyExternalForce(self.robot_id, -1, (f_long * ax + f_side * sx, f_long * ay + f_side * sy,
+                                                            f_long * az + f_side * sz), (px, py, pz),
+                                        pybullet.WORLD_FRAME, physicsClientId=cid)
+
+    def step(self, count: int = 1) -> None:
+        """Advance ``count`` physics steps."""
+        for _ in range(count):
+            left, right = self.drive.wheel_speeds(self.time, self.dt)
+            self._apply_wheels(left, right)
+            pybullet.stepSimulation(physicsClientId=self.cid)
+            # Wheel odometry sees the commanded track speeds (the encoders of a velocity-controlled track),
+            # so it drifts with every slip, as the real one does.
+            self.odometry.update(left, right, self.dt)
+            self.steps += 1
+            self.time = self.steps * self.dt
+
+    # -- state ---------------------------------------------------------------------------------------------
+    def pose(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float, float]]:
+        """base_link position (m) and orientation (x, y, z, w) in the world."""
+        com, orientation = pybullet.getBasePositionAndOrientation(self.robot_id, physicsClientId=self.cid)
+        offset = rotate(tuple(orientation), self._com_in_base)
+        return (com[0] - offset[0], com[1] - offset[1], com[2] - offset[2]), tuple(orientation)
+
+    def position(self) -> Tuple[float, float, float]:
+        """base_link position in the world, m."""
+        return self.pose()[0]
+
+    def orientation(self) -> Tuple[float, float, float, float]:
+        """base_link orientation in the world, quaternion (x, y, z, w)."""
+        return self.pose()[1]
+
+    def yaw(self) -> float:
+        x, y, z, w = self.orientation()
+        return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+    def velocity(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
+        """(linear, angular) velocity of the base (at its centre of mass) in the world frame, m/s and rad/s."""
+        linear, angular = pybullet.getBaseVelocity(self.robot_id, physicsClientId=self.cid)
+        return tuple(linear), tuple(angular)
+
+    def imu(self) -> ImuReading:
+        """An IMU reading now (call it at the IMU's publish rate: rates are means over the last period)."""
+        orientation = pybullet.getBasePositionAndOrientation(self.robot_id, physicsClientId=self.cid)[1]
+        linear, angular = self.velocity()
+        # imu_link is mounted on base_link without rotation: its velocity is the COM's plus omega x lever arm.
+        lever = rotate(tuple(orientation), tuple(i - m for i, m in zip(self.robot.imu_xyz, self._com_in_base)))
+        velocity = (linear[0] + angular[1] * lever[2] - angular[2] * lever[1],
+                    linear[1] + angular[2] * lever[0] - angular[0] * lever[2],
+                    linear[2] + angular[0] * lever[1] - angular[1] * lever[0])
+        return self.imu_model.measure(self.time, tuple(orientation), velocity)
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None
+
+
+def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0) -> float:
+    """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
+    config = SimConfig(world="empty", robot=robot, disturbance=Disturbance(0.0, 0.0, 0.0),
+                       imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+    sim = Simulation(config)
+    try:
+        rate = config.physics_rate
+        half = int(seconds * rate / 2)
+        yaw0 = None
+        total = 0.0
+        for k in range(2 * half):
+            sim.set_cmd_vel(linear, angular)
+            before = sim.yaw()
+            sim.step()
+            if k >= half:
+                if yaw0 is None:
+                    yaw0 = before
+                total += math.atan2(math.sin(sim.yaw() - before), math.cos(sim.yaw() - before))
+        return total / (half / rate)
+    finally:
+        sim.close()

@@ -1,0 +1,170 @@
+"""The pybullet simulator core: terrain, drive, sensors, determinism."""
+import math
+import os
+
+import pybullet
+import pytest
+
+from dynamic_drive.orientation import euler_from_quaternion
+from dynamic_drive.simulation.drive import DiffDriveController, Disturbance
+from dynamic_drive.simulation.robots import ROBOTS, urdf_dir, urdf_text
+from dynamic_drive.simulation.sensors import GRAVITY, ImuNoise
+from dynamic_drive.simulation.terrain import available_worlds, load_world
+from dynamic_drive.simulation.world import SimConfig, Simulation
+
+QUIET = dict(disturbance=Disturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+
+
+def drive(sim, linear, angular, seconds):
+    for _ in range(int(seconds * sim.config.physics_rate)):
+        sim.set_cmd_vel(linear, angular)
+        sim.step()
+
+
+@pytest.fixture
+def flat():
+    sim = Simulation(SimConfig(world="empty", **QUIET))
+    yield sim
+    sim.close()
+
+
+def test_shipped_urdfs_are_generated_from_the_specs():
+    for name, spec in ROBOTS.items():
+        with open(os.path.join(urdf_dir(), name + ".urdf")) as handle:
+            assert handle.read() == urdf_text(spec), "run python -m dynamic_drive.simulation.robots"
+    husky = ROBOTS["husky"]
+    assert (husky.chassis_mass, husky.wheel_radius, husky.wheel_separation) == (46.034, 0.1651, 0.5708)
+    assert ROBOTS["tracked"].total_mass == pytest.approx(875.0)
+
+
+def test_every_world_loads_with_cells_smaller_than_the_wheels():
+    for name in available_worlds():
+        terrain = load_world(name)
+        assert terrain.locations, name
+        assert terrain.cell < min(spec.wheel_radius for spec in ROBOTS.values()), name
+        for loc in terrain.locations.values():
+            assert terrain.xs[0] < loc.x < terrain.xs[-1] and terrain.ys[0] < loc.y < terrain.ys[-1]
+
+
+def test_heightfield_surface_is_where_the_map_says_despite_bullet_centring():
+    sim = Simulation(SimConfig(world="inspection", location="location3", **QUIET))
+    try:
+        terrain = sim.terrain
+        for x, y in ((12.0, -10.46), (-24.0, -10.0), (0.0, -27.5), (-30.0, -8.0), (20.3, -1.7)):   # not under the robot
+            hit = pybullet.rayTest([x, y, 50.0], [x, y, -50.0], physicsClientId=sim.cid)[0]
+            assert hit[0] == sim.terrain_id
+            assert hit[3][2] == pytest.approx(terrain.height_at(x, y), abs=0.02)
+    finally:
+        sim.close()
+
+
+def test_start_pose_sits_on_the_ground():
+    for world, location in (("empty", "location1"), ("inspection", "location4"), ("agriculture", "location2")):
+        sim = Simulation(SimConfig(world=world, location=location, **QUIET))
+        try:
+            x, y, z = sim.position()
+            loc = sim.location
+            assert (x, y) == pytest.approx((loc.x, loc.y), abs=0.05)
+            # base_link is at the axle height: one wheel radius above the ground, give or take the slope.
+            assert z - sim.terrain.height_at(x, y) == pytest.approx(ROBOTS["husky"].wheel_radius, abs=0.05)
+            assert sim.yaw() == pytest.approx(loc.yaw, abs=0.01)
+        finally:
+            sim.close()
+
+
+def test_one_metre_per_second_on_flat_ground(flat):
+    drive(flat, 1.0, 0.0, 2.0)             # accelerate (3 m/s^2 limit)
+    x0 = flat.position()[0]
+    drive(flat, 1.0, 0.0, 5.0)
+    assert (flat.position()[0] - x0) / 5.0 == pytest.approx(1.0, abs=0.03)
+    assert abs(flat.position()[1]) < 0.05
+
+
+def test_speed_limit_and_cmd_vel_timeout(flat):
+    drive(flat, 3.0, 0.0, 3.0)
+    assert math.hypot(*flat.velocity()[0][:2]) == pytest.approx(1.0, abs=0.03)   # Husky default limit
+    flat.set_cmd_vel(1.0, 0.0)
+    flat.step(int(1.5 * 240))               # no new command: stops after the 0.25 s timeout
+    assert math.hypot(*flat.velocity()[0][:2]) < 0.02
+
+
+@pytest.mark.parametrize("robot", ["husky", "tracked"])
+@pytest.mark.parametrize("linear, angular", [(0.0, 0.5), (0.5, 0.1), (0.5, -0.02)])
+def test_skid_steering_turns_in_the_commanded_direction(robot, linear, angular):
+    sim = Simulation(SimConfig(world="empty", robot=robot, **QUIET))
+    try:
+        drive(sim, linear, angular, 2.0)
+        yaw0 = sim.yaw()
+        drive(sim, linear, angular, 3.0)
+        achieved = math.atan2(math.sin(sim.yaw() - yaw0), math.cos(sim.yaw() - yaw0)) / 3.0
+        assert achieved / angular == pytest.approx(1.0, abs=0.6)   # measured ratios are in the README
+    finally:
+        sim.close()
+
+
+def test_imu_at_rest_reads_gravity_and_level(flat):
+    flat.step(48)
+    flat.imu()
+    flat.step(5)
+    reading = flat.imu()
+    assert reading.linear_acceleration == pytest.approx((0.0, 0.0, GRAVITY), abs=0.02)
+    assert reading.angular_velocity == pytest.approx((0.0, 0.0, 0.0), abs=1e-3)
+    roll, pitch, yaw = euler_from_quaternion(*reading.orientation)
+    assert (roll, pitch, yaw) == pytest.approx((0.0, 0.0, 0.0), abs=1e-3)
+
+
+def test_imu_rate_matches_the_turn(flat):
+    drive(flat, 0.0, 0.5, 3.0)
+    flat.imu()
+    yaw0 = flat.yaw()
+    flat.step(12)   # one 20 Hz period
+    reading = flat.imu()
+    expected = math.atan2(math.sin(flat.yaw() - yaw0), math.cos(flat.yaw() - yaw0)) / (12 / 240.0)
+    assert reading.angular_velocity[2] == pytest.approx(expected, abs=1e-3)
+
+
+def test_imu_on_a_slope_reads_the_tilt():
+    sim = Simulation(SimConfig(world="inspection", location="location4", **QUIET))
+    try:
+        sim.step(24)
+        sim.imu()
+        sim.step(12)
+        reading = sim.imu()
+        roll, pitch, _ = euler_from_quaternion(*reading.orientation)
+        # Gravity in the IMU frame agrees with the orientation: a = R^T (0, 0, g).
+        assert reading.linear_acceleration[0] == pytest.approx(-GRAVITY * math.sin(pitch), abs=0.05)
+        assert reading.linear_acceleration[1] == pytest.approx(GRAVITY * math.sin(roll) * math.cos(pitch), abs=0.05)
+    finally:
+        sim.close()
+
+
+def run_trajectory(seed):
+    sim = Simulation(SimConfig(world="inspection", location="location4", seed=seed))
+    try:
+        samples = []
+        for k in range(240 * 4):
+            sim.set_cmd_vel(0.8, 0.05 * math.sin(k / 100.0))
+            sim.step()
+            if k % 60 == 0:
+                samples.append(sim.position() + tuple(sim.imu().orientation))
+        return samples
+    finally:
+        sim.close()
+
+
+def test_same_seed_same_run_different_seed_different_noise():
+    first, again, other = run_trajectory(3), run_trajectory(3), run_trajectory(4)
+    assert first == again
+    assert first != other
+
+
+def test_drive_controller_refuses_nan_and_applies_limits():
+    ctrl = DiffDriveController(ROBOTS["husky"], disturbance=Disturbance(0.0, 0.0, 0.0))
+    assert not ctrl.set_command(float("nan"), 0.0, 0.0)
+    assert ctrl.wheel_speeds(0.0, 0.01) == (0.0, 0.0)
+    ctrl.set_command(1.0, 0.0, 0.0)
+    left, right = ctrl.wheel_speeds(0.01, 0.01)
+    assert left == right == pytest.approx(0.03 / 0.1651)     # 3 m/s^2 for 10 ms
+    ctrl.set_command(0.0, 2.0, 0.02)
+    ctrl.wheel_speeds(0.02, 0.01)
+    assert ctrl.angular == pytest.approx(0.06)                 # 6 rad/s^2 for 10 ms
