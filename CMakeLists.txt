@@ -41,6 +41,7 @@ catkin_install_python(PROGRAMS
   scripts/euler_angles
   scripts/control2
   scripts/constant_cmd_vel
+  scripts/pybullet_sim
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

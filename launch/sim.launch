@@ -1,0 +1,59 @@
+<?xml version="1.0"?>
+<!-- The thesis's Gazebo + Husky setup in pybullet: the simulator, and either the controller ("Code") or a
+     constant cmd_vel ("Teleop"). Everything runs on the simulator's /clock. -->
+<launch>
+  <arg name="world" default="empty" doc="empty | agriculture | inspection"/>
+  <arg name="location" default="" doc="start location of the world (empty: its first)"/>
+  <arg name="robot" default="husky" doc="husky | tracked"/>
+  <arg name="gui" default="false"/>
+  <arg name="real_time_factor" default="1.0" doc="1 = real time, 0 = as fast as possible"/>
+  <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
+  <arg name="controller" default="true" doc="true: euler_angles + control2 (Code); false: constant cmd_vel (Teleop)"/>
+  <arg name="mode" default="thesis" doc="thesis | pid | line"/>
+  <arg name="gain" default="0.2"/>
+  <arg name="deadband" default="1e-5"/>
+  <arg name="distance" default="0.0" doc="m to drive, then stop (0 = unlimited)"/>
+  <arg name="duration" default="0.0" doc="sim s after which the simulator stops (0 = never)"/>
+  <arg name="max_linear" default="1.6" doc="drive controller limit, m/s (Husky's own is 1.0; the thesis drove 1.57)"/>
+  <arg name="seed" default="0"/>
+  <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
+  <arg name="yaw_rate_bias" default="8.8e-4"/>
+  <arg name="traction_asymmetry" default="0.002"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="dynamic_drive" type="pybullet_sim" name="pybullet_sim" output="screen" required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="location" value="$(arg location)"/>
+    <param name="robot" value="$(arg robot)"/>
+    <param name="gui" value="$(arg gui)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="max_linear" value="$(arg max_linear)"/>
+    <param name="duration" value="$(arg duration)"/>
+    <param name="yaw_rate_bias" value="$(arg yaw_rate_bias)"/>
+    <param name="traction_asymmetry" value="$(arg traction_asymmetry)"/>
+  </node>
+
+  <include if="$(arg controller)" file="$(find dynamic_drive)/launch/control.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="gain" value="$(arg gain)"/>
+    <arg name="deadband" value="$(arg deadband)"/>
+    <arg name="distance" value="$(arg distance)"/>
+    <arg name="odom_topic" value="odometry/ground_truth"/>
+  </include>
+
+  <group unless="$(arg controller)">
+    <node pkg="dynamic_drive" type="constant_cmd_vel" name="teleop" output="screen">
+      <param name="speed" value="$(arg speed)"/>
+    </node>
+    <!-- euler_angles runs in Teleop too, so both kinds of run record the same topics. -->
+    <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
+      <param name="deadband" value="$(arg deadband)"/>
+    </node>
+  </group>
+
+  <node if="$(eval arg('record') != '')" pkg="rosbag" type="record" name="record" output="log"
+        args="-O $(arg record) /imu/data /cmd_vel /euler_angles /yaw_initial /control2/state /odometry/ground_truth /pybullet_sim/start_pose"/>
+</launch>

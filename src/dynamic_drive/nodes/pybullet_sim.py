@@ -1,0 +1,239 @@
+"""``pybullet_sim`` node: the Gazebo + Husky stand-in. Owns ``/clock``; launch everything with use_sim_time.
+
+Publishes (relative names, as the real Husky's): ``imu/data`` (sensor_msgs/Imu), ``odometry/ground_truth``
+and ``husky_velocity_controller/odom`` (nav_msgs/Odometry), ``navsat/fix`` (sensor_msgs/NavSatFix), ``/tf``
+(odom -> base_link from wheel odometry), ``/clock``; ``~start_pose`` (geometry_msgs/PoseStamped, latched).
+Subscribes ``cmd_vel`` (geometry_msgs/Twist). All physics is in :mod:`dynamic_drive.simulation.world`.
+
+The stepping loop below is the clock source of the whole graph (nothing can wait on /clock here); with
+``~real_time_factor`` > 0 it sleeps on the wall clock to pace itself, with 0 it runs flat out.
+"""
+import math
+import random
+import threading
+import time
+import warnings
+
+import rospy
+from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
+from tf2_msgs.msg import TFMessage
+
+from dynamic_drive.nodes.common import fail_startup, load_params
+from dynamic_drive.params import ParamSpec
+from dynamic_drive.simulation.drive import Disturbance
+from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.simulation.sensors import ImuNoise, navsat_from_xyz, quat_conjugate, rotate
+from dynamic_drive.simulation.terrain import available_worlds
+from dynamic_drive.simulation.world import SimConfig, Simulation
+
+SIM_SPECS = [
+    ParamSpec("world", "empty", "world name (worlds/NAME.yaml)", str),
+    ParamSpec("location", "", "start location of the world; empty = its first", str),
+    ParamSpec("robot", "husky", "robot model", str, choices=tuple(ROBOTS)),
+    ParamSpec("gui", False, "open the pybullet window", bool),
+    ParamSpec("real_time_factor", 1.0, "pace: 1 = real time, 0 = as fast as possible", float, 0.0, 1000.0),
+    ParamSpec("physics_rate", 240.0, "physics steps per sim second, Hz", float, 50.0, 2000.0),
+    ParamSpec("clock_rate", 100.0, "/clock messages per sim second, Hz", float, 1.0, 2000.0),
+    ParamSpec("imu_rate", 50.0, "imu/data rate, Hz", float, 0.0, 2000.0, min_exclusive=True),
+    ParamSpec("odom_rate", 50.0, "odometry and tf rate, Hz", float, 0.0, 2000.0, min_exclusive=True),
+    ParamSpec("navsat_rate", 5.0, "navsat/fix rate, Hz", float, 0.0, 100.0, min_exclusive=True),
+    ParamSpec("navsat_noise", 0.0, "navsat/fix horizontal noise, m (1 sigma)", float, 0.0, 100.0),
+    ParamSpec("seed", 0, "seed of every noise and disturbance", int, 0, 2 ** 31 - 1),
+    ParamSpec("max_linear", 1.0, "drive controller speed limit, m/s (thesis drove up to 1.57)", float, 0.0, 5.0,
+              min_exclusive=True),
+    ParamSpec("cmd_timeout", 0.25, "stop when cmd_vel is older than this, s", float, 0.0, 10.0, min_exclusive=True),
+    ParamSpec("yaw_rate_bias", 8.8e-4, "track disturbance: speed-independent yaw rate, rad/s", float, -1.0, 1.0),
+    ParamSpec("traction_asymmetry", 0.002, "track disturbance: right/left speed ratio - 1", float, -0.5, 0.5),
+    ParamSpec("traction_noise", 0.002, "track disturbance: 1 s correlated asymmetry noise, 1 sigma", float, 0.0, 0.5),
+    ParamSpec("friction", 1.0, "tyre-ground friction coefficient", float, 0.05, 3.0),
+    ParamSpec("imu_rate_noise", 0.005, "angular velocity noise, rad/s", float, 0.0, 10.0),
+    ParamSpec("imu_accel_noise", 0.005, "linear acceleration noise, m/s^2", float, 0.0, 100.0),
+    ParamSpec("imu_orientation_noise", 5.1e-4, "roll and pitch noise, rad", float, 0.0, 1.0),
+    ParamSpec("imu_yaw_noise", 5.1e-4, "yaw noise, rad", float, 0.0, 1.0),
+    ParamSpec("imu_yaw_drift", 0.0, "yaw bias random walk, rad (1 sigma, 1 h correlation)", float, 0.0, 1.0),
+    ParamSpec("duration", 0.0, "stop the simulation after this many sim seconds; 0 = never", float, 0.0),
+    ParamSpec("odom_frame", "odom", "frame of the odometry and tf parent", str),
+    ParamSpec("base_frame", "base_link", "robot frame", str),
+    ParamSpec("imu_frame", "imu_link", "frame_id of imu/data", str),
+]
+
+
+def _stamp(seconds: float) -> rospy.Time:
+    return rospy.Time.from_sec(seconds)
+
+
+class PybulletSimNode:
+    """Steps the Simulation and publishes its sensors on sim time."""
+
+    def __init__(self) -> None:
+        p = load_params(SIM_SPECS)
+        if p["world"] not in available_worlds():
+            fail_startup("parameter ~world = {!r}: unknown world; allowed: one of {}".format(
+                p["world"], ", ".join(available_worlds())))
+        self.params = p
+        config = SimConfig(
+            world=p["world"], location=p["location"], robot=p["robot"], physics_rate=p["physics_rate"],
+            seed=p["seed"], gui=p["gui"], max_linear=p["max_linear"], cmd_timeout=p["cmd_timeout"],
+            friction=p["friction"],
+            disturbance=Disturbance(p["yaw_rate_bias"], p["traction_asymmetry"], p["traction_noise"]),
+            imu_noise=ImuNoise(rate_noise=p["imu_rate_noise"], accel_noise=p["imu_accel_noise"],
+                               roll_pitch_noise=p["imu_orientation_noise"], yaw_noise=p["imu_yaw_noise"],
+                               yaw_drift=p["imu_yaw_drift"]))
+        try:
+            self.sim = Simulation(config)
+        except ValueError as error:   # e.g. an unknown location
+            fail_startup(str(error))
+        self.lock = threading.Lock()
+        self.pending_cmd = None
+        self.rejected_cmds = 0
+        self.stopping = False
+        # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
+        # that cost the stepping loop ~0.3 ms per message (measured: half the simulator's time). Writing
+        # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
+        # behind slows the simulation down instead of losing messages.
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message=".*explicit keyword argument 'queue_size'")
+            self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=None)
+            self.imu_pub = rospy.Publisher("imu/data", Imu, queue_size=None)
+            self.truth_pub = rospy.Publisher("odometry/ground_truth", Odometry, queue_size=None)
+            self.wheel_odom_pub = rospy.Publisher("husky_velocity_controller/odom", Odometry, queue_size=None)
+            self.navsat_pub = rospy.Publisher("navsat/fix", NavSatFix, queue_size=None)
+            self.tf_pub = rospy.Publisher("/tf", TFMessage, queue_size=None)
+        self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
+        rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
+        rospy.on_shutdown(self._on_shutdown)
+        self.rng_navsat = random.Random(p["seed"] + 2)
+        self._publish_start_pose()
+        loc = self.sim.location
+        rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", p["robot"],
+                      p["world"], loc.name, loc.x, loc.y, loc.yaw, p["real_time_factor"])
+
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        with self.lock:
+            self.pending_cmd = (msg.linear.x, msg.angular.z)
+
+    def _on_shutdown(self) -> None:
+        self.stopping = True
+
+    def _publish_start_pose(self) -> None:
+        pose = PoseStamped()
+        pose.header.frame_id = "world"
+        (pose.pose.position.x, pose.pose.position.y, pose.pose.position.z), q = self.sim.pose()
+        o = pose.pose.orientation
+        o.x, o.y, o.z, o.w = q
+        self.start_pub.publish(pose)
+
+    def run(self) -> None:
+        """Step until shutdown (or ~duration), publishing at each sensor's rate on the sim clock."""
+        p, sim = self.params, self.sim
+        periods = {"clock": 1.0 / p["clock_rate"], "imu": 1.0 / p["imu_rate"], "odom": 1.0 / p["odom_rate"],
+                   "navsat": 1.0 / p["navsat_rate"]}
+        next_due = dict.fromkeys(periods, 0.0)
+        rtf = p["real_time_factor"]
+        wall_start = time.monotonic()
+        self.clock_pub.publish(Clock(clock=_stamp(0.0)))
+        while not self.stopping and not rospy.core.is_shutdown():
+            with self.lock:
+                cmd, self.pending_cmd = self.pending_cmd, None
+            if cmd is not None and not sim.set_cmd_vel(*cmd):
+                self.rejected_cmds += 1
+                rospy.logwarn_throttle(5.0, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
+            sim.step()
+            now = sim.time
+            if now >= next_due["clock"]:
+                self.clock_pub.publish(Clock(clock=_stamp(now)))
+                next_due["clock"] += periods["clock"]
+            if now >= next_due["imu"]:
+                self._publish_imu(now)
+                next_due["imu"] += periods["imu"]
+            if now >= next_due["odom"]:
+                self._publish_odometry(now)
+                next_due["odom"] += periods["odom"]
+            if now >= next_due["navsat"]:
+                self._publish_navsat(now)
+                next_due["navsat"] += periods["navsat"]
+            if p["duration"] and now >= p["duration"]:
+                rospy.loginfo("pybullet_sim: duration %.1f s reached", p["duration"])
+                break
+            if rtf > 0.0:
+                lag = wall_start + now / rtf - time.monotonic()
+                if lag > 0.0:
+                    time.sleep(lag)
+        sim.close()
+
+    def _publish_imu(self, now: float) -> None:
+        reading = self.sim.imu()
+        msg = Imu()
+        msg.header.stamp, msg.header.frame_id = _stamp(now), self.params["imu_frame"]
+        o = msg.orientation
+        o.x, o.y, o.z, o.w = reading.orientation
+        msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = reading.angular_velocity
+        a = msg.linear_acceleration
+        a.x, a.y, a.z = reading.linear_acceleration
+        msg.orientation_covariance = reading.orientation_covariance
+        msg.angular_velocity_covariance = reading.angular_velocity_covariance
+        msg.linear_acceleration_covariance = reading.linear_acceleration_covariance
+        self.imu_pub.publish(msg)
+
+    def _odometry(self, now: float, child: str) -> Odometry:
+        msg = Odometry()
+        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _stamp(now), self.params["odom_frame"], child
+        return msg
+
+    def _publish_odometry(self, now: float) -> None:
+        sim = self.sim
+        base = self.params["base_frame"]
+        truth = self._odometry(now, base)
+        truth.header.frame_id = "world"
+        (x, y, z), q = sim.pose()
+        pose = truth.pose.pose
+        pose.position.x, pose.position.y, pose.position.z = x, y, z
+        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
+        (vx, vy, vz), (wx, wy, wz) = sim.velocity()
+        # Odometry twist is in child_frame_id: rotate the world velocity into base_link.
+        inverse = quat_conjugate(q)
+        t = truth.twist.twist
+        t.linear.x, t.linear.y, t.linear.z = rotate(inverse, (vx, vy, vz))
+        t.angular.x, t.angular.y, t.angular.z = rotate(inverse, (wx, wy, wz))
+        self.truth_pub.publish(truth)
+
+        odom = sim.odometry
+        wheel = self._odometry(now, base)
+        wp = wheel.pose.pose
+        wp.position.x, wp.position.y = odom.x, odom.y
+        wp.orientation.z, wp.orientation.w = math.sin(odom.yaw / 2.0), math.cos(odom.yaw / 2.0)
+        wheel.twist.twist.linear.x, wheel.twist.twist.angular.z = odom.linear, odom.angular
+        wheel.pose.covariance[0] = wheel.pose.covariance[7] = 1e-3
+        wheel.pose.covariance[35] = 1e-2
+        self.wheel_odom_pub.publish(wheel)
+
+        transform = TransformStamped()
+        transform.header = wheel.header
+        transform.child_frame_id = base
+        transform.transform.translation.x, transform.transform.translation.y = odom.x, odom.y
+        transform.transform.rotation = wp.orientation
+        self.tf_pub.publish(TFMessage([transform]))
+
+    def _publish_navsat(self, now: float) -> None:
+        (x, y, z), _ = self.sim.pose()
+        sigma = self.params["navsat_noise"]
+        if sigma > 0.0:
+            x += self.rng_navsat.gauss(0.0, sigma)
+            y += self.rng_navsat.gauss(0.0, sigma)
+        msg = NavSatFix()
+        msg.header.stamp, msg.header.frame_id = _stamp(now), "navsat_link"
+        msg.status.status, msg.status.service = NavSatStatus.STATUS_FIX, NavSatStatus.SERVICE_GPS
+        msg.latitude, msg.longitude, msg.altitude = navsat_from_xyz(x, y, z)
+        variance = max(sigma, 0.01) ** 2
+        msg.position_covariance = [variance, 0, 0, 0, variance, 0, 0, 0, 4 * variance]
+        msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
+        self.navsat_pub.publish(msg)
+
+
+def main() -> None:
+    """Entry point of ``rosrun dynamic_drive pybullet_sim``."""
+    rospy.init_node("pybullet_sim")
+    PybulletSimNode().run()
