@@ -42,6 +42,8 @@ catkin_install_python(PROGRAMS
   scripts/control2
   scripts/constant_cmd_vel
   scripts/pybullet_sim
+  scripts/experiments
+  scripts/record_golden
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

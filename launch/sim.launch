@@ -14,11 +14,13 @@
   <arg name="deadband" default="1e-5"/>
   <arg name="distance" default="0.0" doc="m to drive, then stop (0 = unlimited)"/>
   <arg name="duration" default="0.0" doc="sim s after which the simulator stops (0 = never)"/>
+  <arg name="end_distance" default="0.0" doc="m along the start line after which the simulator stops (0 = never)"/>
+  <arg name="teleop_duration" default="0.0" doc="Teleop: sim s to drive, then zero Twists (0 = forever)"/>
   <arg name="max_linear" default="1.6" doc="drive controller limit, m/s (Husky's own is 1.0; the thesis drove 1.57)"/>
   <arg name="seed" default="0"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
   <arg name="yaw_rate_bias" default="8.8e-4"/>
-  <arg name="traction_asymmetry" default="0.002"/>
+  <arg name="traction_asymmetry" default="0.0"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -31,6 +33,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
+    <param name="end_distance" value="$(arg end_distance)"/>
     <param name="yaw_rate_bias" value="$(arg yaw_rate_bias)"/>
     <param name="traction_asymmetry" value="$(arg traction_asymmetry)"/>
   </node>
@@ -47,6 +50,9 @@
   <group unless="$(arg controller)">
     <node pkg="dynamic_drive" type="constant_cmd_vel" name="teleop" output="screen">
       <param name="speed" value="$(arg speed)"/>
+      <param name="duration" value="$(arg teleop_duration)"/>
+      <param name="distance" value="$(arg distance)"/>
+      <remap from="odom" to="odometry/ground_truth"/>
     </node>
     <!-- euler_angles runs in Teleop too, so both kinds of run record the same topics. -->
     <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">

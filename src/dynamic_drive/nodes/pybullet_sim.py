@@ -46,7 +46,7 @@ SIM_SPECS = [
               min_exclusive=True),
     ParamSpec("cmd_timeout", 0.25, "stop when cmd_vel is older than this, s", float, 0.0, 10.0, min_exclusive=True),
     ParamSpec("yaw_rate_bias", 8.8e-4, "track disturbance: speed-independent yaw rate, rad/s", float, -1.0, 1.0),
-    ParamSpec("traction_asymmetry", 0.002, "track disturbance: right/left speed ratio - 1", float, -0.5, 0.5),
+    ParamSpec("traction_asymmetry", 0.0, "track disturbance: right/left speed ratio - 1", float, -0.5, 0.5),
     ParamSpec("traction_noise", 0.002, "track disturbance: 1 s correlated asymmetry noise, 1 sigma", float, 0.0, 0.5),
     ParamSpec("friction", 1.0, "tyre-ground friction coefficient", float, 0.05, 3.0),
     ParamSpec("imu_rate_noise", 0.005, "angular velocity noise, rad/s", float, 0.0, 10.0),
@@ -55,6 +55,9 @@ SIM_SPECS = [
     ParamSpec("imu_yaw_noise", 5.1e-4, "yaw noise, rad", float, 0.0, 1.0),
     ParamSpec("imu_yaw_drift", 0.0, "yaw bias random walk, rad (1 sigma, 1 h correlation)", float, 0.0, 1.0),
     ParamSpec("duration", 0.0, "stop the simulation after this many sim seconds; 0 = never", float, 0.0),
+    ParamSpec("end_distance", 0.0, "stop the simulation once the robot is this far along its start line (m), "
+              "after ~end_settle more seconds; 0 = never", float, 0.0),
+    ParamSpec("end_settle", 2.0, "sim s to keep running after ~end_distance is reached", float, 0.0, 60.0),
     ParamSpec("odom_frame", "odom", "frame of the odometry and tf parent", str),
     ParamSpec("base_frame", "base_link", "robot frame", str),
     ParamSpec("imu_frame", "imu_link", "frame_id of imu/data", str),
@@ -133,6 +136,9 @@ class PybulletSimNode:
                    "navsat": 1.0 / p["navsat_rate"]}
         next_due = dict.fromkeys(periods, 0.0)
         rtf = p["real_time_factor"]
+        end_at = None   # sim time at which to stop, once end_distance is reached
+        start = self.sim.location
+        heading = start.yaw
         wall_start = time.monotonic()
         self.clock_pub.publish(Clock(clock=_stamp(0.0)))
         while not self.stopping and not rospy.core.is_shutdown():
@@ -157,6 +163,14 @@ class PybulletSimNode:
                 next_due["navsat"] += periods["navsat"]
             if p["duration"] and now >= p["duration"]:
                 rospy.loginfo("pybullet_sim: duration %.1f s reached", p["duration"])
+                break
+            if p["end_distance"] and end_at is None and sim.steps % 24 == 0:
+                x, y, _ = sim.position()
+                along = abs((x - start.x) * math.cos(heading) + (y - start.y) * math.sin(heading))
+                if along >= p["end_distance"]:
+                    end_at = now + p["end_settle"]
+                    rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)
+            if end_at is not None and now >= end_at:
                 break
             if rtf > 0.0:
                 lag = wall_start + now / rtf - time.monotonic()
@@ -235,5 +249,10 @@ class PybulletSimNode:
 
 def main() -> None:
     """Entry point of ``rosrun dynamic_drive pybullet_sim``."""
+    # The simulator is the clock: with /use_sim_time set, rospy would also subscribe this node to its own
+    # /clock (a GIL-contending callback per message, ~15 % of the stepping loop). Its stamps come from
+    # Simulation.time, and its logs and pacing use wall time, so it opts out, as Gazebo's server does.
+    import rospy.impl.simtime
+    rospy.impl.simtime._is_use_simtime = lambda: False
     rospy.init_node("pybullet_sim")
     PybulletSimNode().run()

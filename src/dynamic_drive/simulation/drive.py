@@ -28,7 +28,7 @@ class Disturbance:
     """
 
     yaw_rate_bias: float = 8.8e-4
-    traction_asymmetry: float = 0.002
+    traction_asymmetry: float = 0.0
     traction_noise: float = 0.002
     seed: int = 0
 

@@ -1,0 +1,292 @@
+"""``experiments``: the thesis's chapter 5 campaign in the simulator, through the real ROS graph.
+
+Every run is ``sim.launch`` (use_sim_time, the simulator stepping as fast as it can) on its own ROS master
+port, "Code" (``controller:=true``, a control2 mode) or "Teleop" (``controller:=false``), recorded to a bag.
+The bags are then read back and summarised by :mod:`dynamic_drive.analysis`: ``summary.json``,
+``summary.csv``, ``tables.md`` (printed) and PNG plots in ``--out``.
+"""
+import argparse
+import concurrent.futures
+import math
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from typing import List, Optional, Sequence, Tuple
+
+from dynamic_drive.analysis import RunSummary, plot_runs, summarise, tables_markdown, write_summary
+from dynamic_drive.simulation.terrain import load_world
+
+THESIS_SPEEDS_EMPTY = (0.11, 0.15, 0.25)
+THESIS_SPEEDS_SLOPES = (0.8053, 1.0718, 1.5692)
+MODES = ("teleop", "thesis", "pid", "line")
+LOCATIONS = (("empty", "location1"), ("agriculture", "location2"), ("inspection", "location3"),
+             ("inspection", "location4"))
+LINEAR_ACCEL = 3.0     # m/s^2, the drive controller's limit
+
+
+@dataclass
+class RunSpec:
+    world: str
+    location: str
+    robot: str
+    mode: str
+    speed: float          # signed: negative = reverse (location 3)
+    repeat: int
+    seed: int
+    distance: float
+    gain: float = 0.2
+    deadband: float = 1e-5
+    label: str = ""       # e.g. "gain sweep"
+
+    @property
+    def name(self) -> str:
+        extra = "_" + self.label.replace(" ", "_") if self.label else ""
+        return "{}_{}_{}_{}_{:.4f}_r{}{}".format(self.world, self.location, self.robot, self.mode, abs(self.speed),
+                                                self.repeat, extra)
+
+    @property
+    def drive_time(self) -> float:
+        return self.distance / abs(self.speed) + abs(self.speed) / (2.0 * LINEAR_ACCEL)
+
+
+def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
+    """The runs of --quick, --full or --sweeps."""
+    runs: List[RunSpec] = []
+
+    def add(world: str, location: str, speeds: Sequence[float], repeats: int, modes: Sequence[str],
+            robot_name: str = robot) -> None:
+        loc = load_world(world).locations[location]
+        for speed in speeds:
+            for repeat in range(repeats):
+                for mode in modes:
+                    runs.append(RunSpec(world, location, robot_name, mode, loc.sign * speed, repeat,
+                                        seed + repeat, loc.distance))
+
+    if kind == "quick":
+        add("empty", "location1", (0.25,), 1, MODES)
+        for world, location in LOCATIONS[1:]:
+            add(world, location, (1.0718,), 1, MODES)
+    elif kind == "full":
+        add("empty", "location1", THESIS_SPEEDS_EMPTY, 3, ("thesis", "teleop"))
+        add("empty", "location1", THESIS_SPEEDS_EMPTY, 1, ("pid", "line"))
+        for world, location in LOCATIONS[1:]:
+            add(world, location, THESIS_SPEEDS_SLOPES, 2, ("thesis", "teleop"))
+            add(world, location, (1.0718,), 1, ("pid", "line"))
+        for world, location in LOCATIONS[2:]:
+            add(world, location, (1.0718,), 1, MODES, robot_name="tracked")
+    if kind in ("full", "sweeps"):
+        loc = load_world("empty").locations["location1"]
+        for gain in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7):      # thesis Fig 5.4
+            runs.append(RunSpec("empty", "location1", robot, "thesis", 0.25, 0, seed, loc.distance, gain=gain,
+                                label="gain {:g}".format(gain)))
+        for exponent in range(2, 10):                               # thesis Fig 5.5: 1e-2 .. 1e-9
+            runs.append(RunSpec("empty", "location1", robot, "thesis", 0.25, 0, seed, loc.distance,
+                                deadband=10.0 ** -exponent, label="deadband 1e-{}".format(exponent)))
+    return runs
+
+
+def _free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def read_bag(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Tuple[float, float, float]]]:
+    """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag."""
+    import rosbag  # ROS's own reader: the bags are written by rosbag record
+
+    samples = []
+    start = None
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages(["/odometry/ground_truth", "/pybullet_sim/start_pose"]):
+            q = msg.pose.pose.orientation if topic == "/odometry/ground_truth" else msg.pose.orientation
+            p = msg.pose.pose.position if topic == "/odometry/ground_truth" else msg.pose.position
+            yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+            if topic == "/pybullet_sim/start_pose":
+                start = (p.x, p.y, yaw)
+            else:
+                samples.append((msg.header.stamp.to_sec(), p.x, p.y, yaw))
+    return samples, start
+
+
+class Runner:
+    """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
+
+    def __init__(self, out_dir: str, rtf: float, keep_logs: bool = False) -> None:
+        self.out_dir = out_dir
+        self.bag_dir = os.path.join(out_dir, "bags")
+        self.log_dir = os.path.join(out_dir, "logs")
+        os.makedirs(self.bag_dir, exist_ok=True)
+        os.makedirs(self.log_dir, exist_ok=True)
+        self.rtf = rtf
+        self.keep_logs = keep_logs
+        self.processes = {}
+        self.lock = threading.Lock()
+        self.interrupted = False
+
+    def run(self, spec: RunSpec) -> RunSummary:
+        summary = RunSummary(spec.world, spec.location, spec.robot, spec.mode, spec.speed, spec.repeat, spec.seed)
+        if self.interrupted:
+            summary.error = "not run (interrupted)"
+            return summary
+        bag = os.path.join(self.bag_dir, spec.name + ".bag")
+        summary.bag = os.path.relpath(bag, self.out_dir)
+        for stale in (bag, bag + ".active"):
+            if os.path.exists(stale):
+                os.remove(stale)
+        port = _free_port()
+        ros_home = tempfile.mkdtemp(prefix="dd_run_")
+        env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
+                   ROS_LOG_DIR=os.path.join(ros_home, "log"))
+        code = spec.mode != "teleop"
+        # The simulator ends the run 2 s after the robot is `distance` along its start line (control2 stops it
+        # there in Code runs; Teleop drives on); `duration` only caps a run that never gets there.
+        sim_duration = 2.0 * spec.drive_time + 20.0
+        args = ["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch",
+                "world:=" + spec.world, "location:=" + spec.location, "robot:=" + spec.robot,
+                "controller:=" + ("true" if code else "false"), "speed:={:.6f}".format(spec.speed),
+                "mode:=" + (spec.mode if code else "thesis"), "gain:={:g}".format(spec.gain),
+                "deadband:={:g}".format(spec.deadband), "seed:={}".format(spec.seed),
+                "distance:={:.3f}".format(spec.distance),
+                "end_distance:={:.3f}".format(spec.distance),
+                "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
+                "record:=" + bag]
+        log_path = os.path.join(self.log_dir, spec.name + ".log")
+        started = time.monotonic()
+        # Generous: the simulator runs several times faster than real time even on a loaded machine.
+        wall_limit = 60.0 + sim_duration * (1.0 / self.rtf if self.rtf > 0 else 0.5)
+        try:
+            with open(log_path, "w") as log:
+                proc = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+                with self.lock:
+                    self.processes[spec.name] = proc
+                try:
+                    proc.wait(timeout=wall_limit)
+                except subprocess.TimeoutExpired:
+                    summary.error = "timed out after {:.0f} s wall (see {})".format(wall_limit, log_path)
+                    self._stop(proc)
+                finally:
+                    with self.lock:
+                        self.processes.pop(spec.name, None)
+            summary.wall_s = time.monotonic() - started
+            if self.interrupted and not summary.error:
+                summary.error = "interrupted"
+            self._finish_bag(bag)
+            if not os.path.exists(bag):
+                summary.error = summary.error or "no bag written (see {})".format(log_path)
+                return summary
+            samples, start = read_bag(bag)
+            if start is None:
+                summary.error = summary.error or "bag has no start pose"
+                return summary
+            summarise(summary, samples, start)
+            return summary
+        except Exception as error:   # one failed run must not stop the campaign
+            summary.error = summary.error or "{}: {}".format(type(error).__name__, error)
+            return summary
+        finally:
+            shutil.rmtree(ros_home, ignore_errors=True)
+            if not summary.error and not self.keep_logs and os.path.exists(log_path):
+                os.remove(log_path)
+
+    @staticmethod
+    def _stop(proc: subprocess.Popen) -> None:
+        """SIGINT the run's process group (rosbag closes its bag), then escalate."""
+        for sig, wait in ((signal.SIGINT, 15.0), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+            if proc.poll() is not None:
+                return
+            try:
+                os.killpg(proc.pid, sig)
+            except ProcessLookupError:
+                return
+            try:
+                proc.wait(timeout=wait)
+            except subprocess.TimeoutExpired:
+                continue
+
+    @staticmethod
+    def _finish_bag(bag: str) -> None:
+        """A bag left ``.active`` by an interrupted recorder is reindexed so rosbag tools read it."""
+        active = bag + ".active"
+        if os.path.exists(active) and not os.path.exists(bag):
+            subprocess.run(["rosbag", "reindex", "--output-dir", os.path.dirname(active), active],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+            os.replace(active, bag)
+            orig = bag + ".orig.active"
+            if os.path.exists(orig):
+                os.remove(orig)
+
+    def interrupt(self) -> None:
+        self.interrupted = True
+        with self.lock:
+            running = list(self.processes.values())
+        for proc in running:
+            self._stop(proc)
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Entry point of ``rosrun dynamic_drive experiments``."""
+    parser = argparse.ArgumentParser(description="Reproduce the thesis's chapter 5 experiments in the simulator.")
+    grid = parser.add_mutually_exclusive_group()
+    grid.add_argument("--quick", action="store_const", dest="kind", const="quick",
+                      help="one speed per location, every mode vs Teleop, one repeat (the default)")
+    grid.add_argument("--full", action="store_const", dest="kind", const="full",
+                      help="the thesis's grid (Tables 2-9), every mode, the tracked robot, and both sweeps")
+    grid.add_argument("--sweeps", action="store_const", dest="kind", const="sweeps",
+                      help="only the gain (Fig 5.4) and deadband (Fig 5.5) sweeps")
+    parser.add_argument("--out", default="results", help="output folder (default: results/)")
+    parser.add_argument("--jobs", type=int, default=2, help="runs in parallel, each on its own master (default 2)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--robot", default="husky", choices=("husky", "tracked"))
+    parser.add_argument("--real-time-factor", type=float, default=0.0, help="simulator pace; 0 = flat out")
+    parser.add_argument("--only", default="", help="comma-separated locations to run (e.g. location1,location4)")
+    parser.add_argument("--keep-logs", action="store_true", help="keep roslaunch logs of successful runs")
+    args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error("--jobs must be >= 1")
+    specs = campaign(args.kind or "quick", args.robot, args.seed)
+    if args.only:
+        wanted = set(args.only.split(","))
+        specs = [s for s in specs if s.location in wanted]
+    out_dir = os.path.abspath(args.out)
+    runner = Runner(out_dir, args.real_time_factor, args.keep_logs)
+    results: List[Optional[RunSummary]] = [None] * len(specs)
+    started = time.monotonic()
+    from tqdm import tqdm
+
+    previous_sigint = signal.getsignal(signal.SIGINT)
+    signal.signal(signal.SIGINT, lambda *_: runner.interrupt())
+    try:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool, \
+                tqdm(total=len(specs), unit="run", desc="campaign", file=sys.stderr) as bar:
+            futures = {pool.submit(runner.run, spec): i for i, spec in enumerate(specs)}
+            for future in concurrent.futures.as_completed(futures):
+                index = futures[future]
+                results[index] = future.result()
+                if results[index].error:
+                    tqdm.write("run {} failed: {}".format(specs[index].name, results[index].error), file=sys.stderr)
+                bar.update(1)
+    finally:
+        signal.signal(signal.SIGINT, previous_sigint)
+    runs = [r for r in results if r is not None]
+    write_summary(runs, out_dir)
+    tables = tables_markdown(runs)
+    with open(os.path.join(out_dir, "tables.md"), "w") as handle:
+        handle.write("# Campaign results ({}, seed {})\n\n{}".format(args.kind or "quick", args.seed, tables))
+    plots = plot_runs(runs, out_dir, load_world)
+    wall = time.monotonic() - started
+    print(tables)
+    print("{} runs ({} failed) in {:.0f} s wall; summary, tables and {} plots in {}".format(
+        len(runs), sum(1 for r in runs if r.error), wall, len(plots), out_dir))
+    return 1 if runner.interrupted or any(r.error for r in runs) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

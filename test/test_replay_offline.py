@@ -1,0 +1,91 @@
+"""Offline bag replay (no master): the cores must reproduce what the golden bags recorded."""
+import math
+import os
+import subprocess
+
+import pytest
+
+from dynamic_drive.nodes.bagio import read_bag, write_bag
+from dynamic_drive.nodes.record_golden import GOLDEN
+from dynamic_drive.orientation import OrientationFilter
+from dynamic_drive.replay import hostile_events, lockstep_run, replay
+
+BAGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bags")
+CONTROLLED = [name for name, spec in GOLDEN.items() if spec[2] is not None]
+
+
+def control_params(name):
+    _, _, mode, speed, _, _ = GOLDEN[name]
+    return {"mode": mode, "speed": speed}
+
+
+@pytest.mark.parametrize("name", CONTROLLED)
+def test_replay_reproduces_the_recording(name):
+    report = replay(read_bag(os.path.join(BAGS, name + ".bag")), control_params(name))
+    assert report.euler_compared > 500 and report.state_compared > 500
+    # Stated tolerances: euler_angles is a pure function of its inputs (1e-9 rad); control2 reruns the same
+    # arithmetic on the same inputs in the same order (1e-6 rad/s, 1e-6 m), phases identical.
+    assert report.within(euler_tol=1e-9, angular_tol=1e-6, linear_tol=1e-9, lateral_tol=1e-6), report
+
+
+def test_teleop_bag_replays_euler_angles_exactly():
+    report = replay(read_bag(os.path.join(BAGS, "flat_teleop.bag")), {"speed": 0.5})
+    assert report.euler_compared > 500 and report.euler_missing == 0 and report.euler_max_error <= 1e-9
+
+
+@pytest.mark.parametrize("name, change", [
+    ("flat_thesis", {"speed": 0.45}),
+    ("inspection_line", {"k_cross": 2.0}),
+    ("inspection_line", {"ki_cross": 0.0}),
+])
+def test_a_changed_controller_parameter_is_reported(name, change):
+    """The comparison can fail: one changed gain makes the replay differ from the recording."""
+    params = dict(control_params(name), **change)
+    assert not replay(read_bag(os.path.join(BAGS, name + ".bag")), params).within()
+
+
+def test_a_changed_deadband_is_reported():
+    report = replay(read_bag(os.path.join(BAGS, "flat_thesis.bag")), control_params("flat_thesis"),
+                    euler_params={"deadband": 1e-3})
+    assert report.euler_max_error > 1e-6
+
+
+def test_golden_bags_are_regenerated_identically(tmp_path):
+    world, location, mode, speed, seconds, seed = GOLDEN["flat_thesis"]
+    fresh = lockstep_run(world, location, mode, speed, seconds, seed)
+    path = str(tmp_path / "again.bag")
+    write_bag(path, fresh)
+    assert [(e.kind, e.time, e.values) for e in read_bag(path)] == \
+        [(e.kind, e.time, e.values) for e in read_bag(os.path.join(BAGS, "flat_thesis.bag"))]
+
+
+def test_hostile_bag_never_produces_nan_and_counts_every_drop():
+    events = read_bag(os.path.join(BAGS, "hostile.bag"))
+    core = OrientationFilter()
+    for e in events:
+        if e.kind == "cmd_vel":
+            core.on_cmd_vel(e.values[0], e.values[1], e.time)
+        elif e.kind == "imu":
+            out = core.on_imu(*e.values, e.time)
+            if out is not None:
+                assert all(math.isfinite(v) for v in (out.roll, out.pitch, out.yaw))
+    imu = [e for e in events if e.kind == "imu"]
+    assert core.accepted + core.dropped == len(imu)
+    assert core.dropped == sum(core.rejected.values()) and len(core.rejected) == 4
+    assert core.cmd_rejected > 0
+    stamps = [e.time if e.stamp is None else e.stamp for e in imu]
+    assert sum(1 for a, b in zip(stamps, stamps[1:]) if b < a) == 1     # the header stamps jump back once
+    assert len(events) == len(hostile_events())
+
+
+@pytest.mark.ros
+@pytest.mark.parametrize("name", sorted(list(GOLDEN) + ["hostile"]))
+def test_ros_tools_read_the_bags(name):
+    path = os.path.join(BAGS, name + ".bag")
+    info = subprocess.run(["rosbag", "info", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert info.returncode == 0 and "/imu/data" in info.stdout, info.stdout
+    check = subprocess.run(["rosbag", "check", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert "does not need any migrations" in check.stdout, check.stdout
+    echo = subprocess.run(["rostopic", "echo", "-b", path, "-n", "1", "/imu/data"], stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True, timeout=60)
+    assert "orientation" in echo.stdout, echo.stdout
