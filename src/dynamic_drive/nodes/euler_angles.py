@@ -51,7 +51,9 @@ class EulerAnglesNode:
         rospy.Service("~reset", Trigger, self._on_reset)
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=10)
         rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=params["queue_size"], tcp_nodelay=True)
-        self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.update())
+        # reset=True: a rospy.Timer dies when /clock jumps back (bag loop) unless it may restart. force_update:
+        # Updater.update() compares with its last publish time and stays silent after the clock jumps back.
+        self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.force_update(), reset=True)
         rospy.loginfo("euler_angles: deadband %.3g rad, hold_when_stopped %s", params["deadband"],
                       params["hold_when_stopped"])
 
