@@ -11,6 +11,7 @@ help:
 	@echo "make setup  - apt packages, venv and catkin workspace (idempotent; done by demo and test)"
 	@echo "make lint   - vermin (Python 3.8), ruff, catkin_lint"
 	@echo "make bench  - benchmarks, writes bench/results.json"
+	@echo "make soak   - the benchmarks with 60 s load windows (euler_angles at 1 kHz for 60 s)"
 
 setup:
 	@bash tools/setup.sh
@@ -32,6 +33,9 @@ rostest: setup
 
 bench: setup
 	@$(IN_ENV) python bench/run.py
+
+soak: setup
+	@$(IN_ENV) python bench/run.py --repeats 1 --seconds 60
 
 clean-cache:
 	@. tools/common.sh && echo "removing $$DD_CACHE" && rm -rf "$$DD_CACHE"

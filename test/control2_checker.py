@@ -101,13 +101,17 @@ class Control2Wiring(unittest.TestCase):
             self.assertIn(fragment, proc.stdout)
             self.assertIn("allowed", proc.stdout)
 
-    def test_zero_twist_on_sigint(self):
+    def test_zero_twist_on_sigint_and_sigterm(self):
+        for index, sig in enumerate((signal.SIGINT, signal.SIGTERM)):
+            self._zero_twist_on(sig, "/sig{}".format(index))
+
+    def _zero_twist_on(self, sig, ns):
         received = []
-        rospy.Subscriber("sig/cmd_vel", Twist, lambda m: received.append((m.linear.x, m.angular.z)))
-        feed = rospy.Publisher("sig/euler_angles", EulerAngles, queue_size=10)
-        yaw0 = rospy.Publisher("sig/yaw_initial", Float64, queue_size=1, latch=True)
+        rospy.Subscriber(ns + "/cmd_vel", Twist, lambda m: received.append((m.linear.x, m.angular.z)))
+        feed = rospy.Publisher(ns + "/euler_angles", EulerAngles, queue_size=10)
+        yaw0 = rospy.Publisher(ns + "/yaw_initial", Float64, queue_size=1, latch=True)
         yaw0.publish(Float64(0.0))
-        proc = subprocess.Popen(["rosrun", "dynamic_drive", "control2", "__name:=sig_control2", "__ns:=/sig",
+        proc = subprocess.Popen(["rosrun", "dynamic_drive", "control2", "__name:=sig_control2", "__ns:=" + ns,
                                  "_speed:=0.3"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 start_new_session=True)
         try:
@@ -116,14 +120,14 @@ class Control2Wiring(unittest.TestCase):
                 feed.publish(EulerAngles(yaw=0.0))
                 time.sleep(0.02)
             self.assertTrue(received and received[-1][0] == 0.3, "control2 under test never drove")
-            os.killpg(proc.pid, signal.SIGINT)
+            os.killpg(proc.pid, sig)
             # Keep the data fresh until it exits, so only the shutdown hook can produce the final zero.
             deadline = time.monotonic() + 10
             while proc.poll() is None and time.monotonic() < deadline:
                 feed.publish(EulerAngles(yaw=0.0))
                 time.sleep(0.02)
             time.sleep(0.3)
-            self.assertEqual(received[-1], (0.0, 0.0), "last command before exit was not a zero Twist")
+            self.assertEqual(received[-1], (0.0, 0.0), "last command before exit ({}) was not a zero Twist".format(sig))
         finally:
             if proc.poll() is None:
                 proc.kill()

@@ -78,6 +78,11 @@ class EulerAnglesWiring(unittest.TestCase):
         self.assertAlmostEqual(self.latched_yaw_initial(), 0.5, places=9)
 
         self.assertEqual(self.send(imu(0, 0, 0.5 + 5e-4, now)).yaw, out.yaw)    # inside the 1e-3 deadband
+        # A frame_id that changes, and stamps of zero, far in the future and going back: passed through.
+        for stamp, frame in ((rospy.Time(0), "imu_b"), (rospy.Time(4e9), "imu_link"), (rospy.Time(10), "imu_c")):
+            moved = self.send(imu(0, 0, 0.6, stamp, frame=frame))
+            self.assertEqual((moved.header.stamp, moved.header.frame_id), (stamp, frame))
+            self.assertAlmostEqual(moved.yaw, 0.6, places=9)
         self.assertAlmostEqual(self.send(imu(0, 0, 0.8, now)).yaw, 0.8, places=9)
 
         self.cmd_pub.publish(Twist())                                          # commanded to stand still

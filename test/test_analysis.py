@@ -51,7 +51,8 @@ def test_summarise_a_synthetic_run_and_write_it(tmp_path):
                               "expected_final", "sim_s", "wall_s", "bag"}
     assert (tmp_path / "summary.csv").read_text().splitlines()[0].startswith("world,location,robot,mode")
     table = tables_markdown([run])
-    assert "location1" in table and "thesis Table 2" in table and "-0.011" in table   # thesis's Code y final
+    # the thesis's Code y final at 0.25 m/s is printed beside ours
+    assert "location1" in table and "thesis Table 2" in table and "0.1571" in table
 
 
 def test_failed_runs_are_reported_not_hidden():

@@ -160,9 +160,10 @@ def tables_markdown(runs: Sequence[RunSummary]) -> str:
                    .format(initial_table or "-", final_table or "-"))
         out.append(header)
         out.append("|---" * (1 + len(speeds) * len(modes)) + "|")
-        rows: Dict[str, List[str]] = {k: [] for k in ("x initial", "y initial", "yaw initial", "x final", "y final",
-                                                      "y expected (line eq.)", "thesis x final", "thesis y final",
-                                                      "final lateral m", "RMS lateral m", "distance m")}
+        labels = ("x initial", "y initial", "yaw initial", "x final", "y final", "x expected (line eq.)",
+                  "y expected (line eq.)", "thesis x final", "thesis y final", "final lateral m", "RMS lateral m",
+                  "distance m")
+        rows: Dict[str, List[str]] = {k: [] for k in labels}
         for s in speeds:
             for m in modes:
                 group = [r for r in at if abs(r.speed) == s and r.mode == m]
@@ -172,8 +173,9 @@ def tables_markdown(runs: Sequence[RunSummary]) -> str:
                 rows["yaw initial"].append(_fmt(_mean([r.start[2] for r in group]), 6))
                 rows["x final"].append(_fmt(_mean([r.final[0] for r in group]), 4))
                 rows["y final"].append(_fmt(_mean([r.final[1] for r in group]), 4))
-                expected_y = [r.expected_final["line_equation"][1] for r in group]
-                rows["y expected (line eq.)"].append(_fmt(_mean(expected_y), 4))
+                for axis, label in ((0, "x expected (line eq.)"), (1, "y expected (line eq.)")):
+                    expected = [r.expected_final["line_equation"][axis] for r in group]
+                    rows[label].append(_fmt(_mean(expected), 4))
                 rows["thesis x final"].append(_fmt(thesis[0] if thesis and m in ("thesis", "teleop") else None, 4))
                 rows["thesis y final"].append(_fmt(thesis[1] if thesis and m in ("thesis", "teleop") else None, 4))
                 rows["final lateral m"].append(_fmt(_mean([r.final_lateral_m for r in group])))

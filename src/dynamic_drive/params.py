@@ -32,6 +32,8 @@ class ParamSpec:
             return "one of " + ", ".join(repr(c) for c in self.choices)
         if self.kind is bool:
             return "true or false"
+        if self.kind is str:
+            return "a string"
         low = "-inf" if self.minimum is None else repr(self.minimum)
         high = "inf" if self.maximum is None else repr(self.maximum)
         left = "(" if self.min_exclusive or self.minimum is None else "["

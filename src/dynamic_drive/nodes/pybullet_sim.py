@@ -176,6 +176,9 @@ class PybulletSimNode:
                 lag = wall_start + now / rtf - time.monotonic()
                 if lag > 0.0:
                     time.sleep(lag)
+        wall = time.monotonic() - wall_start
+        rospy.loginfo("pybullet_sim: simulated %.2f s in %.2f s wall (real-time factor %.2f)", sim.time, wall,
+                      sim.time / wall if wall > 0 else float("inf"))
         sim.close()
 
     def _publish_imu(self, now: float) -> None:

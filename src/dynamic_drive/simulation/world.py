@@ -283,3 +283,17 @@ def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6
         return total / (half / rate)
     finally:
         sim.close()
+
+
+def main() -> None:
+    """``python -m dynamic_drive.simulation.world``: commanded vs achieved yaw rate on flat ground (README)."""
+    print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
+    print("|---|---|---|---|---|")
+    for robot in ROBOTS:
+        for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
+            achieved = flat_turn_rate(robot, linear, angular)
+            print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
+
+
+if __name__ == "__main__":
+    main()

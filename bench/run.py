@@ -1,0 +1,345 @@
+#!/usr/bin/env python3
+"""make bench: latency, CPU, simulation speed, replay throughput, memory. Writes bench/results.json.
+
+Every figure is the median of --repeats runs (spread = min..max), measured now on this machine; each ROS
+measurement starts with 1 s of warm-up that is not counted. Run it on an idle machine: the load average
+before and after is recorded with the results.
+"""
+import argparse
+import json
+import math
+import os
+import platform
+import re
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import timeit
+from typing import Callable, Dict, List
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def percentile(values: List[float], q: float) -> float:
+    ordered = sorted(values)
+    if not ordered:
+        return float("nan")
+    index = min(len(ordered) - 1, max(0, int(math.ceil(q / 100.0 * len(ordered))) - 1))
+    return ordered[index]
+
+
+def summary(values: List[float]) -> Dict[str, float]:
+    return {"median": statistics.median(values), "min": min(values), "max": max(values), "runs": len(values)}
+
+
+def free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+class Master:
+    """A roscore of its own on a free port, with a private ROS_HOME."""
+
+    def __init__(self) -> None:
+        self.port = free_port()
+        self.home = tempfile.mkdtemp(prefix="dd_bench_")
+        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(self.port), ROS_HOME=self.home,
+                        ROS_LOG_DIR=os.path.join(self.home, "log"))
+        self.proc = subprocess.Popen(["roscore", "-p", str(self.port)], env=self.env, stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.DEVNULL, start_new_session=True)
+        deadline = time.time() + 30
+        while time.time() < deadline:
+            if subprocess.run(["rosparam", "get", "/rosdistro"], env=self.env, stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL).returncode == 0:
+                return
+            time.sleep(0.3)
+        raise RuntimeError("roscore did not start")
+
+    def node(self, *args: str) -> subprocess.Popen:
+        return subprocess.Popen(["rosrun", "dynamic_drive", *args], env=self.env, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True)
+
+    def close(self) -> None:
+        os.killpg(self.proc.pid, 2)
+        self.proc.wait(timeout=20)
+
+
+def node_pid(parent: subprocess.Popen, name: str) -> int:
+    """rosrun execs python: find the python process running `name` under the rosrun."""
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        out = subprocess.run(["pgrep", "-f", "dynamic_drive.*/{}( |$)".format(name)], stdout=subprocess.PIPE,
+                             text=True).stdout.split()
+        if out:
+            return int(out[-1])
+        time.sleep(0.2)
+    return parent.pid
+
+
+def cpu_seconds(pid: int) -> float:
+    with open("/proc/{}/stat".format(pid)) as handle:
+        fields = handle.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def peak_rss_mb(pid: int) -> float:
+    with open("/proc/{}/status".format(pid)) as handle:
+        for line in handle:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def probe(master: Master, *args: str) -> dict:
+    out = subprocess.run([sys.executable, os.path.join(HERE, "ros_probe.py"), *args], env=master.env,
+                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, timeout=600)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def bench_euler(rate: float, seconds: float) -> Dict[str, float]:
+    master = Master()
+    try:
+        node = master.node("euler_angles", "_queue_size:=1000")
+        pid = node_pid(node, "euler_angles")
+        time.sleep(2.0)
+        cpu0, t0 = cpu_seconds(pid), time.time()
+        result = probe(master, "euler", str(rate), str(seconds))
+        cpu = (cpu_seconds(pid) - cpu0) / (time.time() - t0) * 100.0
+        latency = [v * 1000.0 for v in result["latency_s"]]
+        stats = {"p50_ms": percentile(latency, 50), "p99_ms": percentile(latency, 99), "cpu_percent": cpu,
+                 "sent": result["sent"], "received": result["received"], "rss_mb": peak_rss_mb(pid)}
+        node.terminate()
+        return stats
+    finally:
+        master.close()
+
+
+def bench_control(rate: float, seconds: float) -> Dict[str, float]:
+    master = Master()
+    try:
+        node = master.node("control2", "_mode:=pid", "_speed:=0.5", "_rate:={}".format(rate), "_kd:=0.0")
+        pid = node_pid(node, "control2")
+        time.sleep(2.0)
+        cpu0, t0 = cpu_seconds(pid), time.time()
+        result = probe(master, "control", str(rate), str(seconds))
+        cpu = (cpu_seconds(pid) - cpu0) / (time.time() - t0) * 100.0
+        reaction = [v * 1000.0 for v in result["reaction_s"]]
+        period_ms = result["period_s"] * 1000.0
+        jitter = [abs(g * 1000.0 - period_ms) for g in result["gaps_s"]]
+        stats = {"reaction_p50_ms": percentile(reaction, 50), "reaction_p99_ms": percentile(reaction, 99),
+                 "period_ms": period_ms, "jitter_p50_ms": percentile(jitter, 50),
+                 "jitter_p99_ms": percentile(jitter, 99), "cpu_percent": cpu, "rss_mb": peak_rss_mb(pid)}
+        node.terminate()
+        return stats
+    finally:
+        master.close()
+
+
+def bench_stall(seconds: float) -> Dict[str, float]:
+    """control2 (sensor_timeout 0.2 s, 50 Hz): the last euler_angles message -> the first zero Twist."""
+    master = Master()
+    try:
+        node = master.node("control2", "_speed:=0.5", "_sensor_timeout:=0.2")
+        time.sleep(2.0)
+        result = probe(master, "stall", "100", str(seconds))
+        delays = [v * 1000.0 for v in result["zero_after_s"]]
+        node.terminate()
+        return {"p50_ms": percentile(delays, 50), "max_ms": max(delays), "stalls": float(result["cycles"]),
+                "stopped": float(len(delays))}
+    finally:
+        master.close()
+
+
+def bench_core() -> Dict[str, float]:
+    from dynamic_drive.heading_control import StraightLineController, default_config
+    from dynamic_drive.orientation import OrientationFilter
+
+    core = OrientationFilter()
+    q = (0.01, 0.02, math.sin(0.2), math.cos(0.2))
+    clock = [0.0]
+
+    def imu() -> None:
+        clock[0] += 0.001
+        core.on_imu(q[0], q[1], q[2], q[3], 0.0, clock[0])
+
+    controller = StraightLineController(default_config(mode="line"))
+    controller.set_yaw_initial(0.0)
+
+    def tick() -> None:
+        clock[0] += 0.02
+        controller.on_euler(0.0, 0.0, 0.001, clock[0])
+        controller.on_odom(clock[0], 0.01, clock[0])
+        controller.step(clock[0])
+
+    timeit.timeit(imu, number=2000)   # warm-up, not counted
+    return {"euler_core_us": min(timeit.repeat(imu, number=20000, repeat=5)) / 20000 * 1e6,
+            "control_core_us": min(timeit.repeat(tick, number=20000, repeat=5)) / 20000 * 1e6}
+
+
+def bench_physics(seconds: float) -> float:
+    from dynamic_drive.simulation.world import SimConfig, Simulation
+
+    sim = Simulation(SimConfig(world="inspection", location="location4"))
+    try:
+        steps = int(seconds * sim.config.physics_rate)
+        start = time.perf_counter()
+        for k in range(steps):
+            if k % 5 == 0:
+                sim.set_cmd_vel(1.0, 0.02 * math.sin(k / 500.0))
+            sim.step()
+            if k % 5 == 0:
+                sim.imu()
+        return seconds / (time.perf_counter() - start)
+    finally:
+        sim.close()
+
+
+def bench_sim_with_nodes(seconds: float) -> Dict[str, float]:
+    port = free_port()
+    home = tempfile.mkdtemp(prefix="dd_bench_")
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=home,
+               ROS_LOG_DIR=os.path.join(home, "log"))
+    proc = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", "world:=inspection",
+                             "location:=location4", "mode:=line", "speed:=1.0", "real_time_factor:=0",
+                             "duration:={}".format(seconds)], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    rss = float("nan")
+    pid = node_pid(proc, "pybullet_sim")
+    output = []
+    for line in proc.stdout:
+        output.append(line)
+        if "simulated" in line and os.path.exists("/proc/{}".format(pid)):
+            rss = peak_rss_mb(pid)
+    proc.wait()
+    match = re.search(r"simulated ([0-9.]+) s in ([0-9.]+) s wall", "".join(output))
+    if not match:
+        raise RuntimeError("no real-time factor in the simulator's output:\n" + "".join(output[-20:]))
+    return {"rtf": float(match.group(1)) / float(match.group(2)), "rss_mb": rss}
+
+
+def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
+    """A 400 s, 30 Hz run (kinematic robot through the real cores) written as a bag, then read and replayed."""
+    from dynamic_drive.heading_control import StraightLineController, default_config
+    from dynamic_drive.nodes.bagio import read_bag, write_bag
+    from dynamic_drive.orientation import OrientationFilter
+    from dynamic_drive.replay import Event, replay
+
+    orientation, controller = OrientationFilter(), StraightLineController(default_config(mode="pid", rate=rate))
+    events = []
+    yaw = x = y = 0.0
+    angular = 0.0
+    for k in range(int(seconds * rate)):
+        t = k / rate
+        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+        events.append(Event(t, "imu", (*q, 2.6e-7)))
+        out = orientation.on_imu(*q, 2.6e-7, t)
+        events.append(Event(t, "euler", (out.roll, out.pitch, out.yaw)))
+        controller.set_yaw_initial(out.yaw_initial)
+        controller.on_euler(out.roll, out.pitch, out.yaw, t)
+        state = controller.step(t)
+        events.append(Event(t, "state", (state.linear, state.angular, state.yaw_error, state.lateral_offset,
+                                         state.distance), state.phase))
+        events.append(Event(t, "cmd_vel", (state.linear, state.angular)))
+        orientation.on_cmd_vel(state.linear, state.angular, t)
+        angular = state.angular
+        yaw += (angular + 0.001) / rate
+        x += 0.5 * math.cos(yaw) / rate
+        y += 0.5 * math.sin(yaw) / rate
+    path = os.path.join(tempfile.mkdtemp(prefix="dd_bench_"), "replay.bag")
+    write_bag(path, events)
+    start = time.perf_counter()
+    report = replay(read_bag(path), {"mode": "pid", "rate": rate})
+    elapsed = time.perf_counter() - start
+    if not report.within():
+        raise RuntimeError("replay benchmark run did not reproduce itself: {}".format(report))
+    return seconds / elapsed
+
+
+def repeat(fn: Callable[[], Dict[str, float]], times: int) -> Dict[str, Dict[str, float]]:
+    runs = [fn() for _ in range(times)]
+    return {key: summary([r[key] for r in runs]) for key in runs[0]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--seconds", type=float, default=10.0, help="length of each ROS load window, s")
+    parser.add_argument("--campaign-full", action="store_true", help="also time `experiments --full` (long)")
+    args = parser.parse_args()
+    load_before = os.getloadavg()
+    started = time.time()
+    results: Dict[str, object] = {}
+    print("core ...", flush=True)
+    core = repeat(bench_core, args.repeats)
+    print("euler_angles at 100 Hz and 1 kHz ...", flush=True)
+    e100 = repeat(lambda: bench_euler(100.0, args.seconds), args.repeats)
+    e1k = repeat(lambda: bench_euler(1000.0, args.seconds), args.repeats)
+    print("control2 at 50 Hz and 200 Hz ...", flush=True)
+    c50 = repeat(lambda: bench_control(50.0, args.seconds), args.repeats)
+    c200 = repeat(lambda: bench_control(200.0, args.seconds), args.repeats)
+    print("stalled sensor ...", flush=True)
+    stalls = repeat(lambda: bench_stall(max(9.0, args.seconds)), args.repeats)
+    print("simulator ...", flush=True)
+    physics = summary([bench_physics(20.0) for _ in range(args.repeats)])
+    with_nodes = repeat(lambda: bench_sim_with_nodes(40.0), args.repeats)
+    print("offline replay ...", flush=True)
+    replay_speed = summary([bench_replay() for _ in range(args.repeats)])
+    results.update({
+        "euler_core_us_per_msg": core["euler_core_us"], "control_core_us_per_tick": core["control_core_us"],
+        "euler_latency_ms_p50": {"100hz": e100["p50_ms"], "1khz": e1k["p50_ms"]},
+        "euler_latency_ms_p99": {"100hz": e100["p99_ms"], "1khz": e1k["p99_ms"]},
+        "euler_messages_1khz": {"sent": e1k["sent"], "received": e1k["received"]},
+        "euler_cpu_percent_1khz": e1k["cpu_percent"], "euler_cpu_percent_100hz": e100["cpu_percent"],
+        "control_latency_ms_p99": c50["reaction_p99_ms"], "control_latency_ms_p50": c50["reaction_p50_ms"],
+        "control_period_ms": c50["period_ms"], "control2_cpu_percent": c50["cpu_percent"],
+        "control2_200hz": {"jitter_p50_ms": c200["jitter_p50_ms"], "jitter_p99_ms": c200["jitter_p99_ms"],
+                           "cpu_percent": c200["cpu_percent"]},
+        "stall_zero_twist_ms": {"p50": stalls["p50_ms"], "max": stalls["max_ms"], "stalls": stalls["stalls"],
+                                "stopped": stalls["stopped"]},
+        "sim_rtf_physics_only": physics, "sim_rtf_inspection": with_nodes["rtf"],
+        "replay_offline_x_realtime": replay_speed,
+        "memory_mb": {"euler_angles": e1k["rss_mb"], "control2": c50["rss_mb"], "pybullet_sim": with_nodes["rss_mb"]},
+    })
+    if args.campaign_full:
+        start = time.time()
+        subprocess.run(["rosrun", "dynamic_drive", "experiments", "--full", "--out",
+                        tempfile.mkdtemp(prefix="dd_full_")], check=False)
+        results["campaign_full_wall_s"] = time.time() - start
+    else:
+        results["campaign_full_wall_s"] = None   # not measured: pass --campaign-full
+    results["machine"] = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
+                          "python": platform.python_version(), "platform": platform.platform(),
+                          "load_before": load_before, "load_after": os.getloadavg(),
+                          "repeats": args.repeats, "window_s": args.seconds, "bench_wall_s": time.time() - started,
+                          "warm_up": "1 s before each ROS window and 2000 calls before core timings, not counted"}
+    with open(os.path.join(HERE, "results.json"), "w") as handle:
+        json.dump(results, handle, indent=1)
+    print(render(results))
+
+
+def render(results: Dict[str, object]) -> str:
+    def cell(value: object) -> str:
+        if isinstance(value, dict) and "median" in value:
+            return "{:.3g} ({:.3g}..{:.3g})".format(value["median"], value["min"], value["max"])
+        if isinstance(value, dict):
+            return ", ".join("{} {}".format(k, cell(v)) for k, v in value.items())
+        if value is None:
+            return "not measured"
+        return "{:.3g}".format(value) if isinstance(value, float) else str(value)
+
+    lines = ["| figure | median (min..max) |", "|---|---|"]
+    for key, value in results.items():
+        if key != "machine":
+            lines.append("| `{}` | {} |".format(key, cell(value)))
+    m = results["machine"]
+    lines.append("\n{} cores, Python {}, {}, {}; load before {:.2f}.".format(m["cores"], m["python"], m["platform"],
+                                                                           m["date"], m["load_before"][0]))
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    main()
