@@ -8,8 +8,13 @@ if [ ! -f "$DD_WS/devel/setup.bash" ] || [ ! -x "$DD_VENV/bin/python" ]; then
 else
   export VIRTUAL_ENV=$DD_VENV
   export PATH=$DD_VENV/bin:${PATH#"$DD_VENV/bin:"}
+  # catkin's setup scripts (and Debian's /etc/catkin/profile.d) read unset variables: allow that while they
+  # run, even when the caller uses `set -u`, then restore the caller's setting.
+  case $- in *u*) _dd_nounset=1; set +u ;; *) _dd_nounset= ;; esac
   # shellcheck disable=SC1091
   . "$DD_WS/devel/setup.bash"
+  [ -n "$_dd_nounset" ] && set -u
+  unset _dd_nounset
   export DYNAMIC_DRIVE_ROOT=$_dd_here
 fi
 unset _dd_here
