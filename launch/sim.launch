@@ -18,6 +18,8 @@
   <arg name="teleop_duration" default="0.0" doc="Teleop: sim s to drive, then zero Twists (0 = forever)"/>
   <arg name="max_linear" default="1.6" doc="drive controller limit, m/s (Husky's own is 1.0; the thesis drove 1.57)"/>
   <arg name="seed" default="0"/>
+  <arg name="clock_rate" default="100.0" doc="/clock messages per sim second"/>
+  <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
   <arg name="yaw_rate_bias" default="8.8e-4"/>
   <arg name="traction_asymmetry" default="0.0"/>
@@ -31,6 +33,8 @@
     <param name="gui" value="$(arg gui)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="clock_rate" value="$(arg clock_rate)"/>
+    <param name="odom_rate" value="$(arg odom_rate)"/>
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="end_distance" value="$(arg end_distance)"/>

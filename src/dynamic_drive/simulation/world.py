@@ -4,6 +4,7 @@ Sim time starts at 0 when the robot has settled at its start pose and advances b
 :meth:`Simulation.step`. Nothing here reads a wall clock; the same config and seed give the same run.
 """
 import contextlib
+import ctypes
 import math
 import os
 import sys
@@ -45,12 +46,14 @@ class SimConfig:
 def _quiet_stdout():
     """Silence what Bullet's C code prints on stdout (``argv[0]=``, ``merge imu_link into base_link!``)."""
     sys.stdout.flush()
+    libc = ctypes.CDLL(None)
     saved = os.dup(1)
     try:
         with open(os.devnull, "w") as devnull:
             os.dup2(devnull.fileno(), 1)
             yield
     finally:
+        libc.fflush(None)   # C stdio buffers what Bullet printed: flush it into /dev/null, not later onto stdout
         os.dup2(saved, 1)
         os.close(saved)
 
