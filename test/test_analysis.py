@@ -59,3 +59,15 @@ def test_failed_runs_are_reported_not_hidden():
     failed = RunSummary("inspection", "location3", "husky", "line", -1.0718, 0, 0, error="timed out")
     assert "timed out" in tables_markdown([failed])
     assert summarise(RunSummary("e", "l", "husky", "pid", 1.0, 0, 0), [], (0, 0, 0)).error
+
+
+def test_sweeps_get_their_own_table_and_stay_out_of_the_location_tables():
+    start = (0.0, 0.0, 0.0)
+    regular = summarise(RunSummary("empty", "location1", "husky", "thesis", 0.25, 0, 0),
+                        [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, 0.02, 0.0)], start)
+    sweep = summarise(RunSummary("empty", "location1", "husky", "thesis", 0.25, 0, 0, sweep="gain", sweep_value=0.7),
+                      [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, 3.0, 0.0)], start)
+    table = tables_markdown([regular, sweep])
+    location_part, sweep_part = table.split("### Sweep")
+    assert "| final lateral m | 0.020 |" in location_part and "3.000" not in location_part
+    assert "Fig 5.4" in sweep_part and "| 0.7 | 3.000 |" in sweep_part

@@ -86,6 +86,8 @@ class RunSummary:
     bag: str = ""
     error: str = ""
     driving_s: float = float("nan")
+    sweep: str = ""           # "gain" or "deadband" for the tuning sweeps (kept out of the location tables)
+    sweep_value: float = float("nan")
     trajectory: List[List[float]] = field(default_factory=list)   # [x, y] subsampled, for plots (not in CSV)
 
 
@@ -116,7 +118,8 @@ def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, floa
 
 
 CSV_KEYS = ("world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m", "final_lateral_m",
-            "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error")
+            "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error",
+            "sweep", "sweep_value")
 
 
 def write_summary(runs: Sequence[RunSummary], out_dir: str) -> None:
@@ -146,9 +149,9 @@ def _mean(values: List[float]) -> Optional[float]:
 def tables_markdown(runs: Sequence[RunSummary]) -> str:
     """Tables in the shape of the thesis's Tables 2-9, with its numbers beside ours, plus a deviation table."""
     out = []
-    ok = [r for r in runs if not r.error]
-    for location in sorted({r.location for r in ok}):
-        at = [r for r in ok if r.location == location]
+    ok = [r for r in runs if not r.error and not r.sweep]
+    for robot_name, location in sorted({(r.robot, r.location) for r in ok}):
+        at = [r for r in ok if r.location == location and r.robot == robot_name]
         speeds = sorted({abs(r.speed) for r in at})
         modes = [m for m in ("thesis", "pid", "line", "teleop") if any(r.mode == m for r in at)]
         initial_table, final_table = THESIS_TABLE.get(location, (None, None))
@@ -184,6 +187,19 @@ def tables_markdown(runs: Sequence[RunSummary]) -> str:
         for name, cells in rows.items():
             out.append("| {} | {} |".format(name, " | ".join(cells)))
         out.append("")
+    sweeps = [r for r in runs if r.sweep and not r.error]
+    for sweep, figure in (("gain", "Fig 5.4: recovery gain"), ("deadband", "Fig 5.5: yaw deadband")):
+        group = sorted((r for r in sweeps if r.sweep == sweep), key=lambda r: r.sweep_value)
+        if not group:
+            continue
+        out.append("### Sweep of the thesis's {} (location1, thesis mode, {} m/s)\n".format(
+            figure, abs(group[0].speed)))
+        out.append("| {} | final lateral m | RMS lateral m | max lateral m |".format(sweep))
+        out.append("|---|---|---|---|")
+        for r in group:
+            out.append("| {:g} | {} | {} | {} |".format(r.sweep_value, _fmt(r.final_lateral_m), _fmt(r.rms_lateral_m),
+                                                     _fmt(r.max_lateral_m)))
+        out.append("")
     failed = [r for r in runs if r.error]
     if failed:
         out.append("### Failed runs\n")
@@ -203,9 +219,9 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Any = No
 
     colours = {"teleop": "tab:red", "thesis": "tab:green", "pid": "tab:blue", "line": "tab:purple"}
     written = []
-    ok = [r for r in runs if not r.error and r.trajectory]
-    for location in sorted({r.location for r in ok}):
-        at = [r for r in ok if r.location == location]
+    ok = [r for r in runs if not r.error and r.trajectory and not r.sweep]
+    for robot_name, location in sorted({(r.robot, r.location) for r in ok}):
+        at = [r for r in ok if r.location == location and r.robot == robot_name]
         fig, (ax, zoom) = plt.subplots(1, 2, figsize=(13, 5.5), gridspec_kw={"width_ratios": [3, 2]})
         terrain = terrain_loader(at[0].world) if terrain_loader else None
         for axis in (ax, zoom):
@@ -238,13 +254,34 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Any = No
         ax.set_title("{}: {} world".format(location, at[0].world))
         if terrain is not None:
             fig.colorbar(contour, ax=zoom, label="height [m]")
-        path = os.path.join(out_dir, "trajectories_{}.png".format(location))
+        suffix = "" if robot_name == "husky" else "_" + robot_name
+        path = os.path.join(out_dir, "trajectories_{}{}.png".format(location, suffix))
         fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    for sweep in ("gain", "deadband"):
+        group = sorted((r for r in runs if r.sweep == sweep and not r.error and r.trajectory),
+                       key=lambda r: r.sweep_value)
+        if not group:
+            continue
+        fig, ax = plt.subplots(figsize=(10, 5))
+        for r in group:
+            xs, ys = zip(*r.trajectory)
+            ax.plot(xs, ys, lw=1.1, label="{} {:g}".format(sweep, r.sweep_value))
+        ax.axhline(0.0, color="k", ls="--", lw=0.8)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m] (lateral)")
+        ax.legend(fontsize=7, ncol=2)
+        ax.set_title("Trajectories by {} (thesis Fig {})".format(sweep, "5.4" if sweep == "gain" else "5.5"))
+        fig.tight_layout()
+        path = os.path.join(out_dir, "sweep_{}.png".format(sweep))
         fig.savefig(path, dpi=110)
         plt.close(fig)
         written.append(path)
     if ok:
         fig, ax = plt.subplots(figsize=(9, 4.5))
+        ok = [r for r in ok if r.robot == "husky"] or ok
         keys = sorted({(r.location, r.mode) for r in ok})
         locations = sorted({k[0] for k in keys})
         modes = [m for m in ("teleop", "thesis", "pid", "line") if any(k[1] == m for k in keys)]

@@ -43,13 +43,17 @@ class RunSpec:
     distance: float
     gain: float = 0.2
     deadband: float = 1e-5
-    label: str = ""       # e.g. "gain sweep"
+    sweep: str = ""       # "gain" or "deadband" for the tuning sweeps
 
     @property
     def name(self) -> str:
-        extra = "_" + self.label.replace(" ", "_") if self.label else ""
+        extra = "_{}_{:g}".format(self.sweep, self.sweep_value) if self.sweep else ""
         return "{}_{}_{}_{}_{:.4f}_r{}{}".format(self.world, self.location, self.robot, self.mode, abs(self.speed),
                                                 self.repeat, extra)
+
+    @property
+    def sweep_value(self) -> float:
+        return {"gain": self.gain, "deadband": self.deadband}.get(self.sweep, float("nan"))
 
     @property
     def drive_time(self) -> float:
@@ -85,10 +89,10 @@ def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
         loc = load_world("empty").locations["location1"]
         for gain in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7):      # thesis Fig 5.4
             runs.append(RunSpec("empty", "location1", robot, "thesis", 0.25, 0, seed, loc.distance, gain=gain,
-                                label="gain {:g}".format(gain)))
+                                sweep="gain"))
         for exponent in range(2, 10):                               # thesis Fig 5.5: 1e-2 .. 1e-9
             runs.append(RunSpec("empty", "location1", robot, "thesis", 0.25, 0, seed, loc.distance,
-                                deadband=10.0 ** -exponent, label="deadband 1e-{}".format(exponent)))
+                                deadband=10.0 ** -exponent, sweep="deadband"))
     return runs
 
 
@@ -132,7 +136,8 @@ class Runner:
         self.interrupted = False
 
     def run(self, spec: RunSpec) -> RunSummary:
-        summary = RunSummary(spec.world, spec.location, spec.robot, spec.mode, spec.speed, spec.repeat, spec.seed)
+        summary = RunSummary(spec.world, spec.location, spec.robot, spec.mode, spec.speed, spec.repeat, spec.seed,
+                             sweep=spec.sweep, sweep_value=spec.sweep_value)
         if self.interrupted:
             summary.error = "not run (interrupted)"
             return summary
