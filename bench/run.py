@@ -48,7 +48,7 @@ class Master:
         self.port = free_port()
         self.home = tempfile.mkdtemp(prefix="dd_bench_")
         self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(self.port), ROS_HOME=self.home,
-                        ROS_LOG_DIR=os.path.join(self.home, "log"))
+                        ROS_LOG_DIR=os.path.join(self.home, "log"), ROS_HOSTNAME="localhost")
         self.proc = subprocess.Popen(["roscore", "-p", str(self.port)], env=self.env, stdout=subprocess.DEVNULL,
                                      stderr=subprocess.DEVNULL, start_new_session=True)
         deadline = time.time() + 30
@@ -202,7 +202,7 @@ def bench_sim_with_nodes(seconds: float) -> Dict[str, float]:
     port = free_port()
     home = tempfile.mkdtemp(prefix="dd_bench_")
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=home,
-               ROS_LOG_DIR=os.path.join(home, "log"))
+               ROS_LOG_DIR=os.path.join(home, "log"), ROS_HOSTNAME="localhost")
     proc = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", "world:=inspection",
                              "location:=location4", "mode:=line", "speed:=1.0", "real_time_factor:=0",
                              "duration:={}".format(seconds)], env=env, stdout=subprocess.PIPE,

@@ -11,6 +11,9 @@ source ./env.sh
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/dynamic_drive_test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 export ROS_HOME="$tmp/ros_home" ROS_LOG_DIR="$tmp/ros_log"
+# Every test graph is on this machine: name it localhost, so a hostname that does not resolve (a fresh
+# container or chroot) cannot break the tests.
+export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
 unset ROS_MASTER_URI_OVERRIDE
 
 echo "== lint"

@@ -148,8 +148,9 @@ class Runner:
                 os.remove(stale)
         port = _free_port()
         ros_home = tempfile.mkdtemp(prefix="dd_run_")
+        # Each run's graph is local: localhost keeps it independent of how the machine's hostname resolves.
         env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
-                   ROS_LOG_DIR=os.path.join(ros_home, "log"))
+                   ROS_LOG_DIR=os.path.join(ros_home, "log"), ROS_HOSTNAME="localhost")
         code = spec.mode != "teleop"
         # The simulator ends the run 2 s after the robot is `distance` along its start line (control2 stops it
         # there in Code runs; Teleop drives on); `duration` only caps a run that never gets there.

@@ -57,6 +57,9 @@ SIM_SPECS = [
     ParamSpec("duration", 0.0, "stop the simulation after this many sim seconds; 0 = never", float, 0.0),
     ParamSpec("end_distance", 0.0, "stop the simulation once the robot is this far along its start line (m), "
               "after ~end_settle more seconds; 0 = never", float, 0.0),
+    ParamSpec("max_cmd_lag", 0.1, "wait (on the wall clock) while the newest cmd_vel is older than this many sim "
+              "seconds, so a slow controller is not outrun; 0 = never wait", float, 0.0, 10.0),
+    ParamSpec("max_wait", 0.5, "longest wall-clock wait for a cmd_vel per step, s", float, 0.0, 10.0),
     ParamSpec("end_settle", 2.0, "sim s to keep running after ~end_distance is reached", float, 0.0, 60.0),
     ParamSpec("odom_frame", "odom", "frame of the odometry and tf parent", str),
     ParamSpec("base_frame", "base_link", "robot frame", str),
@@ -91,6 +94,8 @@ class PybulletSimNode:
             fail_startup(str(error))
         self.lock = threading.Lock()
         self.pending_cmd = None
+        self.cmd_arrived = threading.Event()
+        self.last_cmd_sim_time = None   # sim time at which the newest cmd_vel was applied
         self.rejected_cmds = 0
         self.stopping = False
         # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
@@ -117,6 +122,7 @@ class PybulletSimNode:
     def _on_cmd_vel(self, msg: Twist) -> None:
         with self.lock:
             self.pending_cmd = (msg.linear.x, msg.angular.z)
+        self.cmd_arrived.set()
 
     def _on_shutdown(self) -> None:
         self.stopping = True
@@ -141,9 +147,20 @@ class PybulletSimNode:
         heading = start.yaw
         wall_start = time.monotonic()
         self.clock_pub.publish(Clock(clock=_stamp(0.0)))
+        max_lag, max_wait = p["max_cmd_lag"], p["max_wait"]
         while not self.stopping and not rospy.core.is_shutdown():
+            # Back-pressure: flat out, the simulator would outrun the Python nodes in the loop (their
+            # commands arriving up to a second of sim time late). Wait for the controller, within reason;
+            # a controller that went away is not waited for again until it publishes.
+            lagging = (max_lag > 0.0 and self.last_cmd_sim_time is not None
+                       and sim.time - self.last_cmd_sim_time > max_lag)
+            if lagging and not self.cmd_arrived.wait(max_wait):
+                self.last_cmd_sim_time = None
+            self.cmd_arrived.clear()
             with self.lock:
                 cmd, self.pending_cmd = self.pending_cmd, None
+            if cmd is not None:
+                self.last_cmd_sim_time = sim.time
             if cmd is not None and not sim.set_cmd_vel(*cmd):
                 self.rejected_cmds += 1
                 rospy.logwarn_throttle(5.0, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
