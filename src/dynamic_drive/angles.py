@@ -16,8 +16,10 @@ def angle_diff(a: float, b: float) -> float:
     """Shortest signed angle from ``b`` to ``a`` (a - b), in (-pi, pi], rad.
 
     ``angle_diff(3.1, -3.1)`` is about -0.083, not 6.2: headings either side of the +-pi seam are close.
+    Each angle is wrapped first, so huge finite inputs (garbage that passed a finiteness check) cannot
+    overflow the difference to inf.
     """
-    return wrap_to_pi(a - b)
+    return wrap_to_pi(wrap_to_pi(a) - wrap_to_pi(b))
 
 
 def is_finite(*values: float) -> bool:
