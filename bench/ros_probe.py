@@ -34,6 +34,19 @@ def paced(rate, seconds, body):
     return k
 
 
+def controller_io(on_cmd):
+    """Wire up to control2: latched yaw_initial 0, an euler_angles publisher (returned), cmd_vel -> on_cmd;
+    returns once control2 is connected, after 1 s of warm-up."""
+    yaw0 = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
+    pub = rospy.Publisher("euler_angles", EulerAngles, queue_size=100, tcp_nodelay=True)
+    rospy.Subscriber("cmd_vel", Twist, on_cmd, queue_size=1000, tcp_nodelay=True)
+    yaw0.publish(Float64(0.0))
+    while pub.get_num_connections() == 0:
+        time.sleep(0.05)
+    time.sleep(1.0)
+    return pub
+
+
 def euler(rate, seconds):
     latencies = []
     lock = threading.Lock()
@@ -83,13 +96,7 @@ def control(rate, seconds):
                 reactions.append(now - changes.pop(state["target"]))
             state["last_angular"] = msg.angular.z
 
-    yaw0 = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
-    pub = rospy.Publisher("euler_angles", EulerAngles, queue_size=100, tcp_nodelay=True)
-    rospy.Subscriber("cmd_vel", Twist, on_cmd, queue_size=1000, tcp_nodelay=True)
-    yaw0.publish(Float64(0.0))
-    while pub.get_num_connections() == 0:
-        time.sleep(0.05)
-    time.sleep(1.0)
+    pub = controller_io(on_cmd)
 
     def send(k):
         if k % 50 == 25:                  # a step every 0.5 s, alternating sign
@@ -118,13 +125,7 @@ def stall(rate, seconds):
                 zero_after.append(now - state["stalled_at"])
                 state["stalled_at"] = None
 
-    yaw0 = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
-    pub = rospy.Publisher("euler_angles", EulerAngles, queue_size=100, tcp_nodelay=True)
-    rospy.Subscriber("cmd_vel", Twist, on_cmd, queue_size=1000, tcp_nodelay=True)
-    yaw0.publish(Float64(0.0))
-    while pub.get_num_connections() == 0:
-        time.sleep(0.05)
-    time.sleep(1.0)
+    pub = controller_io(on_cmd)
     cycles = int(seconds / 3.0)
     for _ in range(cycles):
         paced(rate, 2.0, lambda k: pub.publish(EulerAngles(yaw=0.0)))

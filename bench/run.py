@@ -18,7 +18,7 @@ import sys
 import tempfile
 import time
 import timeit
-from typing import Callable, Dict, List
+from typing import Callable, Dict, List, Tuple
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -100,58 +100,47 @@ def probe(master: Master, *args: str) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def bench_euler(rate: float, seconds: float) -> Dict[str, float]:
+def measure_node(node_args: List[str], probe_args: List[str]) -> Tuple[dict, float, float]:
+    """Start one node on a master of its own, run the probe against it: (probe result, CPU %, peak RSS MB)."""
     master = Master()
     try:
-        node = master.node("euler_angles", "_queue_size:=1000")
-        pid = node_pid(node, "euler_angles")
+        node = master.node(*node_args)
+        pid = node_pid(node, node_args[0])
         time.sleep(2.0)
         cpu0, t0 = cpu_seconds(pid), time.time()
-        result = probe(master, "euler", str(rate), str(seconds))
+        result = probe(master, *probe_args)
         cpu = (cpu_seconds(pid) - cpu0) / (time.time() - t0) * 100.0
-        latency = [v * 1000.0 for v in result["latency_s"]]
-        stats = {"p50_ms": percentile(latency, 50), "p99_ms": percentile(latency, 99), "cpu_percent": cpu,
-                 "sent": result["sent"], "received": result["received"], "rss_mb": peak_rss_mb(pid)}
+        rss = peak_rss_mb(pid)
         node.terminate()
-        return stats
+        return result, cpu, rss
     finally:
         master.close()
+
+
+def bench_euler(rate: float, seconds: float) -> Dict[str, float]:
+    result, cpu, rss = measure_node(["euler_angles", "_queue_size:=1000"], ["euler", str(rate), str(seconds)])
+    latency = [v * 1000.0 for v in result["latency_s"]]
+    return {"p50_ms": percentile(latency, 50), "p99_ms": percentile(latency, 99), "cpu_percent": cpu,
+            "sent": result["sent"], "received": result["received"], "rss_mb": rss}
 
 
 def bench_control(rate: float, seconds: float) -> Dict[str, float]:
-    master = Master()
-    try:
-        node = master.node("control2", "_mode:=pid", "_speed:=0.5", "_rate:={}".format(rate), "_kd:=0.0")
-        pid = node_pid(node, "control2")
-        time.sleep(2.0)
-        cpu0, t0 = cpu_seconds(pid), time.time()
-        result = probe(master, "control", str(rate), str(seconds))
-        cpu = (cpu_seconds(pid) - cpu0) / (time.time() - t0) * 100.0
-        reaction = [v * 1000.0 for v in result["reaction_s"]]
-        period_ms = result["period_s"] * 1000.0
-        jitter = [abs(g * 1000.0 - period_ms) for g in result["gaps_s"]]
-        stats = {"reaction_p50_ms": percentile(reaction, 50), "reaction_p99_ms": percentile(reaction, 99),
-                 "period_ms": period_ms, "jitter_p50_ms": percentile(jitter, 50),
-                 "jitter_p99_ms": percentile(jitter, 99), "cpu_percent": cpu, "rss_mb": peak_rss_mb(pid)}
-        node.terminate()
-        return stats
-    finally:
-        master.close()
+    result, cpu, rss = measure_node(["control2", "_mode:=pid", "_speed:=0.5", "_rate:={}".format(rate), "_kd:=0.0"],
+                                    ["control", str(rate), str(seconds)])
+    reaction = [v * 1000.0 for v in result["reaction_s"]]
+    period_ms = result["period_s"] * 1000.0
+    jitter = [abs(g * 1000.0 - period_ms) for g in result["gaps_s"]]
+    return {"reaction_p50_ms": percentile(reaction, 50), "reaction_p99_ms": percentile(reaction, 99),
+            "period_ms": period_ms, "jitter_p50_ms": percentile(jitter, 50), "jitter_p99_ms": percentile(jitter, 99),
+            "cpu_percent": cpu, "rss_mb": rss}
 
 
 def bench_stall(seconds: float) -> Dict[str, float]:
     """control2 (sensor_timeout 0.2 s, 50 Hz): the last euler_angles message -> the first zero Twist."""
-    master = Master()
-    try:
-        node = master.node("control2", "_speed:=0.5", "_sensor_timeout:=0.2")
-        time.sleep(2.0)
-        result = probe(master, "stall", "100", str(seconds))
-        delays = [v * 1000.0 for v in result["zero_after_s"]]
-        node.terminate()
-        return {"p50_ms": percentile(delays, 50), "max_ms": max(delays), "stalls": float(result["cycles"]),
-                "stopped": float(len(delays))}
-    finally:
-        master.close()
+    result, _, _ = measure_node(["control2", "_speed:=0.5", "_sensor_timeout:=0.2"], ["stall", "100", str(seconds)])
+    delays = [v * 1000.0 for v in result["zero_after_s"]]
+    return {"p50_ms": percentile(delays, 50), "max_ms": max(delays), "stalls": float(result["cycles"]),
+            "stopped": float(len(delays))}
 
 
 def bench_core() -> Dict[str, float]:

@@ -58,8 +58,10 @@ class Control2Node:
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:
+            changed = self.core.e_stop != bool(msg.data)
             self.core.set_e_stop(msg.data)
-        (rospy.logwarn if msg.data else rospy.loginfo)("control2: e_stop %s", "ON" if msg.data else "released")
+        if changed:   # e-stop publishers often repeat their state at a rate: log the changes only
+            (rospy.logwarn if msg.data else rospy.loginfo)("control2: e_stop %s", "ON" if msg.data else "released")
 
     def _on_reconfigure(self, config: Control2Config, _level: int) -> Control2Config:
         changes = {name: config[name] for name in LIVE_PARAMS}
