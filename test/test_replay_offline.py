@@ -55,8 +55,12 @@ def test_golden_bags_are_regenerated_identically(tmp_path):
     fresh = lockstep_run(world, location, mode, speed, seconds, seed)
     path = str(tmp_path / "again.bag")
     write_bag(path, fresh)
-    assert [(e.kind, e.time, e.values) for e in read_bag(path)] == \
-        [(e.kind, e.time, e.values) for e in read_bag(os.path.join(BAGS, "flat_thesis.bag"))]
+    again = read_bag(path)
+    golden = read_bag(os.path.join(BAGS, "flat_thesis.bag"))
+    assert [(e.kind, e.time) for e in again] == [(e.kind, e.time) for e in golden]
+    # Bitwise equal on the machine that made them; another CPU or pybullet build may differ in the last bits.
+    worst = max(abs(a - b) for x, y in zip(again, golden) for a, b in zip(x.values, y.values))
+    assert worst < 1e-9, worst
 
 
 def test_hostile_bag_never_produces_nan_and_counts_every_drop():
