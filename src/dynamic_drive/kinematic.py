@@ -64,7 +64,6 @@ def simulate(
     v = w = 0.0
     cmd_v, cmd_w = (speed, 0.0)
     t = 0.0
-    next_tick = 0.0
     result = RunResult()
     steps_per_tick = max(1, round(1.0 / (rate * physics_dt)))
     step = 0
@@ -84,7 +83,6 @@ def simulate(
                 out = controller.step(t)
                 cmd_v, cmd_w = out.linear, out.angular
                 result.max_abs_angular = max(result.max_abs_angular, abs(cmd_w))
-            next_tick += 1.0 / rate
         alpha = physics_dt / (dist.lag + physics_dt)
         v += alpha * (cmd_v - v)
         w += alpha * (cmd_w - w)

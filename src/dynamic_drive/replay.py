@@ -14,7 +14,7 @@ fresh cores in recorded order, ticking control2 at the recorded tick times, and 
 the recorded outputs.
 """
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.angles import angle_diff
@@ -46,7 +46,6 @@ class ReplayReport:
     linear_max_error: float = 0.0    # m/s
     lateral_max_error: float = 0.0   # m
     phase_mismatches: int = 0
-    notes: List[str] = field(default_factory=list)
 
     def within(self, euler_tol: float = 1e-9, angular_tol: float = 1e-6, linear_tol: float = 1e-9,
                lateral_tol: float = 1e-6, phase_mismatches: int = 0) -> bool:

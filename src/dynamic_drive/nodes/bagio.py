@@ -3,7 +3,6 @@
 the connection carries genpy's full message definition and md5 (``rosbag check``: no migration needed).
 """
 import io
-import math
 import os
 from typing import Dict, Iterable, List, Tuple, Type
 
@@ -126,6 +125,3 @@ def read_bag(path: str, kinds: Iterable[str] = tuple(TOPICS)) -> List[Event]:
             events.append(from_message(kind, msg, timestamp * 1e-9))
     return events
 
-
-def finite(event: Event) -> bool:
-    return all(math.isfinite(v) for v in event.values)

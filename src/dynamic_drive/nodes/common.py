@@ -26,7 +26,3 @@ def fail_startup(message: str) -> None:
     rospy.signal_shutdown(message)
     sys.exit(2)
 
-
-def stamp_to_sec(stamp: Any) -> float:
-    """rospy.Time -> float seconds."""
-    return stamp.secs + stamp.nsecs * 1e-9

@@ -143,7 +143,6 @@ class Simulation:
                 c.resetBaseVelocity(self.robot_id, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
         self.time = 0.0
         self.steps = 0
-        self._imu_previous_time = None
         x, y, _ = self.position()
         self.odometry = WheelOdometry(self.robot, x, y, self.yaw())
 
