@@ -127,10 +127,16 @@ def stall(rate, seconds):
 
     pub = controller_io(on_cmd)
     cycles = int(seconds / 3.0)
+    sent = {"last": None}
+
+    def send(_k):
+        pub.publish(EulerAngles(yaw=0.0))
+        sent["last"] = time.perf_counter()
+
     for _ in range(cycles):
-        paced(rate, 2.0, lambda k: pub.publish(EulerAngles(yaw=0.0)))
+        paced(rate, 2.0, send)
         with lock:
-            state["stalled_at"] = time.perf_counter()   # the last message has just gone out
+            state["stalled_at"] = sent["last"]   # when the last message went out (paced() sleeps after it)
         time.sleep(1.0)
     print(json.dumps({"zero_after_s": zero_after, "cycles": cycles}))
 
