@@ -22,6 +22,11 @@ def angle_diff(a: float, b: float) -> float:
     return wrap_to_pi(wrap_to_pi(a) - wrap_to_pi(b))
 
 
+def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
+    """Yaw (rad, about z, REP-103) of a unit quaternion (x, y, z, w); the sxyz yaw of tf for |pitch| < pi/2."""
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
 def is_finite(*values: float) -> bool:
     """True when every value is a finite float (no NaN, no inf)."""
     return all(math.isfinite(v) for v in values)

@@ -27,6 +27,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Dict, List, Mapping, Optional
 
+from dynamic_drive.analysis import along_line, lateral_offset
 from dynamic_drive.angles import angle_diff, is_finite
 from dynamic_drive.params import ParamSpec, validate
 
@@ -185,10 +186,9 @@ class StraightLineController:
         """(along, lateral) of the odom position in the line frame, m, or None without odom/origin."""
         if self._odom_xy is None or self._origin is None or self._yaw_initial is None:
             return None
-        dx = self._odom_xy[0] - self._origin[0]
-        dy = self._odom_xy[1] - self._origin[1]
-        c, s = math.cos(self._yaw_initial), math.sin(self._yaw_initial)
-        return dx * c + dy * s, -dx * s + dy * c
+        x, y = self._odom_xy
+        start = (self._origin[0], self._origin[1], self._yaw_initial)
+        return along_line(x, y, start), lateral_offset(x, y, start)
 
     def _stopped(self, reason: str, yaw_error: float, lateral: float, distance: float) -> ControlOutput:
         self._last_linear = 0.0

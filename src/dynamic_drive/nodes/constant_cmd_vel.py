@@ -10,6 +10,8 @@ import rospy
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 
+from dynamic_drive.analysis import along_line
+from dynamic_drive.angles import yaw_from_quaternion
 from dynamic_drive.nodes.common import load_params
 from dynamic_drive.params import ParamSpec
 
@@ -36,10 +38,8 @@ def main() -> None:
         if not all(math.isfinite(v) for v in (p.x, p.y, q.z, q.w)):
             return
         if state["origin"] is None:
-            yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-            state["origin"] = (p.x, p.y, yaw)
-        x0, y0, yaw0 = state["origin"]
-        state["along"] = abs((p.x - x0) * math.cos(yaw0) + (p.y - y0) * math.sin(yaw0))
+            state["origin"] = (p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+        state["along"] = abs(along_line(p.x, p.y, state["origin"]))
 
     if params["distance"] > 0.0:
         rospy.Subscriber("odom", Odometry, on_odom, queue_size=1)

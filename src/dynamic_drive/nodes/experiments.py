@@ -7,7 +7,6 @@ The bags are then read back and summarised by :mod:`dynamic_drive.analysis`: ``s
 """
 import argparse
 import concurrent.futures
-import math
 import os
 import shutil
 import signal
@@ -21,6 +20,7 @@ from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 from dynamic_drive.analysis import RunSummary, plot_runs, summarise, tables_markdown, write_summary
+from dynamic_drive.angles import yaw_from_quaternion
 from dynamic_drive.simulation.terrain import load_world
 
 THESIS_SPEEDS_EMPTY = (0.11, 0.15, 0.25)
@@ -112,7 +112,7 @@ def read_bag(path: str) -> Tuple[List[Tuple[float, float, float, float]], Option
         for topic, msg, _ in bag.read_messages(["/odometry/ground_truth", "/pybullet_sim/start_pose"]):
             q = msg.pose.pose.orientation if topic == "/odometry/ground_truth" else msg.pose.orientation
             p = msg.pose.pose.position if topic == "/odometry/ground_truth" else msg.pose.position
-            yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+            yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
             if topic == "/pybullet_sim/start_pose":
                 start = (p.x, p.y, yaw)
             else:

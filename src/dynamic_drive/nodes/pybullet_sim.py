@@ -21,6 +21,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
+from dynamic_drive.analysis import along_line
 from dynamic_drive.nodes.common import fail_startup, load_params
 from dynamic_drive.params import ParamSpec
 from dynamic_drive.simulation.drive import Disturbance
@@ -144,7 +145,6 @@ class PybulletSimNode:
         rtf = p["real_time_factor"]
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
-        heading = start.yaw
         wall_start = time.monotonic()
         self.clock_pub.publish(Clock(clock=_stamp(0.0)))
         max_lag, max_wait = p["max_cmd_lag"], p["max_wait"]
@@ -183,7 +183,7 @@ class PybulletSimNode:
                 break
             if p["end_distance"] and end_at is None and sim.steps % 24 == 0:
                 x, y, _ = sim.position()
-                along = abs((x - start.x) * math.cos(heading) + (y - start.y) * math.sin(heading))
+                along = abs(along_line(x, y, (start.x, start.y, start.yaw)))
                 if along >= p["end_distance"]:
                     end_at = now + p["end_settle"]
                     rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)

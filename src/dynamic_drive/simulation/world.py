@@ -14,6 +14,7 @@ from typing import Optional, Tuple
 import pybullet
 from pybullet_utils import bullet_client
 
+from dynamic_drive.angles import yaw_from_quaternion
 from dynamic_drive.simulation.drive import DiffDriveController, Disturbance, WheelOdometry
 from dynamic_drive.simulation.robots import ROBOTS, urdf_path
 from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading, rotate
@@ -239,8 +240,7 @@ class Simulation:
         return self.pose()[1]
 
     def yaw(self) -> float:
-        x, y, z, w = self.orientation()
-        return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        return yaw_from_quaternion(*self.orientation())
 
     def velocity(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
         """(linear, angular) velocity of the base (at its centre of mass) in the world frame, m/s and rad/s."""
