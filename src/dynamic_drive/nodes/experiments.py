@@ -21,6 +21,7 @@ from typing import List, Optional, Sequence, Tuple
 
 from dynamic_drive.analysis import RunSummary, plot_runs, summarise, tables_markdown, write_summary
 from dynamic_drive.angles import yaw_from_quaternion
+from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import load_world
 
 THESIS_SPEEDS_EMPTY = (0.11, 0.15, 0.25)
@@ -28,7 +29,6 @@ THESIS_SPEEDS_SLOPES = (0.8053, 1.0718, 1.5692)
 MODES = ("teleop", "thesis", "pid", "line")
 LOCATIONS = (("empty", "location1"), ("agriculture", "location2"), ("inspection", "location3"),
              ("inspection", "location4"))
-LINEAR_ACCEL = 3.0     # m/s^2, the drive controller's limit
 
 
 @dataclass
@@ -57,7 +57,8 @@ class RunSpec:
 
     @property
     def drive_time(self) -> float:
-        return self.distance / abs(self.speed) + abs(self.speed) / (2.0 * LINEAR_ACCEL)
+        # plus the time lost to the drive controller's acceleration ramp
+        return self.distance / abs(self.speed) + abs(self.speed) / (2.0 * ROBOTS[self.robot].max_linear_accel)
 
 
 def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
