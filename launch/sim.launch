@@ -20,8 +20,14 @@
   <arg name="seed" default="0"/>
   <arg name="clock_rate" default="100.0" doc="/clock messages per sim second"/>
   <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
+  <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
+  <arg name="physics_rate" default="240.0" doc="physics steps per sim second"/>
+  <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
+  <arg name="sync_topics" default="euler_angles" doc="stamped topics the simulator waits for when it runs ahead"/>
+  <arg name="max_lag" default="0.1" doc="sim s the simulator may run ahead of cmd_vel and sync_topics"/>
+  <arg name="start_timeout" default="10.0" doc="wall s to hold t = 0 until the nodes (and the recorder) are connected"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
-  <arg name="yaw_rate_bias" default="8.8e-4"/>
+  <arg name="yaw_rate_bias" default="7.8e-4" doc="rad/s; calibrated to the thesis's Teleop drift (README)"/>
   <arg name="traction_asymmetry" default="0.0"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -35,6 +41,14 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="clock_rate" value="$(arg clock_rate)"/>
     <param name="odom_rate" value="$(arg odom_rate)"/>
+    <param name="imu_rate" value="$(arg imu_rate)"/>
+    <param name="physics_rate" value="$(arg physics_rate)"/>
+    <param name="sync_topics" value="$(arg sync_topics)"/>
+    <param name="max_lag" value="$(arg max_lag)"/>
+    <param name="start_timeout" value="$(arg start_timeout)"/>
+    <!-- imu/data: euler_angles; ground truth: control2 or the Teleop node; each plus rosbag record if recording -->
+    <param name="wait_for_subscribers"
+           value="$(eval 'imu/data:{0},odometry/ground_truth:{0}'.format(2 if arg('record') else 1))"/>
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="end_distance" value="$(arg end_distance)"/>
@@ -49,6 +63,7 @@
     <arg name="deadband" value="$(arg deadband)"/>
     <arg name="distance" value="$(arg distance)"/>
     <arg name="odom_topic" value="odometry/ground_truth"/>
+    <arg name="rate" value="$(arg control_rate)"/>
   </include>
 
   <group unless="$(arg controller)">

@@ -10,9 +10,11 @@ The stepping loop below is the clock source of the whole graph (nothing can wait
 """
 import math
 import random
+import struct
 import threading
 import time
 import warnings
+from typing import Dict
 
 import rospy
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
@@ -25,6 +27,7 @@ from dynamic_drive.analysis import along_line
 from dynamic_drive.nodes.common import fail_startup, load_params
 from dynamic_drive.params import ParamSpec
 from dynamic_drive.simulation.drive import Disturbance
+from dynamic_drive.simulation.pacing import InputPacer
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import ImuNoise, navsat_from_xyz, quat_conjugate, rotate
 from dynamic_drive.simulation.terrain import available_worlds
@@ -46,7 +49,8 @@ SIM_SPECS = [
     ParamSpec("max_linear", 1.0, "drive controller speed limit, m/s (thesis drove up to 1.57)", float, 0.0, 5.0,
               min_exclusive=True),
     ParamSpec("cmd_timeout", 0.25, "stop when cmd_vel is older than this, s", float, 0.0, 10.0, min_exclusive=True),
-    ParamSpec("yaw_rate_bias", 8.8e-4, "track disturbance: speed-independent yaw rate, rad/s", float, -1.0, 1.0),
+    ParamSpec("yaw_rate_bias", 7.8e-4, "track disturbance: speed-independent (right - left track speed) / "
+              "separation, rad/s", float, -1.0, 1.0),
     ParamSpec("traction_asymmetry", 0.0, "track disturbance: right/left speed ratio - 1", float, -0.5, 0.5),
     ParamSpec("traction_noise", 0.002, "track disturbance: 1 s correlated asymmetry noise, 1 sigma", float, 0.0, 0.5),
     ParamSpec("friction", 1.0, "tyre-ground friction coefficient", float, 0.05, 3.0),
@@ -58,14 +62,37 @@ SIM_SPECS = [
     ParamSpec("duration", 0.0, "stop the simulation after this many sim seconds; 0 = never", float, 0.0),
     ParamSpec("end_distance", 0.0, "stop the simulation once the robot is this far along its start line (m), "
               "after ~end_settle more seconds; 0 = never", float, 0.0),
-    ParamSpec("max_cmd_lag", 0.1, "wait (on the wall clock) while the newest cmd_vel is older than this many sim "
-              "seconds, so a slow controller is not outrun; 0 = never wait", float, 0.0, 10.0),
-    ParamSpec("max_wait", 0.5, "longest wall-clock wait for a cmd_vel per step, s", float, 0.0, 10.0),
+    ParamSpec("sync_topics", "", "comma-separated header-stamped topics the simulator follows (e.g. euler_angles): "
+              "it waits while the newest one's stamp is more than ~max_lag behind", str),
+    ParamSpec("max_lag", 0.1, "wait (on the wall clock) while the newest cmd_vel, or a ~sync_topics stamp, is older "
+              "than this many sim seconds, so the nodes in the loop are not outrun; 0 = never wait", float, 0.0, 10.0),
+    ParamSpec("max_wait", 0.5, "longest wall-clock wait per step; an input silent that long is not waited for "
+              "again until its next message, s", float, 0.0, 10.0),
+    ParamSpec("wait_for_subscribers", "", "comma-separated topic:count of this node's topics (e.g. imu/data:2): "
+              "sim time stays at 0 until each has that many subscribers (and every ~sync_topics is heard)", str),
+    ParamSpec("start_timeout", 10.0, "longest wall-clock hold at t = 0 for ~wait_for_subscribers and ~sync_topics, "
+              "s; 0 = start at once", float, 0.0, 600.0),
     ParamSpec("end_settle", 2.0, "sim s to keep running after ~end_distance is reached", float, 0.0, 60.0),
     ParamSpec("odom_frame", "odom", "frame of the odometry and tf parent", str),
     ParamSpec("base_frame", "base_link", "robot frame", str),
     ParamSpec("imu_frame", "imu_link", "frame_id of imu/data", str),
 ]
+
+
+PUBLISHED_TOPICS = ("/clock", "imu/data", "odometry/ground_truth", "husky_velocity_controller/odom", "navsat/fix",
+                    "/tf")
+
+
+def _parse_wanted_subscribers(text: str) -> Dict[str, int]:
+    """``~wait_for_subscribers`` ("imu/data:2,odometry/ground_truth:1") as {topic: count}; exits if invalid."""
+    wanted = {}
+    for item in filter(None, (i.strip() for i in text.split(","))):
+        topic, _, count = item.rpartition(":")
+        if topic not in PUBLISHED_TOPICS or not count.isdigit() or int(count) < 1:
+            fail_startup("parameter ~wait_for_subscribers = {!r}: {!r} is not topic:count; allowed: comma-separated "
+                         "topic:count, count >= 1, topic one of {}".format(text, item, ", ".join(PUBLISHED_TOPICS)))
+        wanted[topic] = int(count)
+    return wanted
 
 
 def _stamp(seconds: float) -> rospy.Time:
@@ -81,6 +108,7 @@ class PybulletSimNode:
             fail_startup("parameter ~world = {!r}: unknown world; allowed: one of {}".format(
                 p["world"], ", ".join(available_worlds())))
         self.params = p
+        self.wanted_subscribers = _parse_wanted_subscribers(p["wait_for_subscribers"])
         config = SimConfig(
             world=p["world"], location=p["location"], robot=p["robot"], physics_rate=p["physics_rate"],
             seed=p["seed"], gui=p["gui"], max_linear=p["max_linear"], cmd_timeout=p["cmd_timeout"],
@@ -95,10 +123,12 @@ class PybulletSimNode:
             fail_startup(str(error))
         self.lock = threading.Lock()
         self.pending_cmd = None
-        self.cmd_arrived = threading.Event()
-        self.last_cmd_sim_time = None   # sim time at which the newest cmd_vel was applied
+        # Callbacks note what they heard under input_arrived; the stepping loop waits on it (see pacing).
+        self.input_arrived = threading.Condition(self.lock)
+        self.pacer = InputPacer(p["max_lag"])
         self.rejected_cmds = 0
         self.stopping = False
+        self.header_checked = {}
         # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
         # that cost the stepping loop ~0.3 ms per message (measured: half the simulator's time). Writing
         # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
@@ -113,6 +143,11 @@ class PybulletSimNode:
             self.tf_pub = rospy.Publisher("/tf", TFMessage, queue_size=None)
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
+        self.sync_topics = [t.strip() for t in p["sync_topics"].split(",") if t.strip()]
+        for topic in self.sync_topics:
+            # AnyMsg: the stamp is read straight from the serialized header, whatever the message type.
+            rospy.Subscriber(topic, rospy.AnyMsg, self._on_sync_message, callback_args=topic, queue_size=1,
+                             tcp_nodelay=True)
         rospy.on_shutdown(self._on_shutdown)
         self.rng_navsat = random.Random(p["seed"] + 2)
         self._publish_start_pose()
@@ -120,10 +155,92 @@ class PybulletSimNode:
         rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", p["robot"],
                       p["world"], loc.name, loc.x, loc.y, loc.yaw, p["real_time_factor"])
 
+    def _publishers(self) -> Dict[str, rospy.Publisher]:
+        """PUBLISHED_TOPICS to their publishers."""
+        return {"/clock": self.clock_pub, "imu/data": self.imu_pub, "odometry/ground_truth": self.truth_pub,
+                "husky_velocity_controller/odom": self.wheel_odom_pub, "navsat/fix": self.navsat_pub,
+                "/tf": self.tf_pub}
+
+
+    def _hold_until_connected(self) -> None:
+        """Keep sim time at 0 until the graph is connected (``~wait_for_subscribers``, ``~sync_topics``).
+
+        Flat out, the stepping loop starves the threads that accept subscriber connections: without the
+        hold, euler_angles and rosbag record connected after 5-8 s of sim time, while the robot crept on the
+        slope with the brakes on and yaw_initial was taken from a pose that was no longer the start pose.
+        Meanwhile the t = 0 IMU reading and ground truth are republished (the same messages: the noise
+        sequence does not depend on how long the hold lasts), so the nodes start from the start pose.
+        """
+        timeout = self.params["start_timeout"]
+        if timeout <= 0.0 or not (self.wanted_subscribers or self.sync_topics):
+            return
+        publishers = self._publishers()
+        imu = self._imu_message(0.0)
+        deadline = time.monotonic() + timeout
+        while not self.stopping and not rospy.core.is_shutdown():
+            with self.lock:
+                missing = ["{} (not heard)".format(t) for t in self.pacer.unheard(self.sync_topics)]
+            missing += ["{} ({}/{} subscribers)".format(topic, publishers[topic].get_num_connections(), count)
+                        for topic, count in self.wanted_subscribers.items()
+                        if publishers[topic].get_num_connections() < count]
+            # Published after the check as well: a subscriber that has just connected gets the t = 0 messages.
+            self.clock_pub.publish(Clock(clock=_stamp(0.0)))
+            self.imu_pub.publish(imu)
+            self._publish_odometry(0.0)
+            if not missing:
+                return
+            if time.monotonic() > deadline:
+                rospy.logwarn("pybullet_sim: starting after %.1f s without %s", timeout, ", ".join(missing))
+                return
+            time.sleep(0.05)
+
     def _on_cmd_vel(self, msg: Twist) -> None:
-        with self.lock:
+        with self.input_arrived:
             self.pending_cmd = (msg.linear.x, msg.angular.z)
-        self.cmd_arrived.set()
+            self.pacer.heard("cmd_vel", self.sim.time)
+            self.input_arrived.notify()
+
+    def _on_sync_message(self, msg: rospy.AnyMsg, topic: str) -> None:
+        # A std_msgs/Header first: uint32 seq, then the stamp as uint32 secs, uint32 nsecs (little endian).
+        if not self._has_header(msg, topic) or len(msg._buff) < 12:
+            return
+        secs, nsecs = struct.unpack_from("<II", msg._buff, 4)
+        with self.input_arrived:
+            self.pacer.heard(topic, secs + nsecs * 1e-9)
+            self.input_arrived.notify()
+
+    def _has_header(self, msg: rospy.AnyMsg, topic: str) -> bool:
+        """Whether ``topic``'s type starts with a Header (checked once per topic; logged if not)."""
+        known = self.header_checked.get(topic)
+        if known is None:
+            import roslib.message
+            type_name = getattr(msg, "_connection_header", {}).get("type", "")
+            cls = roslib.message.get_message_class(type_name) if type_name else None
+            known = bool(cls is not None and getattr(cls, "_has_header", False))
+            self.header_checked[topic] = known
+            if not known:
+                rospy.logerr("pybullet_sim: ~sync_topics: %s (%s) has no header stamp; not followed", topic,
+                             type_name or "unknown type")
+        return known
+
+    def _wait_for_inputs(self) -> None:
+        """Block (wall clock, at most ~max_wait) while an input lags more than ~max_lag behind sim time."""
+        now = self.sim.time
+        deadline = None
+        with self.input_arrived:
+            while True:
+                behind = self.pacer.lagging(now)
+                if not behind:
+                    return
+                if deadline is None:
+                    deadline = time.monotonic() + self.params["max_wait"]
+                remaining = deadline - time.monotonic()
+                if remaining <= 0.0:
+                    self.pacer.give_up(behind)
+                    rospy.loginfo("pybullet_sim: no %s for %.1f s wall at t = %.2f; not waiting for it until it "
+                                  "publishes again", " or ".join(behind), self.params["max_wait"], now)
+                    return
+                self.input_arrived.wait(remaining)
 
     def _on_shutdown(self) -> None:
         self.stopping = True
@@ -145,22 +262,13 @@ class PybulletSimNode:
         rtf = p["real_time_factor"]
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
-        wall_start = time.monotonic()
         self.clock_pub.publish(Clock(clock=_stamp(0.0)))
-        max_lag, max_wait = p["max_cmd_lag"], p["max_wait"]
+        self._hold_until_connected()
+        wall_start = time.monotonic()
         while not self.stopping and not rospy.core.is_shutdown():
-            # Back-pressure: flat out, the simulator would outrun the Python nodes in the loop (their
-            # commands arriving up to a second of sim time late). Wait for the controller, within reason;
-            # a controller that went away is not waited for again until it publishes.
-            lagging = (max_lag > 0.0 and self.last_cmd_sim_time is not None
-                       and sim.time - self.last_cmd_sim_time > max_lag)
-            if lagging and not self.cmd_arrived.wait(max_wait):
-                self.last_cmd_sim_time = None
-            self.cmd_arrived.clear()
+            self._wait_for_inputs()   # flat out, do not outrun the nodes in the loop (see simulation.pacing)
             with self.lock:
                 cmd, self.pending_cmd = self.pending_cmd, None
-            if cmd is not None:
-                self.last_cmd_sim_time = sim.time
             if cmd is not None and not sim.set_cmd_vel(*cmd):
                 self.rejected_cmds += 1
                 rospy.logwarn_throttle(5.0, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
@@ -199,6 +307,9 @@ class PybulletSimNode:
         sim.close()
 
     def _publish_imu(self, now: float) -> None:
+        self.imu_pub.publish(self._imu_message(now))
+
+    def _imu_message(self, now: float) -> Imu:
         reading = self.sim.imu()
         msg = Imu()
         msg.header.stamp, msg.header.frame_id = _stamp(now), self.params["imu_frame"]
@@ -210,7 +321,7 @@ class PybulletSimNode:
         msg.orientation_covariance = reading.orientation_covariance
         msg.angular_velocity_covariance = reading.angular_velocity_covariance
         msg.linear_acceleration_covariance = reading.linear_acceleration_covariance
-        self.imu_pub.publish(msg)
+        return msg
 
     def _odometry(self, now: float, child: str) -> Odometry:
         msg = Odometry()
@@ -233,6 +344,8 @@ class PybulletSimNode:
         t.linear.x, t.linear.y, t.linear.z = rotate(inverse, (vx, vy, vz))
         t.angular.x, t.angular.y, t.angular.z = rotate(inverse, (wx, wy, wz))
         self.truth_pub.publish(truth)
+        if not (self.wheel_odom_pub.get_num_connections() or self.tf_pub.get_num_connections()):
+            return   # nobody listens (the campaign's graph): building the messages costs the stepping loop
 
         odom = sim.odometry
         wheel = self._odometry(now, base)

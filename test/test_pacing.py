@@ -1,0 +1,85 @@
+"""The simulator's pacing (simulation.pacing) and the campaign's process handling (nodes.experiments)."""
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from dynamic_drive.simulation.pacing import InputPacer
+
+
+def test_an_input_lags_once_it_is_more_than_max_lag_behind():
+    pacer = InputPacer(max_lag=0.1)
+    assert pacer.lagging(5.0) == []                  # never heard: nothing to wait for
+    pacer.heard("euler_angles", 1.00)
+    assert pacer.lagging(1.09) == []
+    assert pacer.lagging(1.11) == ["euler_angles"]
+    pacer.heard("euler_angles", 1.05)
+    assert pacer.lagging(1.11) == []
+
+
+def test_out_of_order_stamps_never_move_an_input_back():
+    pacer = InputPacer(max_lag=0.1)
+    pacer.heard("euler_angles", 2.0)
+    pacer.heard("euler_angles", 1.0)
+    assert pacer.lagging(2.05) == []
+
+
+def test_a_given_up_input_is_not_waited_for_until_heard_again():
+    pacer = InputPacer(max_lag=0.1)
+    pacer.heard("cmd_vel", 0.0)
+    pacer.heard("euler_angles", 0.95)
+    assert pacer.lagging(1.0) == ["cmd_vel"]
+    pacer.give_up(["cmd_vel"])
+    assert pacer.lagging(1.0) == [] and pacer.given_up == {"cmd_vel": 1}
+    assert pacer.unheard(["cmd_vel", "euler_angles", "odom"]) == ["odom"]   # given up is not unheard
+    pacer.heard("cmd_vel", 1.0)
+    assert pacer.lagging(1.2) == ["cmd_vel", "euler_angles"]
+
+
+def test_pacing_off_never_waits():
+    pacer = InputPacer(max_lag=0.0)
+    pacer.heard("cmd_vel", 0.0)
+    assert pacer.lagging(100.0) == []
+
+
+def test_full_campaign_is_the_thesis_grid_and_the_sweeps_are_separate():
+    experiments = pytest.importorskip("dynamic_drive.nodes.experiments")
+    full = experiments.campaign("full", "husky", 0)
+    sweeps = experiments.campaign("sweeps", "husky", 0)
+    assert len(full) == 74 and not any(run.sweep for run in full)
+    assert len(sweeps) == 16 and all(run.sweep for run in sweeps)
+    assert len(experiments.campaign("all", "husky", 0)) == len(full) + len(sweeps)
+    # Table 6's grid: 3 speeds x 3 repeats x (Code, Teleop) on the empty world
+    empty = [r for r in full if r.location == "location1" and r.mode in ("thesis", "teleop")]
+    assert sorted({r.speed for r in empty}) == [0.11, 0.15, 0.25] and len(empty) == 18
+
+
+def test_node_pids_finds_the_launchers_descendants_and_running_sees_zombies():
+    experiments = pytest.importorskip("dynamic_drive.nodes.experiments")
+    # a "launcher" with a child and a grandchild, all sleeping
+    child = "import subprocess; subprocess.call(['sleep', '30'])"
+    launcher = subprocess.Popen([sys.executable, "-c", "import subprocess, sys, time; "
+                                 "subprocess.Popen([sys.executable, '-c', {!r}]); time.sleep(30)".format(child)])
+    found = []
+    try:
+        deadline = time.monotonic() + 10.0
+        while len(found) < 2 and time.monotonic() < deadline:
+            time.sleep(0.05)
+            found = experiments._node_pids(launcher.pid)
+        assert len(found) == 2 and launcher.pid not in found
+        assert all(experiments._running(pid) for pid in found)
+    finally:
+        for pid in found:
+            os.kill(pid, 9)
+        launcher.kill()
+        launcher.wait()
+    assert not experiments._running(launcher.pid)
+    zombie = subprocess.Popen(["true"])
+    deadline = time.monotonic() + 10.0
+    while experiments._running(zombie.pid) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert os.path.exists("/proc/{}".format(zombie.pid)), "not reaped yet: a zombie"
+    assert not experiments._running(zombie.pid)
+    zombie.wait()
