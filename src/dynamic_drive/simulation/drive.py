@@ -19,15 +19,17 @@ def _limit(value: float, previous: float, max_value: float, max_rate: float, dt:
 class Disturbance:
     """What pushes an uncontrolled robot off its line (all seeded). Defaults are documented in the README.
 
-    ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset), as the
-    yaw rate it would give on flat ground, rad/s. 8.8e-4 rad/s reproduces the thesis's Teleop drift in
-    Table 6 (10.1 m, 7.0 m and 3.7 m after 50 m at 0.11, 0.15 and 0.25 m/s: drift ~ bias * L^2 / (2 v)).
+    ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset), as
+    (right - left track speed) / separation, rad/s. Table 6's Teleop drift (10.1 m, 7.0 m and 3.7 m after
+    50 m at 0.11, 0.15 and 0.25 m/s) fits drift = b * L^2 / (2 v) with b = 8.8e-4 rad/s of yaw rate; this
+    simulator's contact model turns a little more than that for a given track difference, so its default
+    is 7.8e-4, with which the simulated Teleop drifts 9.7, 7.0 and 4.2 m (README, "Disturbances").
     ``traction_asymmetry``: the right track's achieved speed is (1 + a/2) times, the left's (1 - a/2) times
     the commanded one (a worn or muddy track): a drift proportional to distance.
     ``traction_noise``: standard deviation of a slowly varying (1 s correlation) extra asymmetry.
     """
 
-    yaw_rate_bias: float = 8.8e-4
+    yaw_rate_bias: float = 7.8e-4
     traction_asymmetry: float = 0.0
     traction_noise: float = 0.002
     seed: int = 0

@@ -59,6 +59,11 @@ class Terrain:
     description: str = ""
 
     @property
+    def is_flat(self) -> bool:
+        """Every height the same (the empty world)."""
+        return float(np.ptp(self.heights)) == 0.0
+
+    @property
     def center(self) -> Tuple[float, float]:
         return float((self.xs[0] + self.xs[-1]) / 2.0), float((self.ys[0] + self.ys[-1]) / 2.0)
 

@@ -1,4 +1,4 @@
-"""The pybullet world: a heightfield terrain, a skid-steered robot, its drive and its sensors. ROS-free.
+"""The pybullet world: a heightfield terrain (a plane if flat), a skid-steered robot, its drive and sensors. ROS-free.
 
 Sim time starts at 0 when the robot has settled at its start pose and advances by ``1 / physics_rate`` per
 :meth:`Simulation.step`. Nothing here reads a wall clock; the same config and seed give the same run.
@@ -99,6 +99,14 @@ class Simulation:
     # -- construction --------------------------------------------------------------------------------------
     def _make_terrain(self) -> None:
         t, c = self.terrain, self.client
+        if t.is_flat:
+            # A plane, not a heightfield of equal heights: building the heightfield's accelerator took 1 s of
+            # every run's start, and each sphere-wheel touched several of its triangles (16 contacts instead of
+            # 4, a third of the step time).
+            shape = c.createCollisionShape(c.GEOM_PLANE)
+            self.terrain_id = c.createMultiBody(0, shape, basePosition=[0.0, 0.0, float(t.heights.flat[0])])
+            c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
+            return
         nx, ny = t.heights.shape
         # pybullet reads the data row by row along x: index = i + j * nx for x index i and y index j.
         data = t.heights.T.reshape(-1).tolist()
