@@ -7,6 +7,8 @@ The bags are then read back and summarised by :mod:`dynamic_drive.analysis`: ``s
 """
 import argparse
 import concurrent.futures
+import contextlib
+import io
 import os
 import shutil
 import signal
@@ -17,7 +19,7 @@ import tempfile
 import threading
 import time
 from dataclasses import dataclass
-from typing import List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, TextIO, Tuple
 
 from dynamic_drive.analysis import RunSummary, plot_runs, summarise, tables_markdown, write_summary
 from dynamic_drive.angles import yaw_from_quaternion
@@ -62,7 +64,7 @@ class RunSpec:
 
 
 def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
-    """The runs of --quick, --full or --sweeps."""
+    """The runs of --quick, --full, --sweeps or --all (full and sweeps)."""
     runs: List[RunSpec] = []
 
     def add(world: str, location: str, speeds: Sequence[float], repeats: int, modes: Sequence[str],
@@ -78,7 +80,7 @@ def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
         add("empty", "location1", (0.25,), 1, MODES)
         for world, location in LOCATIONS[1:]:
             add(world, location, (1.0718,), 1, MODES)
-    elif kind == "full":
+    elif kind in ("full", "all"):
         add("empty", "location1", THESIS_SPEEDS_EMPTY, 3, ("thesis", "teleop"))
         add("empty", "location1", THESIS_SPEEDS_EMPTY, 1, ("pid", "line"))
         for world, location in LOCATIONS[1:]:
@@ -86,7 +88,7 @@ def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
             add(world, location, (1.0718,), 1, ("pid", "line"))
         for world, location in LOCATIONS[2:]:
             add(world, location, (1.0718,), 1, MODES, robot_name="tracked")
-    if kind in ("full", "sweeps"):
+    if kind in ("sweeps", "all"):
         loc = load_world("empty").locations["location1"]
         for gain in (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7):      # thesis Fig 5.4
             runs.append(RunSpec("empty", "location1", robot, "thesis", 0.25, 0, seed, loc.distance, gain=gain,
@@ -101,6 +103,40 @@ def _free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
         sock.bind(("127.0.0.1", 0))
         return sock.getsockname()[1]
+
+
+def _node_pids(launcher: int) -> List[int]:
+    """The processes roslaunch ``launcher`` started (from /proc), except the master, which goes last."""
+    children: Dict[int, List[int]] = {}
+    commands: Dict[int, bytes] = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/{}/stat".format(entry), "rb") as handle:
+                stat = handle.read()
+            with open("/proc/{}/cmdline".format(entry), "rb") as handle:
+                commands[int(entry)] = handle.read()
+        except OSError:   # exited meanwhile
+            continue
+        parent = int(stat[stat.rindex(b")") + 2:].split()[1])   # field 4; the command name may hold spaces
+        children.setdefault(parent, []).append(int(entry))
+    found, todo = [], list(children.get(launcher, []))
+    while todo:
+        pid = todo.pop()
+        found.append(pid)
+        todo.extend(children.get(pid, []))
+    return [pid for pid in found if b"rosmaster" not in commands.get(pid, b"")]
+
+
+def _running(pid: int) -> bool:
+    """Whether process ``pid`` exists and has not exited (a zombie has)."""
+    try:
+        with open("/proc/{}/stat".format(pid), "rb") as handle:
+            stat = handle.read()
+    except OSError:
+        return False
+    return stat[stat.rindex(b")") + 2:stat.rindex(b")") + 3] != b"Z"
 
 
 def read_bag(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Tuple[float, float, float]]]:
@@ -133,6 +169,7 @@ class Runner:
         self.rtf = rtf
         self.keep_logs = keep_logs
         self.processes = {}
+        self.cleanups: List[threading.Thread] = []
         self.lock = threading.Lock()
         self.interrupted = False
 
@@ -169,19 +206,32 @@ class Runner:
         started = time.monotonic()
         # Generous: the simulator runs several times faster than real time even on a loaded machine.
         wall_limit = 60.0 + sim_duration * (1.0 / self.rtf if self.rtf > 0 else 0.5)
+        analysed = threading.Event()   # the log may be deleted (successful run) only once the bag is read
         try:
-            with open(log_path, "w") as log:
-                proc = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
-                with self.lock:
-                    self.processes[spec.name] = proc
-                try:
-                    proc.wait(timeout=wall_limit)
-                except subprocess.TimeoutExpired:
-                    summary.error = "timed out after {:.0f} s wall (see {})".format(wall_limit, log_path)
-                    self._stop(proc)
-                finally:
-                    with self.lock:
-                        self.processes.pop(spec.name, None)
+            log = open(log_path, "w")   # noqa: SIM115 -- closed by _clean_up, which may outlive this call
+            proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
+                                    start_new_session=True)
+        except OSError as error:
+            summary.error = "could not start roslaunch: {}".format(error)
+            shutil.rmtree(ros_home, ignore_errors=True)
+            return summary
+        sim_ended = threading.Event()
+        reader = threading.Thread(target=self._copy_log, args=(proc, log, sim_ended), daemon=True)
+        reader.start()
+        with self.lock:
+            self.processes[spec.name] = proc
+        try:
+            self._wait(proc, started + wall_limit, sim_ended)
+        except subprocess.TimeoutExpired:
+            summary.error = "timed out after {:.0f} s wall (see {})".format(wall_limit, log_path)
+            self._stop(proc)
+        # roslaunch may still be stopping its master: let it finish while this job starts the next run.
+        cleanup = threading.Thread(target=self._clean_up, args=(spec.name, proc, reader, log, ros_home, summary,
+                                                                analysed))
+        cleanup.start()
+        with self.lock:
+            self.cleanups.append(cleanup)
+        try:
             summary.wall_s = time.monotonic() - started
             if self.interrupted and not summary.error:
                 summary.error = "interrupted"
@@ -199,9 +249,69 @@ class Runner:
             summary.error = summary.error or "{}: {}".format(type(error).__name__, error)
             return summary
         finally:
-            shutil.rmtree(ros_home, ignore_errors=True)
-            if not summary.error and not self.keep_logs and os.path.exists(log_path):
-                os.remove(log_path)
+            analysed.set()
+
+    def _clean_up(self, name: str, proc: subprocess.Popen, reader: threading.Thread, log: TextIO, ros_home: str,
+                  summary: RunSummary, analysed: threading.Event) -> None:
+        """After a run: reap roslaunch (stopping it if it hangs), close and maybe delete the log, drop ROS_HOME."""
+        try:
+            proc.wait(timeout=20.0)
+        except subprocess.TimeoutExpired:
+            self._stop(proc)
+        with self.lock:
+            self.processes.pop(name, None)
+        reader.join(timeout=5.0)
+        log.close()
+        shutil.rmtree(ros_home, ignore_errors=True)
+        analysed.wait()
+        if not summary.error and not self.keep_logs and os.path.exists(log.name):
+            os.remove(log.name)
+
+    def finish(self) -> None:
+        """Wait for every run's clean-up (roslaunch exits, logs closed)."""
+        with self.lock:
+            cleanups, self.cleanups = self.cleanups, []
+        for cleanup in cleanups:
+            cleanup.join()
+
+    @staticmethod
+    def _copy_log(proc: subprocess.Popen, log: TextIO, sim_ended: threading.Event) -> None:
+        """roslaunch's output into the run's log; flags the simulator's exit (it is the run's required node)."""
+        try:
+            for line in io.TextIOWrapper(proc.stdout, errors="replace"):
+                log.write(line)
+                if "pybullet_sim: simulated" in line or "REQUIRED process [pybullet_sim" in line:
+                    sim_ended.set()   # its closing log line, or roslaunch's word that it died
+        except ValueError:   # the log was closed: a node outlived roslaunch and still holds the pipe
+            pass
+
+    @staticmethod
+    def _wait(proc: subprocess.Popen, deadline: float, sim_ended: threading.Event) -> None:
+        """Wait until roslaunch or all its nodes have exited; raise TimeoutExpired after ``deadline`` (monotonic s).
+
+        Once the simulator has ended the run, every node is sent SIGINT at once: roslaunch would wait for
+        the simulator's own exit and then stop the nodes one after another (measured: 2.2 s per run, a
+        fifth of a short run). rosbag record closes its bag on SIGINT as it does when roslaunch stops it.
+        When the nodes are gone the bag is complete; roslaunch then still stops its master and server, another
+        ~0.6 s that need not hold up the next run.
+        """
+        nodes: Optional[List[int]] = None
+        while True:
+            try:
+                proc.wait(timeout=0.1)
+                return
+            except subprocess.TimeoutExpired:
+                if time.monotonic() > deadline:
+                    raise
+            if not sim_ended.is_set():
+                continue
+            if nodes is None:
+                nodes = _node_pids(proc.pid)
+                for pid in nodes:
+                    with contextlib.suppress(ProcessLookupError):
+                        os.kill(pid, signal.SIGINT)
+            elif not any(_running(pid) for pid in nodes):
+                return
 
     @staticmethod
     def _stop(proc: subprocess.Popen) -> None:
@@ -245,9 +355,11 @@ def main(argv: Optional[List[str]] = None) -> int:
     grid.add_argument("--quick", action="store_const", dest="kind", const="quick",
                       help="one speed per location, every mode vs Teleop, one repeat (the default)")
     grid.add_argument("--full", action="store_const", dest="kind", const="full",
-                      help="the thesis's grid (Tables 2-9), every mode, the tracked robot, and both sweeps")
+                      help="the thesis's grid (Tables 2-9), every mode and the tracked robot: 74 runs")
     grid.add_argument("--sweeps", action="store_const", dest="kind", const="sweeps",
-                      help="only the gain (Fig 5.4) and deadband (Fig 5.5) sweeps")
+                      help="the gain (Fig 5.4) and deadband (Fig 5.5) sweeps: 16 runs")
+    grid.add_argument("--all", action="store_const", dest="kind", const="all",
+                      help="--full and --sweeps together")
     parser.add_argument("--out", default="results", help="output folder (default: results/)")
     parser.add_argument("--jobs", type=int, default=2, help="runs in parallel, each on its own master (default 2)")
     parser.add_argument("--seed", type=int, default=0)
@@ -280,6 +392,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                 if results[index].error:
                     tqdm.write("run {} failed: {}".format(specs[index].name, results[index].error), file=sys.stderr)
                 bar.update(1)
+        runner.finish()
     finally:
         signal.signal(signal.SIGINT, previous_sigint)
     runs = [r for r in results if r is not None]
