@@ -23,6 +23,8 @@
   <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
   <arg name="physics_rate" default="240.0" doc="physics steps per sim second"/>
   <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
+  <arg name="sensor_timeout" default="0.5" doc="control2's stale-input stop, sim s (control.launch: 0.2; flat out
+       at 20x real time, 0.2 s of sim time is 10 ms of wall time: a scheduling hiccup)"/>
   <arg name="sync_topics" default="euler_angles" doc="stamped topics the simulator waits for when it runs ahead"/>
   <arg name="max_lag" default="0.1" doc="sim s the simulator may run ahead of cmd_vel and sync_topics"/>
   <arg name="start_timeout" default="10.0" doc="wall s to hold t = 0 until the nodes (and the recorder) are connected"/>
@@ -64,6 +66,7 @@
     <arg name="distance" value="$(arg distance)"/>
     <arg name="odom_topic" value="odometry/ground_truth"/>
     <arg name="rate" value="$(arg control_rate)"/>
+    <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>
   </include>
 
   <group unless="$(arg controller)">

@@ -29,6 +29,12 @@ from dynamic_drive.simulation.terrain import load_world
 THESIS_SPEEDS_EMPTY = (0.11, 0.15, 0.25)
 THESIS_SPEEDS_SLOPES = (0.8053, 1.0718, 1.5692)
 MODES = ("teleop", "thesis", "pid", "line")
+# Message rates of the campaign's runs, Hz (sim time). Each message costs the flat-out graph ~0.1 ms of CPU
+# (send, wake-up, receive, in three Python nodes and rosbag record), which at the nodes' defaults (IMU,
+# control and odometry 50 Hz, /clock 100 Hz) was 70 % of the campaign's time. Half of that is still 2.5 times
+# the thesis's own rate (its euler_angles republished at 10 Hz); README: the two compared.
+CAMPAIGN_RATES = {"imu_rate": 25.0, "control_rate": 25.0, "odom_rate": 25.0, "clock_rate": 50.0}
+NODE_DEFAULT_RATES = {"imu_rate": 50.0, "control_rate": 50.0, "odom_rate": 50.0, "clock_rate": 100.0}
 LOCATIONS = (("empty", "location1"), ("agriculture", "location2"), ("inspection", "location3"),
              ("inspection", "location4"))
 
@@ -99,6 +105,11 @@ def campaign(kind: str, robot: str, seed: int) -> List[RunSpec]:
     return runs
 
 
+def _rates_text(rates: Dict[str, float]) -> str:
+    return ("IMU {imu_rate:g} Hz, control {control_rate:g} Hz, odometry {odom_rate:g} Hz, "
+            "/clock {clock_rate:g} Hz".format(**rates))
+
+
 def _free_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
         sock.bind(("127.0.0.1", 0))
@@ -160,13 +171,15 @@ def read_bag(path: str) -> Tuple[List[Tuple[float, float, float, float]], Option
 class Runner:
     """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
 
-    def __init__(self, out_dir: str, rtf: float, keep_logs: bool = False) -> None:
+    def __init__(self, out_dir: str, rtf: float, keep_logs: bool = False,
+                 rates: Optional[Dict[str, float]] = None) -> None:
         self.out_dir = out_dir
         self.bag_dir = os.path.join(out_dir, "bags")
         self.log_dir = os.path.join(out_dir, "logs")
         os.makedirs(self.bag_dir, exist_ok=True)
         os.makedirs(self.log_dir, exist_ok=True)
         self.rtf = rtf
+        self.rates = dict(CAMPAIGN_RATES if rates is None else rates)
         self.keep_logs = keep_logs
         self.processes = {}
         self.cleanups: List[threading.Thread] = []
@@ -201,7 +214,7 @@ class Runner:
                 "distance:={:.3f}".format(spec.distance),
                 "end_distance:={:.3f}".format(spec.distance),
                 "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
-                "record:=" + bag]
+                "record:=" + bag] + ["{}:={:g}".format(name, rate) for name, rate in sorted(self.rates.items())]
         log_path = os.path.join(self.log_dir, spec.name + ".log")
         started = time.monotonic()
         # Generous: the simulator runs several times faster than real time even on a loaded machine.
@@ -366,6 +379,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--robot", default="husky", choices=("husky", "tracked"))
     parser.add_argument("--real-time-factor", type=float, default=0.0, help="simulator pace; 0 = flat out")
     parser.add_argument("--only", default="", help="comma-separated locations to run (e.g. location1,location4)")
+    parser.add_argument("--node-rates", action="store_true",
+                        help="run at the nodes' default message rates ({}) instead of the campaign's ({})".format(
+                            _rates_text(NODE_DEFAULT_RATES), _rates_text(CAMPAIGN_RATES)))
     parser.add_argument("--keep-logs", action="store_true", help="keep roslaunch logs of successful runs")
     args = parser.parse_args(argv)
     if args.jobs < 1:
@@ -375,7 +391,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         wanted = set(args.only.split(","))
         specs = [s for s in specs if s.location in wanted]
     out_dir = os.path.abspath(args.out)
-    runner = Runner(out_dir, args.real_time_factor, args.keep_logs)
+    rates = NODE_DEFAULT_RATES if args.node_rates else CAMPAIGN_RATES
+    runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates)
     results: List[Optional[RunSummary]] = [None] * len(specs)
     started = time.monotonic()
     from tqdm import tqdm
@@ -399,7 +416,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     write_summary(runs, out_dir)
     tables = tables_markdown(runs)
     with open(os.path.join(out_dir, "tables.md"), "w") as handle:
-        handle.write("# Campaign results ({}, seed {})\n\n{}".format(args.kind or "quick", args.seed, tables))
+        handle.write("# Campaign results ({}, seed {}; {})\n\n{}".format(args.kind or "quick", args.seed,
+                                                                   _rates_text(rates), tables))
     plots = plot_runs(runs, out_dir, load_world)
     wall = time.monotonic() - started
     print(tables)
