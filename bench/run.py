@@ -11,7 +11,8 @@ import math
 import os
 import platform
 import re
-import socket
+import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -19,6 +20,8 @@ import tempfile
 import time
 import timeit
 from typing import Callable, Dict, List, Tuple
+
+from dynamic_drive.nodes.experiments import CAMPAIGN_RATES, NODE_DEFAULT_RATES, free_port
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -33,12 +36,6 @@ def percentile(values: List[float], q: float) -> float:
 
 def summary(values: List[float]) -> Dict[str, float]:
     return {"median": statistics.median(values), "min": min(values), "max": max(values), "runs": len(values)}
-
-
-def free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
 
 
 class Master:
@@ -187,15 +184,19 @@ def bench_physics(seconds: float) -> float:
         sim.close()
 
 
-def bench_sim_with_nodes(seconds: float) -> Dict[str, float]:
+def bench_sim_with_nodes(seconds: float, rates: Dict[str, float]) -> Dict[str, float]:
+    """The simulator flat out with euler_angles and control2 (line mode) on the inspection world, at ``rates``
+    (sim.launch args). CPU: every process of the launch (they are all reaped children of this one), per sim s."""
     port = free_port()
     home = tempfile.mkdtemp(prefix="dd_bench_")
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=home,
                ROS_LOG_DIR=os.path.join(home, "log"), ROS_HOSTNAME="localhost")
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", "world:=inspection",
                              "location:=location4", "mode:=line", "speed:=1.0", "real_time_factor:=0",
-                             "duration:={}".format(seconds)], env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+                             "duration:={}".format(seconds)]
+                            + ["{}:={:g}".format(name, rate) for name, rate in sorted(rates.items())],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     rss = float("nan")
     pid = node_pid(proc, "pybullet_sim")
     output = []
@@ -204,10 +205,14 @@ def bench_sim_with_nodes(seconds: float) -> Dict[str, float]:
         if "simulated" in line and os.path.exists("/proc/{}".format(pid)):
             rss = peak_rss_mb(pid)
     proc.wait()
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    shutil.rmtree(home, ignore_errors=True)
     match = re.search(r"simulated ([0-9.]+) s in ([0-9.]+) s wall", "".join(output))
     if not match:
         raise RuntimeError("no real-time factor in the simulator's output:\n" + "".join(output[-20:]))
-    return {"rtf": float(match.group(1)) / float(match.group(2)), "rss_mb": rss}
+    cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+    sim_seconds = float(match.group(1))
+    return {"rtf": sim_seconds / float(match.group(2)), "rss_mb": rss, "cpu_s_per_sim_s": cpu / sim_seconds}
 
 
 def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
@@ -248,6 +253,21 @@ def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
     return seconds / elapsed
 
 
+def bench_campaign_full() -> Dict[str, float]:
+    """Wall time of one ``experiments --full`` (once: it takes minutes), from start to its summary written."""
+    out = tempfile.mkdtemp(prefix="dd_full_")
+    start = time.perf_counter()
+    proc = subprocess.run(["rosrun", "dynamic_drive", "experiments", "--full", "--out", out],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    wall = time.perf_counter() - start
+    with open(os.path.join(out, "summary.json")) as handle:
+        runs = json.load(handle)
+    result = dict(summary([wall]), total_runs=len(runs), failed_runs=sum(1 for r in runs if r.get("error")),
+                  exit_status=proc.returncode)
+    shutil.rmtree(out, ignore_errors=True)
+    return result
+
+
 def repeat(fn: Callable[[], Dict[str, float]], times: int) -> Dict[str, Dict[str, float]]:
     runs = [fn() for _ in range(times)]
     return {key: summary([r[key] for r in runs]) for key in runs[0]}
@@ -257,7 +277,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seconds", type=float, default=10.0, help="length of each ROS load window, s")
-    parser.add_argument("--campaign-full", action="store_true", help="also time `experiments --full` (long)")
+    parser.add_argument("--no-campaign", action="store_true",
+                        help="skip campaign_full_wall_s (one `experiments --full`, about 10 minutes)")
     args = parser.parse_args()
     load_before = os.getloadavg()
     started = time.time()
@@ -274,7 +295,8 @@ def main() -> None:
     stalls = repeat(lambda: bench_stall(max(9.0, args.seconds)), args.repeats)
     print("simulator ...", flush=True)
     physics = summary([bench_physics(20.0) for _ in range(args.repeats)])
-    with_nodes = repeat(lambda: bench_sim_with_nodes(40.0), args.repeats)
+    with_nodes = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES), args.repeats)
+    campaign_rates = repeat(lambda: bench_sim_with_nodes(40.0, CAMPAIGN_RATES), args.repeats)
     print("offline replay ...", flush=True)
     replay_speed = summary([bench_replay() for _ in range(args.repeats)])
     results.update({
@@ -290,16 +312,17 @@ def main() -> None:
         "stall_zero_twist_ms": {"p50": stalls["p50_ms"], "max": stalls["max_ms"], "stalls": stalls["stalls"],
                                 "stopped": stalls["stopped"]},
         "sim_rtf_physics_only": physics, "sim_rtf_inspection": with_nodes["rtf"],
+        "sim_rtf_inspection_campaign_rates": campaign_rates["rtf"],
+        "graph_cpu_s_per_sim_s": {"node_rates": with_nodes["cpu_s_per_sim_s"],
+                                  "campaign_rates": campaign_rates["cpu_s_per_sim_s"]},
         "replay_offline_x_realtime": replay_speed,
         "memory_mb": {"euler_angles": e1k["rss_mb"], "control2": c50["rss_mb"], "pybullet_sim": with_nodes["rss_mb"]},
     })
-    if args.campaign_full:
-        start = time.time()
-        subprocess.run(["rosrun", "dynamic_drive", "experiments", "--full", "--out",
-                        tempfile.mkdtemp(prefix="dd_full_")], check=False)
-        results["campaign_full_wall_s"] = time.time() - start
+    if args.no_campaign:
+        results["campaign_full_wall_s"] = None   # not measured (--no-campaign)
     else:
-        results["campaign_full_wall_s"] = None   # not measured: pass --campaign-full
+        print("experiments --full (one run of the campaign) ...", flush=True)
+        results["campaign_full_wall_s"] = bench_campaign_full()
     results["machine"] = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
                           "python": platform.python_version(), "platform": platform.platform(),
                           "load_before": load_before, "load_after": os.getloadavg(),

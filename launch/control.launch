@@ -15,6 +15,7 @@
   <arg name="rate" default="50.0"/>
   <arg name="max_angular" default="1.0"/>
   <arg name="sensor_timeout" default="0.2"/>
+  <arg name="synchronous_publish" default="false" doc="true only where no subscriber can block (README)"/>
   <arg name="config" default="$(find dynamic_drive)/config/control2.yaml" doc="YAML with the remaining gains"/>
 
   <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
@@ -22,6 +23,7 @@
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
     <param name="deadband" value="$(arg deadband)"/>
     <param name="hold_when_stopped" value="$(arg hold_when_stopped)"/>
+    <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
   </node>
 
   <node pkg="dynamic_drive" type="control2" name="control2" output="screen" required="false">
@@ -37,5 +39,6 @@
     <param name="rate" value="$(arg rate)"/>
     <param name="max_angular" value="$(arg max_angular)"/>
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
+    <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
   </node>
 </launch>

@@ -67,6 +67,7 @@
     <arg name="odom_topic" value="odometry/ground_truth"/>
     <arg name="rate" value="$(arg control_rate)"/>
     <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>
+    <arg name="synchronous_publish" value="true"/>
   </include>
 
   <group unless="$(arg controller)">
@@ -79,6 +80,7 @@
     <!-- euler_angles runs in Teleop too, so both kinds of run record the same topics. -->
     <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
       <param name="deadband" value="$(arg deadband)"/>
+      <param name="synchronous_publish" value="true"/>
     </node>
   </group>
 

@@ -1,6 +1,7 @@
-"""Helpers shared by the nodes: private parameters with validation, clean exits."""
+"""Helpers shared by the nodes: private parameters with validation, clean exits, publishers."""
 import sys
-from typing import Any, Dict, Iterable
+import warnings
+from typing import Any, Dict, Iterable, Optional
 
 import rospy
 
@@ -26,3 +27,20 @@ def fail_startup(message: str) -> None:
     rospy.signal_shutdown(message)
     sys.exit(2)
 
+
+
+SYNCHRONOUS_PUBLISH = ParamSpec(
+    "synchronous_publish", False, "write each message to the subscribers' sockets from the publishing thread "
+    "(rospy queue_size=None) instead of through a queue and a thread per subscriber: 20 % less CPU for control2 "
+    "when the simulator runs flat out (sim.launch sets it); a subscriber whose socket buffer fills then blocks "
+    "the node, so leave it off on a robot", bool)
+
+
+def make_publisher(topic: str, msg_class: type, queue_size: Optional[int], synchronous: bool = False,
+                   **kwargs: Any) -> rospy.Publisher:
+    """``rospy.Publisher``, synchronous (queue_size=None, without rospy's warning about it) if asked."""
+    if not synchronous:
+        return rospy.Publisher(topic, msg_class, queue_size=queue_size, **kwargs)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*explicit keyword argument 'queue_size'")
+        return rospy.Publisher(topic, msg_class, queue_size=None, **kwargs)

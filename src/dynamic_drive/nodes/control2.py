@@ -16,7 +16,7 @@ from std_msgs.msg import Bool, Float64
 from dynamic_drive.cfg import Control2Config
 from dynamic_drive.heading_control import CONTROL_SPECS, LIVE_PARAMS, ControlOutput, StraightLineController
 from dynamic_drive.msg import ControllerState, EulerAngles
-from dynamic_drive.nodes.common import load_params
+from dynamic_drive.nodes.common import SYNCHRONOUS_PUBLISH, load_params, make_publisher
 from dynamic_drive.params import ParameterError
 
 WARN_PERIOD = 5.0  # s between repeated warnings of one kind
@@ -30,8 +30,9 @@ class Control2Node:
         self.lock = threading.Lock()
         self.last_stop_reason = ""
         cfg = self.core.config
-        self.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=1)
-        self.state_pub = rospy.Publisher("~state", ControllerState, queue_size=10)
+        synchronous = load_params([SYNCHRONOUS_PUBLISH])["synchronous_publish"]   # a node setting, not the core's
+        self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
+        self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
         rospy.Subscriber("yaw_initial", Float64, self._on_yaw_initial, queue_size=1)
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)

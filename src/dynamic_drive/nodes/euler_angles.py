@@ -14,7 +14,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
 
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.nodes.common import load_params
+from dynamic_drive.nodes.common import SYNCHRONOUS_PUBLISH, load_params, make_publisher
 from dynamic_drive.orientation import OrientationConfig, OrientationFilter
 from dynamic_drive.params import ParamSpec
 
@@ -27,6 +27,7 @@ EULER_SPECS = [
     ParamSpec("norm_tolerance", 0.1, "accepted |quaternion norm - 1| (normalised), else dropped", float,
               0.0, 0.9, min_exclusive=True),
     ParamSpec("queue_size", 100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", int, 1, 100000),
+    SYNCHRONOUS_PUBLISH,
 ]
 WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
@@ -40,7 +41,7 @@ class EulerAnglesNode:
             deadband=params["deadband"], hold_when_stopped=params["hold_when_stopped"],
             cmd_timeout=params["cmd_timeout"], norm_tolerance=params["norm_tolerance"]))
         self.last_yaw = float("nan")
-        self.euler_pub = rospy.Publisher("euler_angles", EulerAngles, queue_size=100)
+        self.euler_pub = make_publisher("euler_angles", EulerAngles, 100, params["synchronous_publish"])
         self.yaw_initial_pub = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("imu")

@@ -110,7 +110,8 @@ def _rates_text(rates: Dict[str, float]) -> str:
             "/clock {clock_rate:g} Hz".format(**rates))
 
 
-def _free_port() -> int:
+def free_port() -> int:
+    """A TCP port free on 127.0.0.1 now (for a run's ROS master)."""
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
         sock.bind(("127.0.0.1", 0))
         return sock.getsockname()[1]
@@ -138,6 +139,15 @@ def _node_pids(launcher: int) -> List[int]:
         found.append(pid)
         todo.extend(children.get(pid, []))
     return [pid for pid in found if b"rosmaster" not in commands.get(pid, b"")]
+
+
+def _is_recorder(pid: int) -> bool:
+    """Whether process ``pid`` is rosbag record (the campaign's launches start one each)."""
+    try:
+        with open("/proc/{}/cmdline".format(pid), "rb") as handle:
+            return b"rosbag/record" in handle.read()
+    except OSError:
+        return False
 
 
 def _running(pid: int) -> bool:
@@ -197,7 +207,7 @@ class Runner:
         for stale in (bag, bag + ".active"):
             if os.path.exists(stale):
                 os.remove(stale)
-        port = _free_port()
+        port = free_port()
         ros_home = tempfile.mkdtemp(prefix="dd_run_")
         # Each run's graph is local: localhost keeps it independent of how the machine's hostname resolves.
         env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
@@ -300,30 +310,31 @@ class Runner:
 
     @staticmethod
     def _wait(proc: subprocess.Popen, deadline: float, sim_ended: threading.Event) -> None:
-        """Wait until roslaunch or all its nodes have exited; raise TimeoutExpired after ``deadline`` (monotonic s).
+        """Wait until roslaunch exits, or its bag recorder once the run is over; TimeoutExpired after ``deadline``.
 
-        Once the simulator has ended the run, every node is sent SIGINT at once: roslaunch would wait for
-        the simulator's own exit and then stop the nodes one after another (measured: 2.2 s per run, a
-        fifth of a short run). rosbag record closes its bag on SIGINT as it does when roslaunch stops it.
-        When the nodes are gone the bag is complete; roslaunch then still stops its master and server, another
-        ~0.6 s that need not hold up the next run.
+        Once the simulator has ended the run, every node is sent SIGINT at once: roslaunch would wait for the
+        simulator's own exit and then stop the nodes one after another (measured: 2.2 s per run, a fifth of
+        a short run). rosbag record closes its bag on SIGINT as it does when roslaunch stops it; once it has
+        exited the bag is complete, and the rest (the other nodes' rospy shutdown, roslaunch stopping its
+        master and server, ~0.7 s more) need not hold up the job's next run: see _clean_up.
         """
-        nodes: Optional[List[int]] = None
+        recorder: Optional[List[int]] = None
         while True:
             try:
-                proc.wait(timeout=0.1)
+                proc.wait(timeout=0.02)
                 return
             except subprocess.TimeoutExpired:
                 if time.monotonic() > deadline:
                     raise
             if not sim_ended.is_set():
                 continue
-            if nodes is None:
+            if recorder is None:
                 nodes = _node_pids(proc.pid)
                 for pid in nodes:
                     with contextlib.suppress(ProcessLookupError):
                         os.kill(pid, signal.SIGINT)
-            elif not any(_running(pid) for pid in nodes):
+                recorder = [pid for pid in nodes if _is_recorder(pid)]
+            elif not any(_running(pid) for pid in recorder):
                 return
 
     @staticmethod

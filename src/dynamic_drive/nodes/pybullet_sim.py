@@ -13,7 +13,6 @@ import random
 import struct
 import threading
 import time
-import warnings
 from typing import Dict
 
 import rospy
@@ -24,7 +23,7 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
 from dynamic_drive.analysis import along_line
-from dynamic_drive.nodes.common import fail_startup, load_params
+from dynamic_drive.nodes.common import fail_startup, load_params, make_publisher
 from dynamic_drive.params import ParamSpec
 from dynamic_drive.simulation.drive import Disturbance
 from dynamic_drive.simulation.pacing import InputPacer
@@ -133,14 +132,12 @@ class PybulletSimNode:
         # that cost the stepping loop ~0.3 ms per message (measured: half the simulator's time). Writing
         # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
         # behind slows the simulation down instead of losing messages.
-        with warnings.catch_warnings():
-            warnings.filterwarnings("ignore", message=".*explicit keyword argument 'queue_size'")
-            self.clock_pub = rospy.Publisher("/clock", Clock, queue_size=None)
-            self.imu_pub = rospy.Publisher("imu/data", Imu, queue_size=None)
-            self.truth_pub = rospy.Publisher("odometry/ground_truth", Odometry, queue_size=None)
-            self.wheel_odom_pub = rospy.Publisher("husky_velocity_controller/odom", Odometry, queue_size=None)
-            self.navsat_pub = rospy.Publisher("navsat/fix", NavSatFix, queue_size=None)
-            self.tf_pub = rospy.Publisher("/tf", TFMessage, queue_size=None)
+        self.clock_pub = make_publisher("/clock", Clock, None, synchronous=True)
+        self.imu_pub = make_publisher("imu/data", Imu, None, synchronous=True)
+        self.truth_pub = make_publisher("odometry/ground_truth", Odometry, None, synchronous=True)
+        self.wheel_odom_pub = make_publisher("husky_velocity_controller/odom", Odometry, None, synchronous=True)
+        self.navsat_pub = make_publisher("navsat/fix", NavSatFix, None, synchronous=True)
+        self.tf_pub = make_publisher("/tf", TFMessage, None, synchronous=True)
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
         self.sync_topics = [t.strip() for t in p["sync_topics"].split(",") if t.strip()]

@@ -295,14 +295,34 @@ def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6
         sim.close()
 
 
+def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "husky") -> float:
+    """Sideways drift (m) of a constant ``speed`` command (m/s, no controller) once the robot is ``distance``
+    (m) along x on the empty world, with the default disturbances: the thesis's Teleop runs (Table 6)."""
+    sim = Simulation(SimConfig(world="empty", robot=robot, seed=seed))
+    try:
+        while sim.position()[0] < distance:
+            sim.set_cmd_vel(speed, 0.0)
+            sim.step(24)   # 0.1 s, well inside the drive's cmd_vel timeout
+        return sim.position()[1]
+    finally:
+        sim.close()
+
+
 def main() -> None:
-    """``python -m dynamic_drive.simulation.world``: commanded vs achieved yaw rate on flat ground (README)."""
+    """``python -m dynamic_drive.simulation.world``: commanded vs achieved yaw rate on flat ground, and the
+    Teleop drift after 50 m (README)."""
     print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
     print("|---|---|---|---|---|")
     for robot in ROBOTS:
         for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
             achieved = flat_turn_rate(robot, linear, angular)
             print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
+    print("\n| speed m/s | Teleop drift after 50 m, m (seeds 0, 1, 2) | mean | thesis Table 6 |")
+    print("|---|---|---|---|")
+    for speed, thesis in ((0.11, 10.08), (0.15, 7.01), (0.25, 3.65)):
+        drifts = [teleop_drift(speed, seed) for seed in range(3)]
+        print("| {} | {} | {:.2f} | {} |".format(speed, ", ".join("{:.2f}".format(d) for d in drifts),
+                                                sum(drifts) / len(drifts), thesis))
 
 
 if __name__ == "__main__":
