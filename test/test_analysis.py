@@ -1,15 +1,18 @@
 """The campaign's analysis: lateral deviation, the thesis's expected positions, tables and summaries."""
 import json
 import math
+from dataclasses import asdict
 
 import pytest
 
 from dynamic_drive.analysis import (
     RunSummary,
     along_line,
+    deviation_markdown,
     expected_by_dead_reckoning,
     expected_by_line_equation,
     lateral_offset,
+    load_summary,
     summarise,
     tables_markdown,
     write_summary,
@@ -71,3 +74,30 @@ def test_sweeps_get_their_own_table_and_stay_out_of_the_location_tables():
     location_part, sweep_part = table.split("### Sweep")
     assert "| final lateral m | 0.020 |" in location_part and "3.000" not in location_part
     assert "Fig 5.4" in sweep_part and "| 0.7 | 3.000 |" in sweep_part
+
+
+def test_deviation_table_gives_mean_range_and_count_of_repeats():
+    start = (0.0, 0.0, 0.0)
+
+    def run(mode, repeat, lateral, robot="husky"):
+        return summarise(RunSummary("empty", "location1", robot, mode, 0.25, repeat, repeat),
+                         [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, lateral, 0.0)], start)
+
+    runs = [run("thesis", 0, 0.01), run("thesis", 1, 0.03), run("teleop", 0, 4.0), run("line", 0, -0.002, "tracked")]
+    table = deviation_markdown(runs + [RunSummary("empty", "location1", "husky", "pid", 0.25, 0, 0, error="x")])
+    lines = table.splitlines()
+    assert lines[2] == "| husky | location1 | 0.25 | +0.020 (+0.010..+0.030, n=2) | - | - | +4.000 |"
+    assert lines[3] == "| tracked | location1 | 0.25 | - | - | -0.002 | - |"   # after the Husky rows
+    assert len(lines) == 4   # the failed pid run is not a row of its own
+    assert table in tables_markdown(runs)
+
+
+def test_summary_json_loads_back_into_the_same_runs(tmp_path):
+    run = summarise(RunSummary("inspection", "location3", "tracked", "line", -1.0718, 1, 1, sweep="", bag="b.bag"),
+                    [(0.0, 16.0, -10.46, 0.0), (40.0, -25.0, -10.5, 0.01)], (16.0, -10.46, 0.0))
+    failed = RunSummary("empty", "location1", "husky", "pid", 0.11, 0, 0, error="timed out")
+    write_summary([run, failed], str(tmp_path))
+    again = load_summary(str(tmp_path))
+    # NaN fields (never compare equal) are compared through their JSON text
+    assert [json.dumps(asdict(r)) for r in again] == [json.dumps(asdict(r)) for r in (run, failed)]
+    assert isinstance(again[0], RunSummary) and again[0].trajectory == run.trajectory

@@ -135,6 +135,12 @@ def write_summary(runs: Sequence[RunSummary], out_dir: str) -> None:
             writer.writerow([json.dumps(row[k]) if isinstance(row[k], (list, dict)) else row[k] for k in CSV_KEYS])
 
 
+def load_summary(out_dir: str) -> List[RunSummary]:
+    """The runs of a campaign's ``summary.json`` (as written by :func:`write_summary`)."""
+    with open(os.path.join(out_dir, "summary.json")) as handle:
+        return [RunSummary(**entry) for entry in json.load(handle)]
+
+
 def _fmt(value: Optional[float], digits: int = 3) -> str:
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return "-"
@@ -146,10 +152,37 @@ def _mean(values: List[float]) -> Optional[float]:
     return sum(values) / len(values) if values else None
 
 
+def deviation_markdown(runs: Sequence[RunSummary]) -> str:
+    """Final lateral deviation (m) by robot, location, speed and mode: the mean, and the range and count where
+    repeated (the README's summary table)."""
+    modes = ("thesis", "pid", "line", "teleop")
+    ok = [r for r in runs if not r.error and not r.sweep]
+    lines = ["| robot | location | speed m/s | thesis | pid | line | Teleop |", "|---|---|---|---|---|---|---|"]
+    for robot, location, speed in sorted({(r.robot, r.location, abs(r.speed)) for r in ok},
+                                         key=lambda k: (k[0] != "husky", k[0], k[1], k[2])):
+        cells = []
+        for mode in modes:
+            values = [r.final_lateral_m for r in ok
+                      if (r.robot, r.location, abs(r.speed), r.mode) == (robot, location, speed, mode)]
+            if not values:
+                cells.append("-")
+            elif len(values) == 1:
+                cells.append("{:+.3f}".format(values[0]))
+            else:
+                cells.append("{:+.3f} ({:+.3f}..{:+.3f}, n={})".format(sum(values) / len(values), min(values),
+                                                                       max(values), len(values)))
+        lines.append("| {} | {} | {:g} | {} |".format(robot, location, speed, " | ".join(cells)))
+    return "\n".join(lines)
+
+
 def tables_markdown(runs: Sequence[RunSummary]) -> str:
-    """Tables in the shape of the thesis's Tables 2-9, with its numbers beside ours, plus a deviation table."""
+    """A deviation summary, then tables in the shape of the thesis's Tables 2-9 with its numbers beside ours."""
     out = []
     ok = [r for r in runs if not r.error and not r.sweep]
+    if ok:
+        out.append("### Final lateral deviation from the intended line, m (mean, range and count if repeated)\n")
+        out.append(deviation_markdown(runs))
+        out.append("")
     for robot_name, location in sorted({(r.robot, r.location) for r in ok}):
         at = [r for r in ok if r.location == location and r.robot == robot_name]
         speeds = sorted({abs(r.speed) for r in at})

@@ -9,6 +9,7 @@ import argparse
 import concurrent.futures
 import contextlib
 import io
+import json
 import os
 import shutil
 import signal
@@ -21,7 +22,7 @@ import time
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Sequence, TextIO, Tuple
 
-from dynamic_drive.analysis import RunSummary, plot_runs, summarise, tables_markdown, write_summary
+from dynamic_drive.analysis import RunSummary, load_summary, plot_runs, summarise, tables_markdown, write_summary
 from dynamic_drive.angles import yaw_from_quaternion
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import load_world
@@ -384,6 +385,9 @@ def main(argv: Optional[List[str]] = None) -> int:
                       help="the gain (Fig 5.4) and deadband (Fig 5.5) sweeps: 16 runs")
     grid.add_argument("--all", action="store_const", dest="kind", const="all",
                       help="--full and --sweeps together")
+    grid.add_argument("--report", metavar="DIR",
+                      help="run nothing: rewrite DIR's tables and plots from its summary.json (after changing the "
+                           "analysis)")
     parser.add_argument("--out", default="results", help="output folder (default: results/)")
     parser.add_argument("--jobs", type=int, default=2, help="runs in parallel, each on its own master (default 2)")
     parser.add_argument("--seed", type=int, default=0)
@@ -397,6 +401,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error("--jobs must be >= 1")
+    if args.report:
+        return report(os.path.abspath(args.report))
     specs = campaign(args.kind or "quick", args.robot, args.seed)
     if args.only:
         wanted = set(args.only.split(","))
@@ -425,16 +431,34 @@ def main(argv: Optional[List[str]] = None) -> int:
         signal.signal(signal.SIGINT, previous_sigint)
     runs = [r for r in results if r is not None]
     write_summary(runs, out_dir)
+    wall = time.monotonic() - started
+    with open(os.path.join(out_dir, "campaign.json"), "w") as handle:
+        json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
+                   "rates": rates, "only": args.only, "runs": len(runs), "failed": sum(1 for r in runs if r.error),
+                   "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
+    report(out_dir)
+    print("{} runs ({} failed) in {:.0f} s wall (to the last bag read); summary, tables and plots in {}".format(
+        len(runs), sum(1 for r in runs if r.error), wall, out_dir))
+    return 1 if runner.interrupted or any(r.error for r in runs) else 0
+
+
+def report(out_dir: str) -> int:
+    """``tables.md`` (printed) and the plots of the campaign in ``out_dir``, from its summary.json."""
+    runs = load_summary(out_dir)
+    header = "Campaign results"
+    config_path = os.path.join(out_dir, "campaign.json")
+    if os.path.exists(config_path):
+        with open(config_path) as handle:
+            config = json.load(handle)
+        header += " ({}, seed {}; {}; {} runs in {:.0f} s wall, {} jobs, {})".format(
+            config["kind"], config["seed"], _rates_text(config["rates"]), config["runs"], config["wall_s"],
+            config["jobs"], config["date"])
     tables = tables_markdown(runs)
     with open(os.path.join(out_dir, "tables.md"), "w") as handle:
-        handle.write("# Campaign results ({}, seed {}; {})\n\n{}".format(args.kind or "quick", args.seed,
-                                                                   _rates_text(rates), tables))
-    plots = plot_runs(runs, out_dir, load_world)
-    wall = time.monotonic() - started
+        handle.write("# {}\n\n{}".format(header, tables))
+    plot_runs(runs, out_dir, load_world)
     print(tables)
-    print("{} runs ({} failed) in {:.0f} s wall; summary, tables and {} plots in {}".format(
-        len(runs), sum(1 for r in runs if r.error), wall, len(plots), out_dir))
-    return 1 if runner.interrupted or any(r.error for r in runs) else 0
+    return 0
 
 
 if __name__ == "__main__":
