@@ -253,9 +253,11 @@ def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
     return seconds / elapsed
 
 
-def bench_campaign_full() -> Dict[str, float]:
-    """Wall time of one ``experiments --full`` (once: it takes minutes), from start to its summary written."""
-    out = tempfile.mkdtemp(prefix="dd_full_")
+def bench_campaign_full(out: str = "") -> Dict[str, float]:
+    """Wall time of one ``experiments --full`` (once: it takes minutes), from start to exit; its results stay
+    in ``out`` if given."""
+    keep = bool(out)
+    out = out or tempfile.mkdtemp(prefix="dd_full_")
     start = time.perf_counter()
     proc = subprocess.run(["rosrun", "dynamic_drive", "experiments", "--full", "--out", out],
                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
@@ -264,7 +266,8 @@ def bench_campaign_full() -> Dict[str, float]:
         runs = json.load(handle)
     result = dict(summary([wall]), total_runs=len(runs), failed_runs=sum(1 for r in runs if r.get("error")),
                   exit_status=proc.returncode)
-    shutil.rmtree(out, ignore_errors=True)
+    if not keep:
+        shutil.rmtree(out, ignore_errors=True)
     return result
 
 
@@ -279,6 +282,7 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=10.0, help="length of each ROS load window, s")
     parser.add_argument("--no-campaign", action="store_true",
                         help="skip campaign_full_wall_s (one `experiments --full`, about 10 minutes)")
+    parser.add_argument("--campaign-out", default="", help="keep that campaign's results in this folder")
     args = parser.parse_args()
     load_before = os.getloadavg()
     started = time.time()
@@ -322,7 +326,7 @@ def main() -> None:
         results["campaign_full_wall_s"] = None   # not measured (--no-campaign)
     else:
         print("experiments --full (one run of the campaign) ...", flush=True)
-        results["campaign_full_wall_s"] = bench_campaign_full()
+        results["campaign_full_wall_s"] = bench_campaign_full(args.campaign_out)
     results["machine"] = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
                           "python": platform.python_version(), "platform": platform.platform(),
                           "load_before": load_before, "load_after": os.getloadavg(),

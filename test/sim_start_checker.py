@@ -24,13 +24,15 @@ class SimHoldsStart(unittest.TestCase):
         self.assertEqual(stamps[0], 0.0, "the first reading this subscriber got was not the start's")
         self.assertGreater(stamps[-1], 1.0, "sim time did not start once the subscriber was there")
 
-    def test_unknown_topic_is_refused_naming_the_parameter(self):
-        proc = subprocess.run(["rosrun", "dynamic_drive", "pybullet_sim", "__name:=bad_sim",
-                               "_wait_for_subscribers:=imu/data:2,cmd_vel:1"],
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
-        self.assertEqual(proc.returncode, 2, proc.stdout)
-        self.assertIn("~wait_for_subscribers", proc.stdout)
-        self.assertIn("allowed", proc.stdout)
+    def test_bad_pacing_parameters_are_refused_naming_them(self):
+        cases = ((["_wait_for_subscribers:=imu/data:2,cmd_vel:1"], "~wait_for_subscribers"),
+                 (["_clock_rate:=5", "_max_lag:=0.1"], "~clock_rate"))
+        for index, (params, fragment) in enumerate(cases):
+            proc = subprocess.run(["rosrun", "dynamic_drive", "pybullet_sim", "__name:=bad_sim_{}".format(index)]
+                                  + params, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+            self.assertEqual(proc.returncode, 2, proc.stdout)
+            self.assertIn(fragment, proc.stdout)
+            self.assertIn("allowed", proc.stdout)
 
 
 if __name__ == "__main__":

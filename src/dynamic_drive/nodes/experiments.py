@@ -32,9 +32,10 @@ THESIS_SPEEDS_SLOPES = (0.8053, 1.0718, 1.5692)
 MODES = ("teleop", "thesis", "pid", "line")
 # Message rates of the campaign's runs, Hz (sim time). Each message costs the flat-out graph ~0.1 ms of CPU
 # (send, wake-up, receive, in three Python nodes and rosbag record), which at the nodes' defaults (IMU,
-# control and odometry 50 Hz, /clock 100 Hz) was 70 % of the campaign's time. Half of that is still 2.5 times
-# the thesis's own rate (its euler_angles republished at 10 Hz); README: the two compared.
-CAMPAIGN_RATES = {"imu_rate": 25.0, "control_rate": 25.0, "odom_rate": 25.0, "clock_rate": 50.0}
+# control and odometry 50 Hz, /clock 100 Hz) was 70 % of the campaign's time. 25 Hz is still 2.5 times the
+# thesis's own rate (its euler_angles republished at 10 Hz), and /clock at the control rate still gives
+# control2's timer every tick (rospy timers wake on /clock); README: the two sets compared.
+CAMPAIGN_RATES = {"imu_rate": 25.0, "control_rate": 25.0, "odom_rate": 25.0, "clock_rate": 25.0}
 NODE_DEFAULT_RATES = {"imu_rate": 50.0, "control_rate": 50.0, "odom_rate": 50.0, "clock_rate": 100.0}
 LOCATIONS = (("empty", "location1"), ("agriculture", "location2"), ("inspection", "location3"),
              ("inspection", "location4"))

@@ -107,6 +107,11 @@ class PybulletSimNode:
             fail_startup("parameter ~world = {!r}: unknown world; allowed: one of {}".format(
                 p["world"], ", ".join(available_worlds())))
         self.params = p
+        if p["max_lag"] > 0.0 and 1.0 / p["clock_rate"] >= p["max_lag"]:
+            # The nodes only act on /clock: they would always look max_lag behind, and every step would wait.
+            fail_startup("parameter ~max_lag = {} with ~clock_rate = {} Hz: the /clock period must be shorter than "
+                         "~max_lag; allowed: clock_rate > 1 / max_lag, or max_lag = 0".format(p["max_lag"],
+                                                                                          p["clock_rate"]))
         self.wanted_subscribers = _parse_wanted_subscribers(p["wait_for_subscribers"])
         config = SimConfig(
             world=p["world"], location=p["location"], robot=p["robot"], physics_rate=p["physics_rate"],
