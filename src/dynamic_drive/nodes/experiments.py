@@ -232,12 +232,13 @@ class Runner:
         # Generous: the simulator runs several times faster than real time even on a loaded machine.
         wall_limit = 60.0 + sim_duration * (1.0 / self.rtf if self.rtf > 0 else 0.5)
         analysed = threading.Event()   # the log may be deleted (successful run) only once the bag is read
+        log = open(log_path, "w")   # noqa: SIM115 -- closed by _clean_up, which may outlive this call
         try:
-            log = open(log_path, "w")   # noqa: SIM115 -- closed by _clean_up, which may outlive this call
             proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
                                     start_new_session=True)
         except OSError as error:
             summary.error = "could not start roslaunch: {}".format(error)
+            log.close()
             shutil.rmtree(ros_home, ignore_errors=True)
             return summary
         sim_ended = threading.Event()
