@@ -48,9 +48,12 @@
     <param name="sync_topics" value="$(arg sync_topics)"/>
     <param name="max_lag" value="$(arg max_lag)"/>
     <param name="start_timeout" value="$(arg start_timeout)"/>
-    <!-- imu/data: euler_angles; ground truth: control2 or the Teleop node; each plus rosbag record if recording -->
-    <param name="wait_for_subscribers"
-           value="$(eval 'imu/data:{0},odometry/ground_truth:{0}'.format(2 if arg('record') else 1))"/>
+    <!-- imu/data: euler_angles; ground truth: control2, or the Teleop node when it drives a distance; each plus
+         rosbag record if recording -->
+    <param name="wait_for_subscribers" value="$(eval 'imu/data:{},odometry/ground_truth:{}'.format(
+        1 + (1 if arg('record') else 0),
+        (1 if arg('controller') or float(arg('distance')) > 0 else 0) + (1 if arg('record') else 0)
+        ).replace(',odometry/ground_truth:0', ''))"/>
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="end_distance" value="$(arg end_distance)"/>
