@@ -21,7 +21,7 @@ import time
 import timeit
 from typing import Callable, Dict, List, Tuple
 
-from dynamic_drive.nodes.experiments import CAMPAIGN_RATES, NODE_DEFAULT_RATES, free_port
+from dynamic_drive.nodes.experiments import CAMPAIGN_RATES, NODE_DEFAULT_RATES, free_port, local_graph_env
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -44,8 +44,7 @@ class Master:
     def __init__(self) -> None:
         self.port = free_port()
         self.home = tempfile.mkdtemp(prefix="dd_bench_")
-        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(self.port), ROS_HOME=self.home,
-                        ROS_LOG_DIR=os.path.join(self.home, "log"), ROS_HOSTNAME="localhost")
+        self.env = local_graph_env(self.port, self.home)
         self.proc = subprocess.Popen(["roscore", "-p", str(self.port)], env=self.env, stdout=subprocess.DEVNULL,
                                      stderr=subprocess.DEVNULL, start_new_session=True)
         deadline = time.time() + 30
@@ -189,8 +188,7 @@ def bench_sim_with_nodes(seconds: float, rates: Dict[str, float]) -> Dict[str, f
     (sim.launch args). CPU: every process of the launch (they are all reaped children of this one), per sim s."""
     port = free_port()
     home = tempfile.mkdtemp(prefix="dd_bench_")
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=home,
-               ROS_LOG_DIR=os.path.join(home, "log"), ROS_HOSTNAME="localhost")
+    env = local_graph_env(port, home)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", "world:=inspection",
                              "location:=location4", "mode:=line", "speed:=1.0", "real_time_factor:=0",

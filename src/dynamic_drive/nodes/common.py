@@ -28,7 +28,6 @@ def fail_startup(message: str) -> None:
     sys.exit(2)
 
 
-
 SYNCHRONOUS_PUBLISH = ParamSpec(
     "synchronous_publish", False, "write each message to the subscribers' sockets from the publishing thread "
     "(rospy queue_size=None) instead of through a queue and a thread per subscriber: 20 % less CPU for control2 "

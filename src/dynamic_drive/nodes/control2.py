@@ -13,7 +13,7 @@ import rospy
 # dynamic_reconfigure.server calls roslib.load_manifest (a rosbuild relic: catkin already has every path),
 # which parses manifests with rosdep: 0.3 s of CPU at every start, and "the rosdep view is empty" on a
 # machine without `rosdep init`. Marking it loaded skips just that.
-if "dynamic_reconfigure" not in getattr(roslib.launcher, "_bootstrapped", ["dynamic_reconfigure"]):
+if hasattr(roslib.launcher, "_bootstrapped") and "dynamic_reconfigure" not in roslib.launcher._bootstrapped:
     roslib.launcher._bootstrapped.append("dynamic_reconfigure")
 from dynamic_reconfigure.server import Server as ReconfigureServer  # after the lines above
 from geometry_msgs.msg import Twist

@@ -119,47 +119,50 @@ def free_port() -> int:
         return sock.getsockname()[1]
 
 
-def _node_pids(launcher: int) -> List[int]:
-    """The processes roslaunch ``launcher`` started (from /proc), except the master, which goes last."""
+def local_graph_env(port: int, ros_home: str) -> Dict[str, str]:
+    """This process's environment for a ROS graph of its own: master on 127.0.0.1:``port``, ROS_HOME and logs
+    in ``ros_home``. localhost keeps the graph independent of how the machine's hostname resolves."""
+    return dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
+                ROS_LOG_DIR=os.path.join(ros_home, "log"), ROS_HOSTNAME="localhost")
+
+
+def _stat_fields(pid: int) -> Optional[List[bytes]]:
+    """The fields of /proc/PID/stat after the command name (state, ppid, ...), or None if it is gone."""
+    try:
+        with open("/proc/{}/stat".format(pid), "rb") as handle:
+            stat = handle.read()
+    except OSError:
+        return None
+    return stat[stat.rindex(b")") + 2:].split()   # the command name may hold spaces and parentheses
+
+
+def _node_pids(launcher: int) -> Dict[int, bytes]:
+    """The processes roslaunch ``launcher`` started (from /proc), with their command lines; not the master."""
     children: Dict[int, List[int]] = {}
     commands: Dict[int, bytes] = {}
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
             continue
+        fields = _stat_fields(int(entry))
         try:
-            with open("/proc/{}/stat".format(entry), "rb") as handle:
-                stat = handle.read()
             with open("/proc/{}/cmdline".format(entry), "rb") as handle:
                 commands[int(entry)] = handle.read()
         except OSError:   # exited meanwhile
             continue
-        parent = int(stat[stat.rindex(b")") + 2:].split()[1])   # field 4; the command name may hold spaces
-        children.setdefault(parent, []).append(int(entry))
-    found, todo = [], list(children.get(launcher, []))
+        if fields is not None:
+            children.setdefault(int(fields[1]), []).append(int(entry))
+    found, todo = {}, list(children.get(launcher, []))
     while todo:
         pid = todo.pop()
-        found.append(pid)
+        found[pid] = commands.get(pid, b"")
         todo.extend(children.get(pid, []))
-    return [pid for pid in found if b"rosmaster" not in commands.get(pid, b"")]
-
-
-def _is_recorder(pid: int) -> bool:
-    """Whether process ``pid`` is rosbag record (the campaign's launches start one each)."""
-    try:
-        with open("/proc/{}/cmdline".format(pid), "rb") as handle:
-            return b"rosbag/record" in handle.read()
-    except OSError:
-        return False
+    return {pid: command for pid, command in found.items() if b"rosmaster" not in command}
 
 
 def _running(pid: int) -> bool:
     """Whether process ``pid`` exists and has not exited (a zombie has)."""
-    try:
-        with open("/proc/{}/stat".format(pid), "rb") as handle:
-            stat = handle.read()
-    except OSError:
-        return False
-    return stat[stat.rindex(b")") + 2:stat.rindex(b")") + 3] != b"Z"
+    fields = _stat_fields(pid)
+    return fields is not None and fields[0] != b"Z"
 
 
 def read_bag(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Tuple[float, float, float]]]:
@@ -211,9 +214,7 @@ class Runner:
                 os.remove(stale)
         port = free_port()
         ros_home = tempfile.mkdtemp(prefix="dd_run_")
-        # Each run's graph is local: localhost keeps it independent of how the machine's hostname resolves.
-        env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
-                   ROS_LOG_DIR=os.path.join(ros_home, "log"), ROS_HOSTNAME="localhost")
+        env = local_graph_env(port, ros_home)
         code = spec.mode != "teleop"
         # The simulator ends the run 2 s after the robot is `distance` along its start line (control2 stops it
         # there in Code runs; Teleop drives on); `duration` only caps a run that never gets there.
@@ -336,7 +337,7 @@ class Runner:
                 for pid in nodes:
                     with contextlib.suppress(ProcessLookupError):
                         os.kill(pid, signal.SIGINT)
-                recorder = [pid for pid in nodes if _is_recorder(pid)]
+                recorder = [pid for pid, command in nodes.items() if b"rosbag/record" in command]
             elif not any(_running(pid) for pid in recorder):
                 return
 
@@ -438,15 +439,16 @@ def main(argv: Optional[List[str]] = None) -> int:
         json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
                    "rates": rates, "only": args.only, "runs": len(runs), "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
-    report(out_dir)
+    report(out_dir, runs)
     print("{} runs ({} failed) in {:.0f} s wall (to the last bag read); summary, tables and plots in {}".format(
         len(runs), sum(1 for r in runs if r.error), wall, out_dir))
     return 1 if runner.interrupted or any(r.error for r in runs) else 0
 
 
-def report(out_dir: str) -> int:
-    """``tables.md`` (printed) and the plots of the campaign in ``out_dir``, from its summary.json."""
-    runs = load_summary(out_dir)
+def report(out_dir: str, runs: Optional[List[RunSummary]] = None) -> int:
+    """``tables.md`` (printed) and the plots of the campaign in ``out_dir``, of ``runs`` (default: its
+    summary.json)."""
+    runs = load_summary(out_dir) if runs is None else runs
     header = "Campaign results"
     config_path = os.path.join(out_dir, "campaign.json")
     if os.path.exists(config_path):

@@ -78,8 +78,9 @@ SIM_SPECS = [
 ]
 
 
-PUBLISHED_TOPICS = ("/clock", "imu/data", "odometry/ground_truth", "husky_velocity_controller/odom", "navsat/fix",
-                    "/tf")
+# Every topic the simulator publishes at its sensors' rates, and its type (~wait_for_subscribers names these).
+PUBLISHED_TOPICS = {"/clock": Clock, "imu/data": Imu, "odometry/ground_truth": Odometry,
+                    "husky_velocity_controller/odom": Odometry, "navsat/fix": NavSatFix, "/tf": TFMessage}
 
 
 def _parse_wanted_subscribers(text: str) -> Dict[str, int]:
@@ -137,12 +138,12 @@ class PybulletSimNode:
         # that cost the stepping loop ~0.3 ms per message (measured: half the simulator's time). Writing
         # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
         # behind slows the simulation down instead of losing messages.
-        self.clock_pub = make_publisher("/clock", Clock, None, synchronous=True)
-        self.imu_pub = make_publisher("imu/data", Imu, None, synchronous=True)
-        self.truth_pub = make_publisher("odometry/ground_truth", Odometry, None, synchronous=True)
-        self.wheel_odom_pub = make_publisher("husky_velocity_controller/odom", Odometry, None, synchronous=True)
-        self.navsat_pub = make_publisher("navsat/fix", NavSatFix, None, synchronous=True)
-        self.tf_pub = make_publisher("/tf", TFMessage, None, synchronous=True)
+        self.publishers = {topic: make_publisher(topic, msg_class, None, synchronous=True)
+                           for topic, msg_class in PUBLISHED_TOPICS.items()}
+        self.clock_pub, self.imu_pub = self.publishers["/clock"], self.publishers["imu/data"]
+        self.truth_pub = self.publishers["odometry/ground_truth"]
+        self.wheel_odom_pub = self.publishers["husky_velocity_controller/odom"]
+        self.navsat_pub, self.tf_pub = self.publishers["navsat/fix"], self.publishers["/tf"]
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
         self.sync_topics = [t.strip() for t in p["sync_topics"].split(",") if t.strip()]
@@ -157,13 +158,6 @@ class PybulletSimNode:
         rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", p["robot"],
                       p["world"], loc.name, loc.x, loc.y, loc.yaw, p["real_time_factor"])
 
-    def _publishers(self) -> Dict[str, rospy.Publisher]:
-        """PUBLISHED_TOPICS to their publishers."""
-        return {"/clock": self.clock_pub, "imu/data": self.imu_pub, "odometry/ground_truth": self.truth_pub,
-                "husky_velocity_controller/odom": self.wheel_odom_pub, "navsat/fix": self.navsat_pub,
-                "/tf": self.tf_pub}
-
-
     def _hold_until_connected(self) -> None:
         """Keep sim time at 0 until the graph is connected (``~wait_for_subscribers``, ``~sync_topics``).
 
@@ -176,15 +170,15 @@ class PybulletSimNode:
         timeout = self.params["start_timeout"]
         if timeout <= 0.0 or not (self.wanted_subscribers or self.sync_topics):
             return
-        publishers = self._publishers()
         imu = self._imu_message(0.0)
         deadline = time.monotonic() + timeout
         while not self.stopping and not rospy.core.is_shutdown():
             with self.lock:
                 missing = ["{} (not heard)".format(t) for t in self.pacer.unheard(self.sync_topics)]
-            missing += ["{} ({}/{} subscribers)".format(topic, publishers[topic].get_num_connections(), count)
-                        for topic, count in self.wanted_subscribers.items()
-                        if publishers[topic].get_num_connections() < count]
+            for topic, count in self.wanted_subscribers.items():
+                connected = self.publishers[topic].get_num_connections()
+                if connected < count:
+                    missing.append("{} ({}/{} subscribers)".format(topic, connected, count))
             # Published after the check as well: a subscriber that has just connected gets the t = 0 messages.
             self.clock_pub.publish(Clock(clock=_stamp(0.0)))
             self.imu_pub.publish(imu)
