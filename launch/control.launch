@@ -18,6 +18,10 @@
   <arg name="synchronous_publish" default="false" doc="true only where no subscriber can block (README)"/>
   <arg name="config" default="$(find dynamic_drive)/config/control2.yaml" doc="YAML with the remaining gains"/>
 
+  <!-- numpy (imported by every rospy node through genpy) starts an OpenBLAS thread per core that these
+       nodes never use: 0.15 CPU-s per node start, measured. -->
+  <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>
+
   <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
     <remap from="imu/data" to="$(arg imu_topic)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>

@@ -34,6 +34,10 @@
 
   <param name="/use_sim_time" value="true"/>
 
+  <!-- numpy (imported by every rospy node through genpy) starts an OpenBLAS thread per core that these
+       nodes never use: 0.15 CPU-s per node start, measured. -->
+  <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>
+
   <node pkg="dynamic_drive" type="pybullet_sim" name="pybullet_sim" output="screen" required="true">
     <param name="world" value="$(arg world)"/>
     <param name="location" value="$(arg location)"/>

@@ -51,3 +51,31 @@ def test_every_script_is_found_by_rosrun():
                                text=True, timeout=60).stdout.strip()
         assert found, script
         assert os.access(os.path.join(ROOT, "scripts", script), os.X_OK), script
+
+
+@pytest.mark.parametrize("launch_file", LAUNCH_FILES, ids=[os.path.basename(f) for f in LAUNCH_FILES])
+def test_launch_files_give_their_nodes_one_openblas_thread(launch_file, monkeypatch):
+    import roslaunch.config
+
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    config = roslaunch.config.load_config_default([launch_file], None)
+    ours = [node for node in config.nodes if node.package == "dynamic_drive"]
+    assert ours
+    for node in ours:
+        assert ("OPENBLAS_NUM_THREADS", "1") in node.env_args, node.name
+    # optenv: a user's own setting wins
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "4")
+    config = roslaunch.config.load_config_default([launch_file], None)
+    assert all(("OPENBLAS_NUM_THREADS", "4") in node.env_args for node in config.nodes
+               if node.package == "dynamic_drive")
+
+
+def test_campaign_graph_env_is_local_and_keeps_a_set_openblas(monkeypatch):
+    from dynamic_drive.nodes.experiments import local_graph_env
+
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    env = local_graph_env(12345, "/tmp/home")
+    assert env["ROS_MASTER_URI"] == "http://127.0.0.1:12345" and env["ROS_HOSTNAME"] == "localhost"
+    assert env["ROS_LOG_DIR"] == "/tmp/home/log" and env["OPENBLAS_NUM_THREADS"] == "1"
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "3")
+    assert local_graph_env(12345, "/tmp/home")["OPENBLAS_NUM_THREADS"] == "3"

@@ -121,9 +121,12 @@ def free_port() -> int:
 
 def local_graph_env(port: int, ros_home: str) -> Dict[str, str]:
     """This process's environment for a ROS graph of its own: master on 127.0.0.1:``port``, ROS_HOME and logs
-    in ``ros_home``. localhost keeps the graph independent of how the machine's hostname resolves."""
-    return dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
-                ROS_LOG_DIR=os.path.join(ros_home, "log"), ROS_HOSTNAME="localhost")
+    in ``ros_home``. localhost keeps the graph independent of how the machine's hostname resolves; one OpenBLAS
+    thread (unless set) spares roslaunch, which imports numpy, the thread pool that sim.launch spares its nodes."""
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:{}".format(port), ROS_HOME=ros_home,
+               ROS_LOG_DIR=os.path.join(ros_home, "log"), ROS_HOSTNAME="localhost")
+    env.setdefault("OPENBLAS_NUM_THREADS", "1")
+    return env
 
 
 def _stat_fields(pid: int) -> Optional[List[bytes]]:
