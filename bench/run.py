@@ -6,6 +6,7 @@ measurement starts with 1 s of warm-up that is not counted. Run it on an idle ma
 before and after is recorded with the results.
 """
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -21,7 +22,7 @@ import time
 import timeit
 from typing import Callable, Dict, List, Tuple
 
-from dynamic_drive.nodes.experiments import CAMPAIGN_RATES, NODE_DEFAULT_RATES, free_port, local_graph_env
+from dynamic_drive.nodes.experiments import CAMPAIGN_RATES, NODE_DEFAULT_RATES, free_port, local_graph_env, node_pids
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -32,6 +33,19 @@ def percentile(values: List[float], q: float) -> float:
         return float("nan")
     index = min(len(ordered) - 1, max(0, int(math.ceil(q / 100.0 * len(ordered))) - 1))
     return ordered[index]
+
+
+def cpu_ticks() -> Tuple[int, int]:
+    """(steal, total) clock ticks of all CPUs so far, from /proc/stat. Steal is time this VM wanted to run
+    but its hypervisor ran another guest: every wall-clock figure here stretches with it."""
+    with open("/proc/stat") as handle:
+        ticks = [int(value) for value in handle.readline().split()[1:9]]   # user .. steal
+    return ticks[7], sum(ticks)
+
+
+def steal_percent(before: Tuple[int, int], after: Tuple[int, int]) -> float:
+    total = after[1] - before[1]
+    return 100.0 * (after[0] - before[0]) / total if total > 0 else float("nan")
 
 
 def summary(values: List[float]) -> Dict[str, float]:
@@ -65,15 +79,19 @@ class Master:
 
 
 def node_pid(parent: subprocess.Popen, name: str) -> int:
-    """rosrun execs python: find the python process running `name` under the rosrun."""
+    """The process running node ``name`` started by ``parent``, from /proc: ``parent`` itself once rosrun has
+    exec'd the node, or a descendant (roslaunch's children). Never a node of the same name elsewhere on the
+    machine (another bench, a leftover of an interrupted one)."""
     deadline = time.time() + 20
     while time.time() < deadline:
-        out = subprocess.run(["pgrep", "-f", "dynamic_drive.*/{}( |$)".format(name)], stdout=subprocess.PIPE,
-                             text=True).stdout.split()
-        if out:
-            return int(out[-1])
+        candidates = node_pids(parent.pid)
+        with contextlib.suppress(OSError), open("/proc/{}/cmdline".format(parent.pid), "rb") as handle:
+            candidates[parent.pid] = handle.read()
+        for pid, command in sorted(candidates.items()):
+            if re.search(r"/{}(\x00|$)".format(re.escape(name)), command.decode(errors="replace")):
+                return pid
         time.sleep(0.2)
-    return parent.pid
+    raise RuntimeError("node {} did not start under process {}".format(name, parent.pid))
 
 
 def cpu_seconds(pid: int) -> float:
@@ -283,6 +301,7 @@ def main() -> None:
     parser.add_argument("--campaign-out", default="", help="keep that campaign's results in this folder")
     args = parser.parse_args()
     load_before = os.getloadavg()
+    ticks_started = cpu_ticks()
     started = time.time()
     results: Dict[str, object] = {}
     print("core ...", flush=True)
@@ -296,9 +315,11 @@ def main() -> None:
     print("stalled sensor ...", flush=True)
     stalls = repeat(lambda: bench_stall(max(9.0, args.seconds)), args.repeats)
     print("simulator ...", flush=True)
+    ticks_sim = cpu_ticks()
     physics = summary([bench_physics(20.0) for _ in range(args.repeats)])
     with_nodes = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES), args.repeats)
     campaign_rates = repeat(lambda: bench_sim_with_nodes(40.0, CAMPAIGN_RATES), args.repeats)
+    steal = {"simulator": steal_percent(ticks_sim, cpu_ticks())}
     print("offline replay ...", flush=True)
     replay_speed = summary([bench_replay() for _ in range(args.repeats)])
     results.update({
@@ -324,10 +345,13 @@ def main() -> None:
         results["campaign_full_wall_s"] = None   # not measured (--no-campaign)
     else:
         print("experiments --full (one run of the campaign) ...", flush=True)
+        ticks_campaign = cpu_ticks()
         results["campaign_full_wall_s"] = bench_campaign_full(args.campaign_out)
+        steal["campaign"] = steal_percent(ticks_campaign, cpu_ticks())
+    steal["whole_bench"] = steal_percent(ticks_started, cpu_ticks())
     results["machine"] = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
                           "python": platform.python_version(), "platform": platform.platform(),
-                          "load_before": load_before, "load_after": os.getloadavg(),
+                          "load_before": load_before, "load_after": os.getloadavg(), "steal_percent": steal,
                           "repeats": args.repeats, "window_s": args.seconds, "bench_wall_s": time.time() - started,
                           "warm_up": "1 s before each ROS window and 2000 calls before core timings, not counted"}
     with open(os.path.join(HERE, "results.json"), "w") as handle:
@@ -350,8 +374,10 @@ def render(results: Dict[str, object]) -> str:
         if key != "machine":
             lines.append("| `{}` | {} |".format(key, cell(value)))
     m = results["machine"]
-    lines.append("\n{} cores, Python {}, {}, {}; load before {:.2f}.".format(m["cores"], m["python"], m["platform"],
-                                                                           m["date"], m["load_before"][0]))
+    lines.append("\n{} cores, Python {}, {}, {}; load before {:.2f}; CPU time taken by the hypervisor (steal): "
+                 "{}.".format(m["cores"], m["python"], m["platform"], m["date"], m["load_before"][0],
+                              ", ".join("{} {:.0f} %".format(k.replace("_", " "), v)
+                                        for k, v in m["steal_percent"].items())))
     return "\n".join(lines)
 
 

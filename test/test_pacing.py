@@ -67,7 +67,7 @@ def test_node_pids_finds_the_launchers_descendants_and_running_sees_zombies():
         deadline = time.monotonic() + 10.0
         while len(found) < 2 and time.monotonic() < deadline:
             time.sleep(0.05)
-            found = experiments._node_pids(launcher.pid)
+            found = experiments.node_pids(launcher.pid)
         assert len(found) == 2 and launcher.pid not in found
         assert all(experiments._running(pid) for pid in found)
     finally:

@@ -139,7 +139,7 @@ def _stat_fields(pid: int) -> Optional[List[bytes]]:
     return stat[stat.rindex(b")") + 2:].split()   # the command name may hold spaces and parentheses
 
 
-def _node_pids(launcher: int) -> Dict[int, bytes]:
+def node_pids(launcher: int) -> Dict[int, bytes]:
     """The processes roslaunch ``launcher`` started (from /proc), with their command lines; not the master."""
     children: Dict[int, List[int]] = {}
     commands: Dict[int, bytes] = {}
@@ -336,7 +336,7 @@ class Runner:
             if not sim_ended.is_set():
                 continue
             if recorder is None:
-                nodes = _node_pids(proc.pid)
+                nodes = node_pids(proc.pid)
                 for pid in nodes:
                     with contextlib.suppress(ProcessLookupError):
                         os.kill(pid, signal.SIGINT)
