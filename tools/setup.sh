@@ -53,6 +53,7 @@ if [ ! -f "$DD_WS/devel/setup.bash" ] || [ "$(cat "$DD_WS/.build-hash" 2>/dev/nu
 else
   log "workspace: up to date ($DD_WS)"
 fi
+
 # 4. bytecode ----------------------------------------------------------------------------------------------
 # Where PYTHONDONTWRITEBYTECODE is set (this machine sets it), every node start compiled the package's modules
 # again: ~0.03 CPU-s per node, four nodes per campaign run. Compiled once here instead; Python checks each
