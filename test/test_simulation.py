@@ -58,6 +58,19 @@ def test_heightfield_surface_is_where_the_map_says_despite_bullet_centring():
         sim.close()
 
 
+def test_headless_heightfield_gets_no_render_mesh_but_still_collides():
+    # A visual mesh of the whole map cost 0.4-0.7 s of every headless start; only the GUI draws the terrain.
+    sim = Simulation(SimConfig(world="agriculture", **QUIET))
+    try:
+        visuals = pybullet.getVisualShapeData(sim.terrain_id, physicsClientId=sim.cid)
+        assert [v[2] for v in visuals] == [pybullet.GEOM_SPHERE]
+        x, y = 40.0, 95.0   # far from the start pose: the ray must meet the ground, not the robot
+        hit = pybullet.rayTest([x, y, 50.0], [x, y, -50.0], physicsClientId=sim.cid)[0]
+        assert hit[0] == sim.terrain_id and hit[3][2] == pytest.approx(sim.terrain.height_at(x, y), abs=0.02)
+    finally:
+        sim.close()
+
+
 def test_start_pose_sits_on_the_ground():
     for world, location in (("empty", "location1"), ("inspection", "location4"), ("agriculture", "location2")):
         sim = Simulation(SimConfig(world=world, location=location, **QUIET))

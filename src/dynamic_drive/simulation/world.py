@@ -116,7 +116,11 @@ class Simulation:
         # Bullet centres a heightfield on the middle of its height range: lift it back so z is the map's height.
         z_mid = (float(t.heights.min()) + float(t.heights.max())) / 2.0
         cx, cy = t.center
-        self.terrain_id = c.createMultiBody(0, shape, basePosition=[cx, cy, z_mid])
+        # Without a window nothing draws the terrain, but a body without a visual shape gets one made from its
+        # collision shape: a triangle mesh of the whole map for pybullet's software renderer, 0.4 s (inspection)
+        # to 0.7 s (agriculture) of every start. An invisible speck stands in for it; the physics is the same.
+        visual = -1 if self.config.gui else c.createVisualShape(c.GEOM_SPHERE, radius=0.001, rgbaColor=[0, 0, 0, 0])
+        self.terrain_id = c.createMultiBody(0, shape, baseVisualShapeIndex=visual, basePosition=[cx, cy, z_mid])
         c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
         if self.config.gui:
             c.changeVisualShape(self.terrain_id, -1, rgbaColor=[0.45, 0.6, 0.3, 1.0])
