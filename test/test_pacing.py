@@ -1,5 +1,6 @@
 """The simulator's pacing (simulation.pacing) and the campaign's process handling (nodes.experiments)."""
 import os
+import socket
 import subprocess
 import sys
 import time
@@ -83,3 +84,23 @@ def test_node_pids_finds_the_launchers_descendants_and_running_sees_zombies():
     assert os.path.exists("/proc/{}".format(zombie.pid)), "not reaped yet: a zombie"
     assert not experiments._running(zombie.pid)
     zombie.wait()
+
+
+def test_master_ports_are_below_the_ephemeral_range_free_and_never_repeat(monkeypatch):
+    experiments = pytest.importorskip("dynamic_drive.nodes.experiments")
+    low, _ = experiments.ephemeral_port_range()
+    ports = [experiments.free_port() for _ in range(50)]
+    assert len(set(ports)) == 50
+    assert all(experiments.MASTER_PORTS_FROM <= port < low and port != 11311 for port in ports)
+    # Two candidate ports, the first in use: the second is handed out, then (none left) an ephemeral one.
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as busy:
+        busy.bind(("127.0.0.1", 0))
+        taken = busy.getsockname()[1]
+        monkeypatch.setattr(experiments, "MASTER_PORTS_FROM", taken)
+        monkeypatch.setattr(experiments, "ephemeral_port_range", lambda: (taken + 2, 65535))
+        monkeypatch.setattr(experiments, "_ports_handed_out", set())
+        if not experiments._bindable(taken + 1):
+            pytest.skip("port {} is in use on this machine".format(taken + 1))
+        assert experiments.free_port() == taken + 1
+        fallback = experiments.free_port()
+        assert fallback not in (taken, taken + 1)

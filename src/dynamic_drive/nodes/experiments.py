@@ -11,6 +11,7 @@ import contextlib
 import io
 import json
 import os
+import random
 import shutil
 import signal
 import socket
@@ -20,7 +21,7 @@ import tempfile
 import threading
 import time
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Sequence, TextIO, Tuple
+from typing import Dict, List, Optional, Sequence, Set, TextIO, Tuple
 
 from dynamic_drive.analysis import RunSummary, load_summary, plot_runs, summarise, tables_markdown, write_summary
 from dynamic_drive.angles import yaw_from_quaternion
@@ -112,11 +113,52 @@ def _rates_text(rates: Dict[str, float]) -> str:
             "/clock {clock_rate:g} Hz".format(**rates))
 
 
-def free_port() -> int:
-    """A TCP port free on 127.0.0.1 now (for a run's ROS master)."""
+MASTER_PORTS_FROM = 20000    # masters take ports from here up to the kernel's ephemeral range
+_ports_handed_out: Set[int] = set()
+_ports_lock = threading.Lock()
+
+
+def ephemeral_port_range() -> Tuple[int, int]:
+    """The kernel's range for ports bound to 0 (/proc/sys/net/ipv4/ip_local_port_range)."""
+    try:
+        with open("/proc/sys/net/ipv4/ip_local_port_range") as handle:
+            low, high = (int(value) for value in handle.read().split())
+        return low, high
+    except (OSError, ValueError):
+        return 32768, 60999   # Linux's default
+
+
+def _bindable(port: int) -> bool:
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
+        try:
+            sock.bind(("127.0.0.1", port))
+        except OSError:
+            return False
+    return True
+
+
+def free_port() -> int:
+    """A TCP port for a run's ROS master: free on 127.0.0.1 now, never handed out twice by this process, and
+    below the kernel's ephemeral range.
+
+    Every node binds its XML-RPC and TCPROS servers to port 0, that is to a port of the ephemeral range: a
+    master port taken from there could be bound by another run's node before rosmaster starts (seen once in
+    74 runs: "Unable to start XML-RPC server, port ... is already in use", the run lost). Below the range
+    only a program asking for that very port can take it. 11311, a user's own roscore, is left alone.
+    """
+    low, _ = ephemeral_port_range()
+    candidates = [port for port in range(MASTER_PORTS_FROM, low) if port != 11311]
+    random.SystemRandom().shuffle(candidates)
+    with _ports_lock:
+        for port in candidates[:1000]:
+            if port not in _ports_handed_out and _bindable(port):
+                _ports_handed_out.add(port)
+                return port
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:   # no room below the range
+            sock.bind(("127.0.0.1", 0))
+            port = sock.getsockname()[1]
+        _ports_handed_out.add(port)
+        return port
 
 
 def local_graph_env(port: int, ros_home: str) -> Dict[str, str]:
