@@ -147,11 +147,10 @@ def free_port() -> int:
     only a program asking for that very port can take it. 11311, a user's own roscore, is left alone.
     """
     low, _ = ephemeral_port_range()
-    candidates = [port for port in range(MASTER_PORTS_FROM, low) if port != 11311]
-    random.SystemRandom().shuffle(candidates)
+    below = range(MASTER_PORTS_FROM, max(MASTER_PORTS_FROM, low))
     with _ports_lock:
-        for port in candidates[:1000]:
-            if port not in _ports_handed_out and _bindable(port):
+        for port in random.SystemRandom().sample(below, min(1000, len(below))):
+            if port != 11311 and port not in _ports_handed_out and _bindable(port):
                 _ports_handed_out.add(port)
                 return port
         with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:   # no room below the range
@@ -184,24 +183,23 @@ def _stat_fields(pid: int) -> Optional[List[bytes]]:
 def node_pids(launcher: int) -> Dict[int, bytes]:
     """The processes roslaunch ``launcher`` started (from /proc), with their command lines; not the master."""
     children: Dict[int, List[int]] = {}
-    commands: Dict[int, bytes] = {}
     for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        fields = _stat_fields(int(entry))
-        try:
-            with open("/proc/{}/cmdline".format(entry), "rb") as handle:
-                commands[int(entry)] = handle.read()
-        except OSError:   # exited meanwhile
-            continue
+        fields = _stat_fields(int(entry)) if entry.isdigit() else None
         if fields is not None:
             children.setdefault(int(fields[1]), []).append(int(entry))
-    found, todo = {}, list(children.get(launcher, []))
+    found: Dict[int, bytes] = {}
+    todo = list(children.get(launcher, []))
     while todo:
         pid = todo.pop()
-        found[pid] = commands.get(pid, b"")
         todo.extend(children.get(pid, []))
-    return {pid: command for pid, command in found.items() if b"rosmaster" not in command}
+        try:   # only the descendants' command lines are read
+            with open("/proc/{}/cmdline".format(pid), "rb") as handle:
+                command = handle.read()
+        except OSError:   # exited meanwhile
+            continue
+        if b"rosmaster" not in command:
+            found[pid] = command
+    return found
 
 
 def _running(pid: int) -> bool:

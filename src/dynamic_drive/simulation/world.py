@@ -104,25 +104,28 @@ class Simulation:
             # every run's start, and each sphere-wheel touched several of its triangles (16 contacts instead of
             # 4, a third of the step time).
             shape = c.createCollisionShape(c.GEOM_PLANE)
-            self.terrain_id = c.createMultiBody(0, shape, basePosition=[0.0, 0.0, float(t.heights.flat[0])])
-            c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
-            return
-        nx, ny = t.heights.shape
-        # pybullet reads the data row by row along x: index = i + j * nx for x index i and y index j.
-        data = t.heights.T.reshape(-1).tolist()
-        shape = c.createCollisionShape(c.GEOM_HEIGHTFIELD, meshScale=[t.cell, t.cell, 1.0], heightfieldData=data,
-                                       numHeightfieldRows=nx, numHeightfieldColumns=ny,
-                                       heightfieldTextureScaling=(nx - 1) / 2)
-        # Bullet centres a heightfield on the middle of its height range: lift it back so z is the map's height.
-        z_mid = (float(t.heights.min()) + float(t.heights.max())) / 2.0
-        cx, cy = t.center
-        # Without a window nothing draws the terrain, but a body without a visual shape gets one made from its
-        # collision shape: a triangle mesh of the whole map for pybullet's software renderer, 0.4 s (inspection)
-        # to 0.7 s (agriculture) of every start. An invisible speck stands in for it; the physics is the same.
-        visual = -1 if self.config.gui else c.createVisualShape(c.GEOM_SPHERE, radius=0.001, rgbaColor=[0, 0, 0, 0])
-        self.terrain_id = c.createMultiBody(0, shape, baseVisualShapeIndex=visual, basePosition=[cx, cy, z_mid])
+            position = [0.0, 0.0, float(t.heights.flat[0])]
+            visual = -1   # a plane's own visual is one quad
+        else:
+            nx, ny = t.heights.shape
+            # pybullet reads the data row by row along x: index = i + j * nx for x index i and y index j.
+            data = t.heights.T.reshape(-1).tolist()
+            shape = c.createCollisionShape(c.GEOM_HEIGHTFIELD, meshScale=[t.cell, t.cell, 1.0],
+                                           heightfieldData=data, numHeightfieldRows=nx, numHeightfieldColumns=ny,
+                                           heightfieldTextureScaling=(nx - 1) / 2)
+            # Bullet centres a heightfield on the middle of its height range: lift it back so z is the map's
+            # height.
+            cx, cy = t.center
+            position = [cx, cy, (float(t.heights.min()) + float(t.heights.max())) / 2.0]
+            # Without a window nothing draws the terrain, but a body without a visual shape gets one made from
+            # its collision shape: a triangle mesh of the whole map for pybullet's software renderer, 0.4 s
+            # (inspection) to 0.7 s (agriculture) of every start. An invisible speck stands in for it; the
+            # physics is the same.
+            visual = -1 if self.config.gui else c.createVisualShape(c.GEOM_SPHERE, radius=0.001,
+                                                                    rgbaColor=[0, 0, 0, 0])
+        self.terrain_id = c.createMultiBody(0, shape, baseVisualShapeIndex=visual, basePosition=position)
         c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
-        if self.config.gui:
+        if self.config.gui and not t.is_flat:
             c.changeVisualShape(self.terrain_id, -1, rgbaColor=[0.45, 0.6, 0.3, 1.0])
 
     def _make_robot(self) -> None:
