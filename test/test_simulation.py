@@ -7,9 +7,9 @@ import pytest
 
 from dynamic_drive.orientation import euler_from_quaternion
 from dynamic_drive.simulation.drive import DiffDriveController, Disturbance
-from dynamic_drive.simulation.robots import ROBOTS, urdf_dir, urdf_text
+from dynamic_drive.simulation.robots import ROBOTS, chassis_spheres, urdf_dir, urdf_text
 from dynamic_drive.simulation.sensors import GRAVITY, ImuNoise
-from dynamic_drive.simulation.terrain import available_worlds, load_world
+from dynamic_drive.simulation.terrain import available_worlds, build_terrain, load_world
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
 QUIET = dict(disturbance=Disturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
@@ -35,6 +35,61 @@ def test_shipped_urdfs_are_generated_from_the_specs():
     husky = ROBOTS["husky"]
     assert (husky.chassis_mass, husky.wheel_radius, husky.wheel_separation) == (46.034, 0.1651, 0.5708)
     assert ROBOTS["tracked"].total_mass == pytest.approx(875.0)
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_chassis_spheres_fill_the_box_without_gaps(robot):
+    spec = ROBOTS[robot]
+    spheres = chassis_spheres(spec)
+    half = [size / 2.0 for size in spec.chassis_size]
+    centre = (0.0, 0.0, spec.chassis_offset_z)
+    for axis in range(3):
+        coords = sorted({s[axis] for s in spheres})
+        radius = spheres[0][3]
+        # inside the box, reaching its faces, neighbours touching or overlapping
+        assert coords[0] - radius == pytest.approx(centre[axis] - half[axis])
+        assert coords[-1] + radius == pytest.approx(centre[axis] + half[axis])
+        assert all(b - a <= 2.0 * radius + 1e-9 for a, b in zip(coords, coords[1:]))
+    assert len(spheres) == len({s[:3] for s in spheres}) and "<box" not in urdf_text(spec).split("</visual>")[-1]
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_a_crest_between_the_tracks_high_centres_the_robot(robot):
+    # A 0.3 m ridge along the robot's axis, narrower than its track: the belly lands on it and the wheels hang.
+    # Without the chassis' collision spheres the robot would sit on its wheels, base_link one radius up.
+    ridge = build_terrain({"name": "ridge", "size": [6.0, 6.0], "cell": 0.05,
+                           "features": [{"type": "ridge", "angle": 0.0, "sigma": 0.08, "height": 0.3}],
+                           "locations": {"middle": {"x": 0.0, "y": 0.0}}})
+    sim = Simulation(SimConfig(world="ridge", robot=robot, **QUIET), terrain=ridge)
+    try:
+        drive(sim, 0.0, 0.0, 1.0)
+        assert sim.position()[2] > 0.3
+    finally:
+        sim.close()
+
+
+def test_driving_off_a_heightfield_is_noticed_but_a_plane_has_no_edge():
+    small = build_terrain({"name": "small", "size": [8.0, 8.0], "cell": 0.1,
+                           "features": [{"type": "plane", "grade_x": 0.02}],
+                           "locations": {"middle": {"x": 0.0, "y": 0.0}}})
+    assert small.contains(3.9, -3.9) and not small.contains(4.1, 0.0)
+    sim = Simulation(SimConfig(world="small", **QUIET), terrain=small)
+    try:
+        assert sim.on_terrain()
+        drive(sim, 1.0, 0.0, 3.0)
+        assert sim.on_terrain() and sim.position()[0] == pytest.approx(3.0, abs=0.2)
+        drive(sim, 1.0, 0.0, 1.5)
+        assert not sim.on_terrain()
+    finally:
+        sim.close()
+    flat = Simulation(SimConfig(world="empty", **QUIET))
+    try:
+        x0 = flat.position()[0]
+        pybullet.resetBasePositionAndOrientation(flat.robot_id, (flat.terrain.xs[-1] + 5.0, 0.0, 0.3), (0, 0, 0, 1),
+                                                 physicsClientId=flat.cid)
+        assert flat.position()[0] > x0 and flat.on_terrain()
+    finally:
+        flat.close()
 
 
 def test_every_world_loads_with_cells_smaller_than_the_wheels():

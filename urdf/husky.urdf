@@ -4,7 +4,21 @@
   <link name="base_link">
     <inertial><origin xyz="0 0 0.0600"/><mass value="46.034"/><inertia ixx="1.40376" ixy="0" ixz="0" iyy="3.89355" iyz="0" izz="4.99041"/></inertial>
     <visual><origin xyz="0 0 0.0600"/><geometry><box size="0.9874 0.5709 0.2"/></geometry><material name="yellow"><color rgba="0.9 0.75 0.1 1"/></material></visual>
-    <collision><origin xyz="0 0 0.0600"/><geometry><box size="0.9874 0.5709 0.2"/></geometry></collision>
+    <collision><origin xyz="-0.3937 -0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="-0.3937 0.0000 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="-0.3937 0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="-0.1969 -0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="-0.1969 0.0000 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="-0.1969 0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.0000 -0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.0000 0.0000 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.0000 0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.1969 -0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.1969 0.0000 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.1969 0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.3937 -0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.3937 0.0000 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
+    <collision><origin xyz="0.3937 0.1854 0.0600"/><geometry><sphere radius="0.1000"/></geometry></collision>
   </link>
   <link name="imu_link"><inertial><mass value="0.001"/><inertia ixx="1e-7" ixy="0" ixz="0" iyy="1e-7" iyz="0" izz="1e-7"/></inertial></link>
   <joint name="imu_joint" type="fixed"><parent link="base_link"/><child link="imu_link"/><origin xyz="0.19 0.0 0.149" rpy="0 0 0"/></joint>

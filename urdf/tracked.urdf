@@ -4,7 +4,12 @@
   <link name="base_link">
     <inertial><origin xyz="0 0 0.3000"/><mass value="763.000"/><inertia ixx="93.1496" ixy="0" ixz="0" iyy="255.739" iyz="0" izz="277.357"/></inertial>
     <visual><origin xyz="0 0 0.3000"/><geometry><box size="1.86 0.95 0.75"/></geometry><material name="yellow"><color rgba="0.9 0.75 0.1 1"/></material></visual>
-    <collision><origin xyz="0 0 0.3000"/><geometry><box size="1.86 0.95 0.75"/></geometry></collision>
+    <collision><origin xyz="-0.5550 -0.1000 0.3000"/><geometry><sphere radius="0.3750"/></geometry></collision>
+    <collision><origin xyz="-0.5550 0.1000 0.3000"/><geometry><sphere radius="0.3750"/></geometry></collision>
+    <collision><origin xyz="0.0000 -0.1000 0.3000"/><geometry><sphere radius="0.3750"/></geometry></collision>
+    <collision><origin xyz="0.0000 0.1000 0.3000"/><geometry><sphere radius="0.3750"/></geometry></collision>
+    <collision><origin xyz="0.5550 -0.1000 0.3000"/><geometry><sphere radius="0.3750"/></geometry></collision>
+    <collision><origin xyz="0.5550 0.1000 0.3000"/><geometry><sphere radius="0.3750"/></geometry></collision>
   </link>
   <link name="imu_link"><inertial><mass value="0.001"/><inertia ixx="1e-7" ixy="0" ixz="0" iyy="1e-7" iyz="0" izz="1e-7"/></inertial></link>
   <joint name="imu_joint" type="fixed"><parent link="base_link"/><child link="imu_link"/><origin xyz="0.0 0.0 0.45" rpy="0 0 0"/></joint>

@@ -286,7 +286,8 @@ class Runner:
             shutil.rmtree(ros_home, ignore_errors=True)
             return summary
         sim_ended = threading.Event()
-        reader = threading.Thread(target=self._copy_log, args=(proc, log, sim_ended), daemon=True)
+        sim_errors: List[str] = []
+        reader = threading.Thread(target=self._copy_log, args=(proc, log, sim_ended, sim_errors), daemon=True)
         reader.start()
         with self.lock:
             self.processes[spec.name] = proc
@@ -305,6 +306,8 @@ class Runner:
             summary.wall_s = time.monotonic() - started
             if self.interrupted and not summary.error:
                 summary.error = "interrupted"
+            if sim_errors and not summary.error:
+                summary.error = sim_errors[0]
             self._finish_bag(bag)
             if not os.path.exists(bag):
                 summary.error = summary.error or "no bag written (see {})".format(log_path)
@@ -345,11 +348,14 @@ class Runner:
             cleanup.join()
 
     @staticmethod
-    def _copy_log(proc: subprocess.Popen, log: TextIO, sim_ended: threading.Event) -> None:
-        """roslaunch's output into the run's log; flags the simulator's exit (it is the run's required node)."""
+    def _copy_log(proc: subprocess.Popen, log: TextIO, sim_ended: threading.Event, sim_errors: List[str]) -> None:
+        """roslaunch's output into the run's log; flags the simulator's exit (it is the run's required node)
+        and collects the errors that spoil the run (the robot left the map) into ``sim_errors``."""
         try:
             for line in io.TextIOWrapper(proc.stdout, errors="replace"):
                 log.write(line)
+                if "pybullet_sim: the robot left the" in line:
+                    sim_errors.append(line.split("pybullet_sim: ", 1)[1].strip())
                 if "pybullet_sim: simulated" in line or "REQUIRED process [pybullet_sim" in line:
                     sim_ended.set()   # its closing log line, or roslaunch's word that it died
         except ValueError:   # the log was closed: a node outlived roslaunch and still holds the pipe

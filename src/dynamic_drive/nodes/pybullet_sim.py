@@ -4,6 +4,7 @@ Publishes (relative names, as the real Husky's): ``imu/data`` (sensor_msgs/Imu),
 and ``husky_velocity_controller/odom`` (nav_msgs/Odometry), ``navsat/fix`` (sensor_msgs/NavSatFix), ``/tf``
 (odom -> base_link from wheel odometry), ``/clock``; ``~start_pose`` (geometry_msgs/PoseStamped, latched).
 Subscribes ``cmd_vel`` (geometry_msgs/Twist). All physics is in :mod:`dynamic_drive.simulation.world`.
+If the robot drives off the edge of a heightfield world, the node logs an error and exits with status 1.
 
 The stepping loop below is the clock source of the whole graph (nothing can wait on /clock here); with
 ``~real_time_factor`` > 0 it sleeps on the wall clock to pace itself, with 0 it runs flat out.
@@ -11,6 +12,7 @@ The stepping loop below is the clock source of the whole graph (nothing can wait
 import math
 import random
 import struct
+import sys
 import threading
 import time
 from typing import Dict
@@ -133,6 +135,7 @@ class PybulletSimNode:
         self.pacer = InputPacer(p["max_lag"])
         self.rejected_cmds = 0
         self.stopping = False
+        self.left_terrain = False
         self.header_checked = {}
         # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
         # that cost the stepping loop ~0.3 ms per message (measured: half the simulator's time). Writing
@@ -263,8 +266,10 @@ class PybulletSimNode:
         wall_start = time.monotonic()
         while not self.stopping and not rospy.core.is_shutdown():
             self._wait_for_inputs()   # flat out, do not outrun the nodes in the loop (see simulation.pacing)
-            with self.lock:
-                cmd, self.pending_cmd = self.pending_cmd, None
+            cmd = None
+            if self.pending_cmd is not None:   # peeked without the lock: most steps have no new command
+                with self.lock:
+                    cmd, self.pending_cmd = self.pending_cmd, None
             if cmd is not None and not sim.set_cmd_vel(*cmd):
                 self.rejected_cmds += 1
                 rospy.logwarn_throttle(5.0, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
@@ -285,12 +290,19 @@ class PybulletSimNode:
             if p["duration"] and now >= p["duration"]:
                 rospy.loginfo("pybullet_sim: duration %.1f s reached", p["duration"])
                 break
-            if p["end_distance"] and end_at is None and sim.steps % 24 == 0:
-                x, y, _ = sim.position()
-                along = abs(along_line(x, y, (start.x, start.y, start.yaw)))
-                if along >= p["end_distance"]:
-                    end_at = now + p["end_settle"]
-                    rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)
+            if sim.steps % 24 == 0:   # every 0.1 s at the default physics rate
+                if not sim.on_terrain():
+                    x, y, _ = sim.position()
+                    rospy.logerr("pybullet_sim: the robot left the %s map at (%.1f, %.1f), t = %.1f s; stopping "
+                                 "(a heightfield world ends at its edge)", p["world"], x, y, now)
+                    self.left_terrain = True
+                    break
+                if p["end_distance"] and end_at is None:
+                    x, y, _ = sim.position()
+                    along = abs(along_line(x, y, (start.x, start.y, start.yaw)))
+                    if along >= p["end_distance"]:
+                        end_at = now + p["end_settle"]
+                        rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)
             if end_at is not None and now >= end_at:
                 break
             if rtf > 0.0:
@@ -384,4 +396,7 @@ def main() -> None:
     import rospy.impl.simtime
     rospy.impl.simtime._is_use_simtime = lambda: False
     rospy.init_node("pybullet_sim")
-    PybulletSimNode().run()
+    node = PybulletSimNode()
+    node.run()
+    if node.left_terrain:
+        sys.exit(1)   # the run did not end as asked: roslaunch reports the exit code

@@ -8,7 +8,11 @@ z up; ``imu_link`` fixed on it. Masses in kg, lengths in m.
   placeholders (50 kg in all), whose wheel radius is 0.17775 m and whose IMU joint does not resolve.
 Wheels collide as spheres of the wheel radius and are fixed to the chassis: the simulator applies tyre
 forces at their contacts (see world.Simulation._apply_wheels), so pybullet can merge the robot into one rigid
-body (twice as fast), and RViz needs no joint_states for it.
+body (twice as fast), and RViz needs no joint_states for it. The chassis looks like its box but collides as a
+grid of touching spheres inscribed in it (:func:`chassis_spheres`): Bullet tests a box against every terrain
+triangle under its tilted bounding box, a quarter of each physics step on a slope, although no campaign run
+ever put load on the chassis; a sphere clear of the ground costs next to nothing, and the grid still catches
+a crest under the belly or a robot on its side.
 
 * ``tracked``: a slope mower shaped like the thesis's target machine, the Green Climber LV400 Pro (Table 1:
   1860 x 1570 x 1110 mm, 875 kg). Each track is modelled as seven road wheels driven at one speed.
@@ -74,6 +78,23 @@ def _box_inertia(mass: float, x: float, y: float, z: float) -> str:
     return f'<inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/>'
 
 
+def chassis_spheres(spec: RobotSpec) -> List[Tuple[float, float, float, float]]:
+    """(x, y, z, radius) in base_link of the spheres the chassis collides as, in m.
+
+    Radius: half the box's smallest side. Centres on a grid over the box, inset by the radius, neighbours at most
+    one diameter apart (so they touch or overlap), in as many layers as the height needs (one for both robots).
+    """
+    sizes = spec.chassis_size
+    radius = min(sizes) / 2.0
+    centre = (0.0, 0.0, spec.chassis_offset_z)
+    axes = []
+    for size, middle in zip(sizes, centre):
+        span = size - 2.0 * radius
+        count = int(math.ceil(span / (2.0 * radius) - 1e-9)) + 1
+        axes.append([middle - span / 2.0 + span * i / max(count - 1, 1) for i in range(count)])
+    return [(x, y, z, radius) for x in axes[0] for y in axes[1] for z in axes[2]]
+
+
 def urdf_text(spec: RobotSpec) -> str:
     """The URDF of ``spec`` (inertias from the primitives)."""
     sx, sy, sz = spec.chassis_size
@@ -89,7 +110,10 @@ def urdf_text(spec: RobotSpec) -> str:
         f'    <inertial><origin xyz="0 0 {spec.chassis_offset_z:.4f}"/><mass value="{spec.chassis_mass:.3f}"/>'
         f"{_box_inertia(spec.chassis_mass, sx, sy, sz)}</inertial>",
         f'    <visual>{box}<material name="yellow"><color rgba="0.9 0.75 0.1 1"/></material></visual>',
-        f"    <collision>{box}</collision>",
+    ] + [
+        f'    <collision><origin xyz="{x:.4f} {y:.4f} {z:.4f}"/><geometry><sphere radius="{radius:.4f}"/></geometry>'
+        "</collision>" for x, y, z, radius in chassis_spheres(spec)
+    ] + [
         "  </link>",
         '  <link name="imu_link"><inertial><mass value="0.001"/>'
         '<inertia ixx="1e-7" ixy="0" ixz="0" iyy="1e-7" iyz="0" izz="1e-7"/></inertial></link>',

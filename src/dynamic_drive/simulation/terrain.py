@@ -67,6 +67,10 @@ class Terrain:
     def center(self) -> Tuple[float, float]:
         return float((self.xs[0] + self.xs[-1]) / 2.0), float((self.ys[0] + self.ys[-1]) / 2.0)
 
+    def contains(self, x: float, y: float) -> bool:
+        """Whether world (x, y) (m) is over the map."""
+        return bool(self.xs[0] <= x <= self.xs[-1] and self.ys[0] <= y <= self.ys[-1])
+
     def height_at(self, x: float, y: float) -> float:
         """Bilinear height (m) at world (x, y); clamped at the map's edge."""
         fx = float(np.clip((x - self.xs[0]) / self.cell, 0.0, len(self.xs) - 1.000001))

@@ -257,6 +257,12 @@ class Simulation:
     def yaw(self) -> float:
         return yaw_from_quaternion(*self.orientation())
 
+    def on_terrain(self) -> bool:
+        """Whether base_link is still over the map. A heightfield ends at the map's edge and the robot falls
+        off it; the flat world's plane has no edge."""
+        x, y, _ = self.position()
+        return self.terrain.is_flat or self.terrain.contains(x, y)
+
     def velocity(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
         """(linear, angular) velocity of the base (at its centre of mass) in the world frame, m/s and rad/s."""
         linear, angular = pybullet.getBaseVelocity(self.robot_id, physicsClientId=self.cid)
