@@ -201,17 +201,25 @@ def bench_physics(seconds: float) -> float:
         sim.close()
 
 
-def bench_sim_with_nodes(seconds: float, rates: Dict[str, float]) -> Dict[str, float]:
+def bench_sim_with_nodes(seconds: float, rates: Dict[str, float], extra: Tuple[str, ...] = (),
+                         pinned: bool = False) -> Dict[str, float]:
     """The simulator flat out with euler_angles and control2 (line mode) on the inspection world, at ``rates``
-    (sim.launch args). CPU: every process of the launch (they are all reaped children of this one), per sim s."""
+    (sim.launch args), plus the launch args ``extra``. ``pinned``: the simulator alone on the first CPU this
+    process may use, roslaunch and every other process of the graph on the others (README's recipe).
+    CPU: every process of the launch (they are all reaped children of this one), per sim s."""
     port = free_port()
     home = tempfile.mkdtemp(prefix="dd_bench_")
     env = local_graph_env(port, home)
+    prefix: List[str] = []
+    if pinned:
+        cpus = sorted(os.sched_getaffinity(0))
+        prefix = ["taskset", "-c", ",".join(str(c) for c in cpus[1:]), "chrt", "--batch", "0"]
+        extra = extra + ("sim_cpus:={}".format(cpus[0]),)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    proc = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", "world:=inspection",
-                             "location:=location4", "mode:=line", "speed:=1.0", "real_time_factor:=0",
-                             "duration:={}".format(seconds)]
-                            + ["{}:={:g}".format(name, rate) for name, rate in sorted(rates.items())],
+    proc = subprocess.Popen(prefix + ["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", "world:=inspection",
+                                      "location:=location4", "mode:=line", "speed:=1.0", "real_time_factor:=0",
+                                      "duration:={}".format(seconds)]
+                            + ["{}:={:g}".format(name, rate) for name, rate in sorted(rates.items())] + list(extra),
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     rss = float("nan")
     pid = node_pid(proc, "pybullet_sim")
@@ -318,6 +326,11 @@ def main() -> None:
     ticks_sim = cpu_ticks()
     physics = summary([bench_physics(20.0) for _ in range(args.repeats)])
     with_nodes = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES), args.repeats)
+    # The same without sim.launch's flat-out SCHED_BATCH for the nodes, and pinned (needs a second CPU).
+    normal_scheduling = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES, ("batch_nodes:=false",)),
+                               args.repeats)
+    pinned = (repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES, pinned=True), args.repeats)
+              if len(os.sched_getaffinity(0)) > 1 else {"rtf": None})
     campaign_rates = repeat(lambda: bench_sim_with_nodes(40.0, CAMPAIGN_RATES), args.repeats)
     steal = {"simulator": steal_percent(ticks_sim, cpu_ticks())}
     print("offline replay ...", flush=True)
@@ -335,6 +348,8 @@ def main() -> None:
         "stall_zero_twist_ms": {"p50": stalls["p50_ms"], "max": stalls["max_ms"], "stalls": stalls["stalls"],
                                 "stopped": stalls["stopped"]},
         "sim_rtf_physics_only": physics, "sim_rtf_inspection": with_nodes["rtf"],
+        "sim_rtf_inspection_normal_scheduling": normal_scheduling["rtf"],
+        "sim_rtf_inspection_pinned": pinned["rtf"],
         "sim_rtf_inspection_campaign_rates": campaign_rates["rtf"],
         "graph_cpu_s_per_sim_s": {"node_rates": with_nodes["cpu_s_per_sim_s"],
                                   "campaign_rates": campaign_rates["cpu_s_per_sim_s"]},

@@ -17,12 +17,13 @@
   <arg name="sensor_timeout" default="0.2"/>
   <arg name="synchronous_publish" default="false" doc="true only where no subscriber can block (README)"/>
   <arg name="config" default="$(find dynamic_drive)/config/control2.yaml" doc="YAML with the remaining gains"/>
+  <arg name="launch_prefix" default="" doc="prefix of both nodes' command lines (sim.launch: chrt --batch 0 when flat out)"/>
 
   <!-- numpy (imported by every rospy node through genpy) starts an OpenBLAS thread per core that these
        nodes never use: 0.15 CPU-s per node start, measured. -->
   <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>
 
-  <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
+  <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen" launch-prefix="$(arg launch_prefix)">
     <remap from="imu/data" to="$(arg imu_topic)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
     <param name="deadband" value="$(arg deadband)"/>
@@ -30,7 +31,8 @@
     <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
   </node>
 
-  <node pkg="dynamic_drive" type="control2" name="control2" output="screen" required="false">
+  <node pkg="dynamic_drive" type="control2" name="control2" output="screen" required="false"
+        launch-prefix="$(arg launch_prefix)">
     <rosparam command="load" file="$(arg config)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>

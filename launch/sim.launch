@@ -31,6 +31,15 @@
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
   <arg name="yaw_rate_bias" default="7.8e-4" doc="rad/s; calibrated to the thesis's Teleop drift (README)"/>
   <arg name="traction_asymmetry" default="0.0"/>
+  <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
+       the simulator's own core and lets preempt it. SCHED_BATCH nodes never preempt on wakeup (they wait for
+       the other core or the next tick): 17.3x -> 19.8x real time on the inspection world, 2 cores (README). -->
+  <arg name="batch_nodes" default="$(eval float(arg('real_time_factor')) == 0)"
+       doc="run every node but the simulator SCHED_BATCH (default: when real_time_factor is 0)"/>
+  <arg name="node_launch_prefix" default="$(eval 'chrt --batch 0' if arg('batch_nodes') else '')"
+       doc="prefix of every node but the simulator (default: chrt --batch 0 if batch_nodes)"/>
+  <arg name="sim_cpus" default="" doc="CPU list (taskset -c) for the simulator alone, e.g. 0; start roslaunch on
+       the other CPUs (taskset -c 1 roslaunch ...) so that no other process of the graph runs there (README)"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -38,7 +47,8 @@
        nodes never use: 0.15 CPU-s per node start, measured. -->
   <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>
 
-  <node pkg="dynamic_drive" type="pybullet_sim" name="pybullet_sim" output="screen" required="true">
+  <node pkg="dynamic_drive" type="pybullet_sim" name="pybullet_sim" output="screen" required="true"
+        launch-prefix="$(eval ('taskset -c ' + str(arg('sim_cpus'))) if str(arg('sim_cpus')) else '')">
     <param name="world" value="$(arg world)"/>
     <param name="location" value="$(arg location)"/>
     <param name="robot" value="$(arg robot)"/>
@@ -75,22 +85,26 @@
     <arg name="rate" value="$(arg control_rate)"/>
     <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <arg name="synchronous_publish" value="true"/>
+    <arg name="launch_prefix" value="$(arg node_launch_prefix)"/>
   </include>
 
   <group unless="$(arg controller)">
-    <node pkg="dynamic_drive" type="constant_cmd_vel" name="teleop" output="screen">
+    <node pkg="dynamic_drive" type="constant_cmd_vel" name="teleop" output="screen"
+          launch-prefix="$(arg node_launch_prefix)">
       <param name="speed" value="$(arg speed)"/>
       <param name="duration" value="$(arg teleop_duration)"/>
       <param name="distance" value="$(arg distance)"/>
       <remap from="odom" to="odometry/ground_truth"/>
     </node>
     <!-- euler_angles runs in Teleop too, so both kinds of run record the same topics. -->
-    <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen">
+    <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen"
+          launch-prefix="$(arg node_launch_prefix)">
       <param name="deadband" value="$(arg deadband)"/>
       <param name="synchronous_publish" value="true"/>
     </node>
   </group>
 
   <node if="$(eval arg('record') != '')" pkg="rosbag" type="record" name="record" output="log"
+        launch-prefix="$(arg node_launch_prefix)"
         args="-O $(arg record) /imu/data /cmd_vel /euler_angles /yaw_initial /control2/state /odometry/ground_truth /pybullet_sim/start_pose"/>
 </launch>

@@ -79,3 +79,33 @@ def test_campaign_graph_env_is_local_and_keeps_a_set_openblas(monkeypatch):
     assert env["ROS_LOG_DIR"] == "/tmp/home/log" and env["OPENBLAS_NUM_THREADS"] == "1"
     monkeypatch.setenv("OPENBLAS_NUM_THREADS", "3")
     assert local_graph_env(12345, "/tmp/home")["OPENBLAS_NUM_THREADS"] == "3"
+
+
+def _sim_launch_nodes(monkeypatch, *args):
+    import roslaunch.config
+
+    monkeypatch.setattr("sys.argv", ["roslaunch"] + list(args))
+    config = roslaunch.config.load_config_default([os.path.join(ROOT, "launch", "sim.launch")], None)
+    return {node.name: node for node in config.nodes}
+
+
+@pytest.mark.parametrize("controller", ["true", "false"])
+def test_flat_out_the_nodes_run_sched_batch_and_only_the_simulator_may_be_pinned(monkeypatch, controller):
+    paced = _sim_launch_nodes(monkeypatch, "controller:=" + controller, "record:=/tmp/x.bag")
+    assert len(paced) == 4 and not any(node.launch_prefix for node in paced.values())
+    flat_out = _sim_launch_nodes(monkeypatch, "controller:=" + controller, "record:=/tmp/x.bag", "real_time_factor:=0")
+    assert not flat_out["pybullet_sim"].launch_prefix
+    assert all(node.launch_prefix == "chrt --batch 0" for name, node in flat_out.items() if name != "pybullet_sim")
+    pinned = _sim_launch_nodes(monkeypatch, "controller:=" + controller, "real_time_factor:=0", "sim_cpus:=0",
+                               "batch_nodes:=false")
+    assert pinned["pybullet_sim"].launch_prefix == "taskset -c 0"
+    assert not any(node.launch_prefix for name, node in pinned.items() if name != "pybullet_sim")
+    assert _sim_launch_nodes(monkeypatch, "sim_cpus:=2,3")["pybullet_sim"].launch_prefix == "taskset -c 2,3"
+    custom = _sim_launch_nodes(monkeypatch, "node_launch_prefix:=nice -n 5")
+    assert custom["control2"].launch_prefix == custom["euler_angles"].launch_prefix == "nice -n 5"
+
+
+def test_the_launch_prefixes_exist_here():
+    for tool in ("chrt", "taskset"):
+        assert shutil.which(tool), tool
+    subprocess.run(["chrt", "--batch", "0", "true"], check=True, timeout=10)
