@@ -38,6 +38,11 @@ class SimConfig:
     friction: float = 1.0               # ground-wheel friction coefficient (traction and side grip limits)
     slip_velocity: float = 0.05         # m/s of slip at which a wheel's force reaches friction * load
     solver_iterations: int = 10         # Bullet's default 50 costs 2x the time for no visible difference here
+    # Bullet makes contacts this far (m) before surfaces touch. Its 0.02 gave each wheel sphere speculative
+    # contacts with 3-4 neighbouring heightfield triangles (14-16 a step for the 2-4 that carry load): 11 % of
+    # every step. 5 mm is more than a wheel closes in one 240 Hz step below 1.2 m/s; a faster impact is caught
+    # a little inside the ground and pushed out by Bullet's penetration recovery.
+    contact_threshold: float = 0.005
     disturbance: Disturbance = field(default_factory=Disturbance)
     imu_noise: ImuNoise = field(default_factory=ImuNoise)
     start: Optional[Tuple[float, float, float]] = None   # (x, y, yaw) instead of the location's
@@ -85,7 +90,7 @@ class Simulation:
         self.cid = c._client   # hot paths call pybullet directly: BulletClient's __getattr__ costs ~10 us a call
         c.resetSimulation()
         c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=config.solver_iterations,
-                                    deterministicOverlappingPairs=1)
+                                    deterministicOverlappingPairs=1, contactBreakingThreshold=config.contact_threshold)
         c.setGravity(0.0, 0.0, -9.80665)
         self._make_terrain()
         self._make_robot()
