@@ -12,7 +12,7 @@ body (twice as fast), and RViz needs no joint_states for it. The chassis looks l
 grid of touching spheres inscribed in it (:func:`chassis_spheres`): Bullet tests a box against every terrain
 triangle under its tilted bounding box, a quarter of each physics step on a slope, although no campaign run
 ever put load on the chassis; a sphere clear of the ground costs next to nothing, and the grid still catches
-a crest under the belly or a robot on its side.
+a crest under the belly (tested: the robot is high-centred on a ridge between its tracks).
 
 * ``tracked``: a slope mower shaped like the thesis's target machine, the Green Climber LV400 Pro (Table 1:
   1860 x 1570 x 1110 mm, 875 kg). Each track is modelled as seven road wheels driven at one speed.

@@ -71,6 +71,7 @@ class Simulation:
         self.config = config
         self.terrain = terrain or load_world(config.world)
         self.robot = ROBOTS[config.robot]
+        self._flat = self.terrain.is_flat   # a plane, not a heightfield (is_flat scans the map: 0.14 ms)
         self.dt = 1.0 / config.physics_rate
         self.time = 0.0
         self.steps = 0
@@ -104,7 +105,7 @@ class Simulation:
     # -- construction --------------------------------------------------------------------------------------
     def _make_terrain(self) -> None:
         t, c = self.terrain, self.client
-        if t.is_flat:
+        if self._flat:
             # A plane, not a heightfield of equal heights: building the heightfield's accelerator took 1 s of
             # every run's start, and each sphere-wheel touched several of its triangles (16 contacts instead of
             # 4, a third of the step time).
@@ -130,7 +131,7 @@ class Simulation:
                                                                     rgbaColor=[0, 0, 0, 0])
         self.terrain_id = c.createMultiBody(0, shape, baseVisualShapeIndex=visual, basePosition=position)
         c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
-        if self.config.gui and not t.is_flat:
+        if self.config.gui and not self._flat:
             c.changeVisualShape(self.terrain_id, -1, rgbaColor=[0.45, 0.6, 0.3, 1.0])
 
     def _make_robot(self) -> None:
@@ -265,8 +266,10 @@ class Simulation:
     def on_terrain(self) -> bool:
         """Whether base_link is still over the map. A heightfield ends at the map's edge and the robot falls
         off it; the flat world's plane has no edge."""
+        if self._flat:
+            return True
         x, y, _ = self.position()
-        return self.terrain.is_flat or self.terrain.contains(x, y)
+        return self.terrain.contains(x, y)
 
     def velocity(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
         """(linear, angular) velocity of the base (at its centre of mass) in the world frame, m/s and rad/s."""
