@@ -33,7 +33,7 @@
   <arg name="traction_asymmetry" default="0.0"/>
   <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
        the simulator's own core and lets preempt it. SCHED_BATCH nodes never preempt on wakeup (they wait for
-       the other core or the next tick): 17.9x -> 19.5x real time on the inspection world, 2 cores (README). -->
+       the other core or the next tick): 18.5x -> 20.2x real time on the inspection world, 2 cores (README). -->
   <arg name="batch_nodes" default="$(eval float(arg('real_time_factor')) == 0)"
        doc="run every node but the simulator SCHED_BATCH (default: when real_time_factor is 0)"/>
   <arg name="node_launch_prefix" default="$(eval 'chrt --batch 0' if arg('batch_nodes') else '')"
