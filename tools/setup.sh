@@ -25,13 +25,19 @@ fi
 
 # 2. venv --------------------------------------------------------------------------------------------------
 mkdir -p "$DD_CACHE"
-req_hash=$( (cat "$DD_ROOT/requirements.txt"; /usr/bin/python3 --version) | sha1sum | cut -c1-16)
+req_hash=$( (cat "$DD_ROOT/requirements.txt" "$DD_ROOT/requirements-dev.txt"; /usr/bin/python3 --version) | sha1sum | cut -c1-16)
 if [ ! -x "$DD_VENV/bin/python" ] || [ "$(cat "$DD_VENV/.requirements-hash" 2>/dev/null)" != "$req_hash" ]; then
   log "venv: $DD_VENV"
   [ -x "$DD_VENV/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$DD_VENV"
-  # pybullet has wheels for a few Pythons only; elsewhere (3.13) pip compiles it, which takes minutes.
-  # pip's own cache (~/.cache/pip) keeps the built wheel for the next venv.
-  "$DD_VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$DD_ROOT/requirements.txt"
+  # pybullet has wheels for a few Pythons only; elsewhere (Debian 13's 3.13) pip compiles it, which takes
+  # minutes. GCC 14 makes -Wincompatible-pointer-types an error, which pybullet's C source trips (numpy's
+  # PyArray_DATA gets a PyObject *): keep it a warning, for this build alone. pip's own cache
+  # (~/.cache/pip/wheels) keeps the built wheel, so a later venv installs it in seconds.
+  pybullet_requirement=$(grep -E '^pybullet\b' "$DD_ROOT/requirements.txt" | sed 's/[[:space:]]*#.*//')
+  CFLAGS="${CFLAGS:-} -Wno-error=incompatible-pointer-types" \
+    "$DD_VENV/bin/python" -m pip install -q --disable-pip-version-check "$pybullet_requirement"
+  "$DD_VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$DD_ROOT/requirements.txt" \
+    -r "$DD_ROOT/requirements-dev.txt"
   echo "$req_hash" > "$DD_VENV/.requirements-hash"
 else
   log "venv: up to date ($DD_VENV)"
