@@ -52,6 +52,13 @@ for fs in proc sys dev dev/pts; do
   mounted+=("$root/$fs")
 done
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# Behind a TLS-inspecting proxy pip needs the host's CA bundle (PIP_CERT, or the system's): hand it over.
+host_ca=${PIP_CERT:-/etc/ssl/certs/ca-certificates.crt}
+pip_cert=
+if [ -f "$host_ca" ]; then
+  cp "$host_ca" "$root/etc/ssl/host-ca-bundle.crt"
+  pip_cert=PIP_CERT=/etc/ssl/host-ca-bundle.crt
+fi
 
 say "clone of $(git -C "$repo" rev-parse --short HEAD) into /root/dynamic_drive"
 rm -rf "$root/root/dynamic_drive"
@@ -60,7 +67,7 @@ git clone -q --no-local "$repo" "$root/root/dynamic_drive"
 # What runs inside: a clean environment, as a login would give (no host venv, no pyenv, no ROS variables).
 inside() {
   chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-    LANG=C.UTF-8 TERM=dumb bash -c "cd /root/dynamic_drive && $1" >> "$log" 2>&1
+    LANG=C.UTF-8 TERM=dumb $pip_cert bash -c "cd /root/dynamic_drive && $1" >> "$log" 2>&1
 }
 timed() {   # timed NAME COMMAND: runs COMMAND inside, prints its wall seconds
   local start end
