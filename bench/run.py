@@ -22,7 +22,8 @@ import time
 import timeit
 from typing import Callable, Dict, List, Tuple
 
-from dynamic_drive.nodes.experiments import CAMPAIGN_RATES, NODE_DEFAULT_RATES, free_port, local_graph_env, node_pids
+from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -158,7 +159,7 @@ def bench_stall(seconds: float) -> Dict[str, float]:
 
 
 def bench_core() -> Dict[str, float]:
-    from dynamic_drive.heading_control import StraightLineController, default_config
+    from dynamic_drive.heading_control import ControlConfig, StraightLineController
     from dynamic_drive.orientation import OrientationFilter
 
     core = OrientationFilter()
@@ -169,7 +170,7 @@ def bench_core() -> Dict[str, float]:
         clock[0] += 0.001
         core.on_imu(q[0], q[1], q[2], q[3], 0.0, clock[0])
 
-    controller = StraightLineController(default_config(mode="line"))
+    controller = StraightLineController(ControlConfig(mode="line"))
     controller.set_yaw_initial(0.0)
 
     def tick() -> None:
@@ -205,7 +206,7 @@ def bench_sim_with_nodes(seconds: float, rates: Dict[str, float], extra: Tuple[s
                          pinned: bool = False) -> Dict[str, float]:
     """The simulator flat out with euler_angles and control2 (line mode) on the inspection world, at ``rates``
     (sim.launch args), plus the launch args ``extra``. ``pinned``: the simulator alone on the first CPU this
-    process may use, roslaunch and every other process of the graph on the others (README's recipe).
+    process may use, roslaunch and every other process of the graph on the others (docs/simulator.md's recipe).
     CPU: every process of the launch (they are all reaped children of this one), per sim s."""
     port = free_port()
     home = tempfile.mkdtemp(prefix="dd_bench_")
@@ -241,36 +242,34 @@ def bench_sim_with_nodes(seconds: float, rates: Dict[str, float], extra: Tuple[s
 
 def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
     """A 400 s, 30 Hz run (kinematic robot through the real cores) written as a bag, then read and replayed."""
-    from dynamic_drive.heading_control import StraightLineController, default_config
-    from dynamic_drive.nodes.bagio import read_bag, write_bag
-    from dynamic_drive.orientation import OrientationFilter
-    from dynamic_drive.replay import Event, replay
+    from dynamic_drive.heading_control import ControlConfig
+    from dynamic_drive.pipeline import DrivePipeline
+    from dynamic_drive.replay.bagio import read_events, write_events
+    from dynamic_drive.replay.compare import replay_events
+    from dynamic_drive.replay.events import Event
 
-    orientation, controller = OrientationFilter(), StraightLineController(default_config(mode="pid", rate=rate))
+    control = ControlConfig(mode="pid", rate=rate)
+    pipeline = DrivePipeline(control=control)
     events = []
     yaw = x = y = 0.0
-    angular = 0.0
     for k in range(int(seconds * rate)):
         t = k / rate
         q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
         events.append(Event(t, "imu", (*q, 2.6e-7)))
-        out = orientation.on_imu(*q, 2.6e-7, t)
+        out = pipeline.on_imu(*q, 2.6e-7, t)
         events.append(Event(t, "euler", (out.roll, out.pitch, out.yaw)))
-        controller.set_yaw_initial(out.yaw_initial)
-        controller.on_euler(out.roll, out.pitch, out.yaw, t)
-        state = controller.step(t)
+        state = pipeline.tick(t)
         events.append(Event(t, "state", (state.linear, state.angular, state.yaw_error, state.lateral_offset,
                                          state.distance), state.phase))
         events.append(Event(t, "cmd_vel", (state.linear, state.angular)))
-        orientation.on_cmd_vel(state.linear, state.angular, t)
-        angular = state.angular
-        yaw += (angular + 0.001) / rate
+        pipeline.on_cmd_vel(state.linear, state.angular, t)
+        yaw += (state.angular + 0.001) / rate
         x += 0.5 * math.cos(yaw) / rate
         y += 0.5 * math.sin(yaw) / rate
     path = os.path.join(tempfile.mkdtemp(prefix="dd_bench_"), "replay.bag")
-    write_bag(path, events)
+    write_events(path, events)
     start = time.perf_counter()
-    report = replay(read_bag(path), {"mode": "pid", "rate": rate})
+    report = replay_events(read_events(path), control)
     elapsed = time.perf_counter() - start
     if not report.within():
         raise RuntimeError("replay benchmark run did not reproduce itself: {}".format(report))

@@ -20,7 +20,7 @@
   <arg name="launch_prefix" default="" doc="prefix of both nodes' command lines (sim.launch: chrt --batch 0 when flat out)"/>
 
   <!-- numpy (imported by every rospy node through genpy) starts an OpenBLAS thread per core that these
-       nodes never use: 0.15 CPU-s per node start, measured. -->
+       nodes never use: CPU time at every node start. -->
   <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>
 
   <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen" launch-prefix="$(arg launch_prefix)">

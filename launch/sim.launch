@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
-<!-- The thesis's Gazebo + Husky setup in pybullet: the simulator, and either the controller ("Code") or a
-     constant cmd_vel ("Teleop"). Everything runs on the simulator's /clock. -->
+<!-- The thesis's Gazebo + Husky setup in pybullet: the simulator, and either the controller (the thesis's
+     "Code": mode thesis, pid or line) or a constant cmd_vel (its "Teleop": mode teleop). Everything runs on
+     the simulator's /clock. -->
 <launch>
   <arg name="world" default="empty" doc="empty | agriculture | inspection"/>
   <arg name="location" default="" doc="start location of the world (empty: its first)"/>
@@ -8,8 +9,7 @@
   <arg name="gui" default="false"/>
   <arg name="real_time_factor" default="1.0" doc="1 = real time, 0 = as fast as possible"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
-  <arg name="controller" default="true" doc="true: euler_angles + control2 (Code); false: constant cmd_vel (Teleop)"/>
-  <arg name="mode" default="thesis" doc="thesis | pid | line"/>
+  <arg name="mode" default="thesis" doc="thesis | pid | line: euler_angles + control2 (Code); teleop: a constant cmd_vel"/>
   <arg name="gain" default="0.2"/>
   <arg name="deadband" default="1e-5"/>
   <arg name="distance" default="0.0" doc="m to drive, then stop (0 = unlimited)"/>
@@ -29,22 +29,22 @@
   <arg name="max_lag" default="0.1" doc="sim s the simulator may run ahead of cmd_vel and sync_topics"/>
   <arg name="start_timeout" default="10.0" doc="wall s to hold t = 0 until the nodes (and the recorder) are connected"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
-  <arg name="yaw_rate_bias" default="7.8e-4" doc="rad/s; calibrated to the thesis's Teleop drift (README)"/>
+  <arg name="yaw_rate_bias" default="7.8e-4" doc="rad/s; calibrated to the thesis's Teleop drift (docs/simulator.md)"/>
   <arg name="traction_asymmetry" default="0.0"/>
   <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
        the simulator's own core and lets preempt it. SCHED_BATCH nodes never preempt on wakeup (they wait for
-       the other core or the next tick): 18.5x -> 20.2x real time on the inspection world, 2 cores (README). -->
+       the other core or the next tick): docs/simulator.md. -->
   <arg name="batch_nodes" default="$(eval float(arg('real_time_factor')) == 0)"
        doc="run every node but the simulator SCHED_BATCH (default: when real_time_factor is 0)"/>
   <arg name="node_launch_prefix" default="$(eval 'chrt --batch 0' if arg('batch_nodes') else '')"
        doc="prefix of every node but the simulator (default: chrt --batch 0 if batch_nodes)"/>
   <arg name="sim_cpus" default="" doc="CPU list (taskset -c) for the simulator alone, e.g. 0; start roslaunch on
-       the other CPUs (taskset -c 1 roslaunch ...) so that no other process of the graph runs there (README)"/>
+       the other CPUs (taskset -c 1 roslaunch ...) so that no other process of the graph runs there (docs/simulator.md)"/>
 
   <param name="/use_sim_time" value="true"/>
 
   <!-- numpy (imported by every rospy node through genpy) starts an OpenBLAS thread per core that these
-       nodes never use: 0.15 CPU-s per node start, measured. -->
+       nodes never use: CPU time at every node start. -->
   <env name="OPENBLAS_NUM_THREADS" value="$(optenv OPENBLAS_NUM_THREADS 1)"/>
 
   <node pkg="dynamic_drive" type="pybullet_sim" name="pybullet_sim" output="screen" required="true"
@@ -66,7 +66,7 @@
          rosbag record if recording -->
     <param name="wait_for_subscribers" value="$(eval 'imu/data:{},odometry/ground_truth:{}'.format(
         1 + (1 if arg('record') else 0),
-        (1 if arg('controller') or float(arg('distance')) > 0 else 0) + (1 if arg('record') else 0)
+        (1 if arg('mode') != 'teleop' or float(arg('distance')) > 0 else 0) + (1 if arg('record') else 0)
         ).replace(',odometry/ground_truth:0', ''))"/>
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
@@ -75,7 +75,7 @@
     <param name="traction_asymmetry" value="$(arg traction_asymmetry)"/>
   </node>
 
-  <include if="$(arg controller)" file="$(find dynamic_drive)/launch/control.launch">
+  <include if="$(eval arg('mode') != 'teleop')" file="$(find dynamic_drive)/launch/control.launch">
     <arg name="mode" value="$(arg mode)"/>
     <arg name="speed" value="$(arg speed)"/>
     <arg name="gain" value="$(arg gain)"/>
@@ -88,7 +88,7 @@
     <arg name="launch_prefix" value="$(arg node_launch_prefix)"/>
   </include>
 
-  <group unless="$(arg controller)">
+  <group if="$(eval arg('mode') == 'teleop')">
     <node pkg="dynamic_drive" type="constant_cmd_vel" name="teleop" output="screen"
           launch-prefix="$(arg node_launch_prefix)">
       <param name="speed" value="$(arg speed)"/>

@@ -1,11 +1,13 @@
-"""The euler_angles core against tf.transformations, and its deadband, hold and bad-input handling."""
+"""The orientation core (orientation): tf agreement, bad input, deadband and hold, property tests."""
 import math
 import random
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from tf import transformations
 
-from dynamic_drive.angles import angle_diff, wrap_to_pi
+from dynamic_drive.geometry import angle_diff
 from dynamic_drive.orientation import (
     NO_ORIENTATION,
     NON_FINITE,
@@ -16,6 +18,9 @@ from dynamic_drive.orientation import (
     check_quaternion,
     euler_from_quaternion,
 )
+
+ANY_FLOAT = st.floats(allow_nan=True, allow_infinity=True, width=64)
+TIME = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False)
 
 
 def quat(roll: float, pitch: float, yaw: float) -> tuple:
@@ -69,13 +74,6 @@ def test_matches_tf_at_the_pi_seam():
         q = quat(0.01, -0.02, yaw)
         assert_same_euler(q)
         assert -math.pi <= euler_from_quaternion(*q)[2] <= math.pi
-
-
-def test_wrap_and_shortest_difference():
-    assert wrap_to_pi(3 * math.pi) == pytest.approx(math.pi)
-    assert wrap_to_pi(-math.pi) == pytest.approx(math.pi)
-    assert angle_diff(3.1, -3.1) == pytest.approx(-(2 * math.pi - 6.2))
-    assert angle_diff(-3.1, 3.1) == pytest.approx(2 * math.pi - 6.2)
 
 
 @pytest.mark.parametrize("q, cov0, reason", [
@@ -190,3 +188,18 @@ def test_never_outputs_nan_on_random_garbage():
         if result is not None:
             assert all(math.isfinite(v) for v in (result.roll, result.pitch, result.yaw))
     assert core.accepted + core.dropped == 3000
+
+
+# derandomize: the same examples on every run, so CI is reproducible; new seeds are explored locally with
+# --hypothesis-seed=random.
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(st.lists(st.tuples(ANY_FLOAT, ANY_FLOAT, ANY_FLOAT, ANY_FLOAT, ANY_FLOAT, TIME, ANY_FLOAT, ANY_FLOAT),
+                min_size=1, max_size=30))
+def test_orientation_outputs_are_finite_angles(messages):
+    core = OrientationFilter()
+    for x, y, z, w, cov0, now, lin, ang in messages:
+        core.on_cmd_vel(lin, ang, now)
+        out = core.on_imu(x, y, z, w, cov0, now)
+        if out is not None:
+            for angle in (out.roll, out.pitch, out.yaw, out.yaw_initial):
+                assert math.isfinite(angle) and abs(angle) <= math.pi + 1e-12

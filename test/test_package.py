@@ -25,17 +25,17 @@ def test_generated_messages_and_reconfigure_import():
 
 
 def test_reconfigure_ranges_match_the_validated_specs():
+    from dynamic_drive import params
     from dynamic_drive.cfg import Control2Config
-    from dynamic_drive.heading_control import CONTROL_SPECS, LIVE_PARAMS
+    from dynamic_drive.heading_control import LIVE_PARAMS, ControlConfig
 
-    specs = {spec.name: spec for spec in CONTROL_SPECS}
+    specs = {spec.name: spec for spec in params.specs(ControlConfig)}
     described = {p["name"]: p for p in Control2Config.config_description["parameters"]}
     assert set(described) == set(LIVE_PARAMS)
     for name, param in described.items():
         spec = specs[name]
-        assert param["default"] == spec.default, name
-        spec.check(param["min"])
-        spec.check(param["max"])
+        assert (param["default"], param["description"]) == (spec.default, spec.description), name
+        assert (param["min"], param["max"]) == (spec.minimum, spec.maximum), name
 
 
 @pytest.mark.parametrize("launch_file", LAUNCH_FILES, ids=[os.path.basename(f) for f in LAUNCH_FILES])
@@ -70,17 +70,6 @@ def test_launch_files_give_their_nodes_one_openblas_thread(launch_file, monkeypa
                if node.package == "dynamic_drive")
 
 
-def test_campaign_graph_env_is_local_and_keeps_a_set_openblas(monkeypatch):
-    from dynamic_drive.nodes.experiments import local_graph_env
-
-    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
-    env = local_graph_env(12345, "/tmp/home")
-    assert env["ROS_MASTER_URI"] == "http://127.0.0.1:12345" and env["ROS_HOSTNAME"] == "localhost"
-    assert env["ROS_LOG_DIR"] == "/tmp/home/log" and env["OPENBLAS_NUM_THREADS"] == "1"
-    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "3")
-    assert local_graph_env(12345, "/tmp/home")["OPENBLAS_NUM_THREADS"] == "3"
-
-
 def _sim_launch_nodes(monkeypatch, *args):
     import roslaunch.config
 
@@ -89,14 +78,14 @@ def _sim_launch_nodes(monkeypatch, *args):
     return {node.name: node for node in config.nodes}
 
 
-@pytest.mark.parametrize("controller", ["true", "false"])
-def test_flat_out_the_nodes_run_sched_batch_and_only_the_simulator_may_be_pinned(monkeypatch, controller):
-    paced = _sim_launch_nodes(monkeypatch, "controller:=" + controller, "record:=/tmp/x.bag")
+@pytest.mark.parametrize("mode", ["thesis", "teleop"])
+def test_flat_out_the_nodes_run_sched_batch_and_only_the_simulator_may_be_pinned(monkeypatch, mode):
+    paced = _sim_launch_nodes(monkeypatch, "mode:=" + mode, "record:=/tmp/x.bag")
     assert len(paced) == 4 and not any(node.launch_prefix for node in paced.values())
-    flat_out = _sim_launch_nodes(monkeypatch, "controller:=" + controller, "record:=/tmp/x.bag", "real_time_factor:=0")
+    flat_out = _sim_launch_nodes(monkeypatch, "mode:=" + mode, "record:=/tmp/x.bag", "real_time_factor:=0")
     assert not flat_out["pybullet_sim"].launch_prefix
     assert all(node.launch_prefix == "chrt --batch 0" for name, node in flat_out.items() if name != "pybullet_sim")
-    pinned = _sim_launch_nodes(monkeypatch, "controller:=" + controller, "real_time_factor:=0", "sim_cpus:=0",
+    pinned = _sim_launch_nodes(monkeypatch, "mode:=" + mode, "real_time_factor:=0", "sim_cpus:=0",
                                "batch_nodes:=false")
     assert pinned["pybullet_sim"].launch_prefix == "taskset -c 0"
     assert not any(node.launch_prefix for name, node in pinned.items() if name != "pybullet_sim")

@@ -21,6 +21,8 @@ python_files=$(git ls-files '*.py' 'scripts/*' 'cfg/*.cfg' 2>/dev/null || find s
 # vermin: every Python file must run on 3.8 (Ubuntu 20.04 / Noetic). --violations: only report what breaks it.
 vermin -q --no-tips --violations --eval-annotations --backport dataclasses --target=3.8- $python_files
 ruff check --quiet .
+# mypy: the static type check of src/ (configured in pyproject.toml).
+mypy --no-error-summary
 # catkin_lint wants the package folder named like the package: lint it through the workspace link.
 catkin_lint -q -W2 --strict "$(rospack find dynamic_drive)"
 echo "lint: ok"

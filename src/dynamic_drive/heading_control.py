@@ -25,13 +25,13 @@ command is a zero Twist when data is missing or stale, on e-stop, and after ``di
 """
 import math
 from dataclasses import dataclass
-from typing import Any, Dict, List, Mapping, Optional
+from typing import Any, Mapping, Optional, Tuple
 
-from dynamic_drive.analysis import along_line, lateral_offset
-from dynamic_drive.angles import angle_diff, is_finite
-from dynamic_drive.params import ParamSpec, validate
+from dynamic_drive import params
+from dynamic_drive.geometry import along_line, angle_diff, is_finite, lateral_offset
+from dynamic_drive.params import param
 
-MODES = ("thesis", "pid", "line")
+CONTROL_MODES = ("thesis", "pid", "line")
 
 # thesis mode: time constant (s) of the heading turn-back below the rate limit. The listing turns at a fixed
 # rate (bang-bang), which chatters around the target at every tick; inside gain*|v|*tau of the target the
@@ -43,45 +43,44 @@ ON_HEADING = 1e-12
 # Longest gap (s) between ticks that is integrated; a longer one (paused sim, suspended laptop) is skipped.
 MAX_STEP = 1.0
 
-CONTROL_SPECS: List[ParamSpec] = [
-    ParamSpec("speed", 0.5, "forward speed, m/s (replaces the listing's input()); negative drives in reverse",
-              float, -5.0, 5.0),
-    ParamSpec("mode", "thesis", "control law", str, choices=MODES),
-    ParamSpec("gain", 0.2, "thesis mode: recovery |angular| = gain x |linear| (rad/m; 0.2 chosen in thesis 5.2.1)",
-              float, 0.0, 5.0, min_exclusive=True),
-    ParamSpec("tolerance", 0.1, "thesis mode: lateral offset (m) that starts a recovery", float, 0.0, 10.0,
-              min_exclusive=True),
-    ParamSpec("max_recovery_heading", 0.35, "thesis mode: largest heading off the line while recovering, rad",
-              float, 0.0, 1.5, min_exclusive=True),
-    ParamSpec("max_angular", 1.0, "limit of |angular.z|, rad/s", float, 0.0, 10.0, min_exclusive=True),
-    ParamSpec("max_angular_accel", 4.0, "rate limit of angular.z, rad/s^2", float, 0.0, 1000.0, min_exclusive=True),
-    ParamSpec("distance", 0.0, "stop with a zero Twist after travelling this far along the line, m; 0 = unlimited",
-              float, 0.0),
-    ParamSpec("rate", 50.0, "control rate, Hz (rospy.Timer)", float, 0.0, 1000.0, min_exclusive=True),
-    ParamSpec("sensor_timeout", 0.2, "zero Twist when euler_angles (or odom in line mode) is older than this, s",
-              float, 0.0, 60.0, min_exclusive=True),
-    ParamSpec("kp", 1.5, "pid mode: proportional gain, (rad/s)/rad", float, 0.0, 100.0),
-    ParamSpec("ki", 0.3, "pid mode: integral gain, (rad/s)/(rad s)", float, 0.0, 100.0),
-    ParamSpec("kd", 0.05, "pid mode: derivative gain, (rad/s)/(rad/s)", float, 0.0, 100.0),
-    ParamSpec("integral_limit", 0.5, "pid and line modes: anti-windup bound of the integral term's output, rad/s",
-              float, 0.0, 10.0),
-    ParamSpec("k_cross", 1.0, "line mode: Stanley cross-track gain, 1/s", float, 0.0, 100.0),
-    ParamSpec("k_soft", 0.3, "line mode: Stanley softening speed, m/s", float, 0.0, 10.0, min_exclusive=True),
-    ParamSpec("k_heading", 2.0, "line mode: heading gain, (rad/s)/rad", float, 0.0, 100.0, min_exclusive=True),
-    ParamSpec("ki_cross", 0.1, "line mode: integral of the cross-track error, rad/(m s)", float, 0.0, 100.0),
-    ParamSpec("k_roll", 0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll)",
-              float, 0.0, 10.0),
-]
-# What dynamic_reconfigure may change while running (everything else needs a restart).
+
+@dataclass(frozen=True)
+class ControlConfig:
+    """Parameters of the control core (the control2 node's ``~speed`` ...)."""
+
+    speed: float = param(0.5, "forward speed, m/s (replaces the listing's input()); negative drives in reverse",
+                         -5.0, 5.0)
+    mode: str = param("thesis", "control law", choices=CONTROL_MODES)
+    gain: float = param(0.2, "thesis mode: recovery |angular| = gain x |linear| (rad/m; 0.2 chosen in thesis "
+                             "5.2.1)", 0.0, 5.0, min_exclusive=True)
+    tolerance: float = param(0.1, "thesis mode: lateral offset (m) that starts a recovery", 0.0, 10.0,
+                             min_exclusive=True)
+    max_recovery_heading: float = param(0.35, "thesis mode: largest heading off the line while recovering, rad",
+                                        0.0, 1.5, min_exclusive=True)
+    max_angular: float = param(1.0, "limit of |angular.z|, rad/s", 0.0, 10.0, min_exclusive=True)
+    max_angular_accel: float = param(4.0, "rate limit of angular.z, rad/s^2", 0.0, 1000.0, min_exclusive=True)
+    distance: float = param(0.0, "stop with a zero Twist after travelling this far along the line, m; "
+                                 "0 = unlimited", 0.0)
+    rate: float = param(50.0, "control rate, Hz (rospy.Timer)", 0.0, 1000.0, min_exclusive=True)
+    sensor_timeout: float = param(0.2, "zero Twist when euler_angles (or odom in line mode) is older than this, s",
+                                  0.0, 60.0, min_exclusive=True)
+    kp: float = param(1.5, "pid mode: proportional gain, (rad/s)/rad", 0.0, 100.0)
+    ki: float = param(0.3, "pid mode: integral gain, (rad/s)/(rad s)", 0.0, 100.0)
+    kd: float = param(0.05, "pid mode: derivative gain, (rad/s)/(rad/s)", 0.0, 100.0)
+    integral_limit: float = param(0.5, "pid and line modes: anti-windup bound of the integral term's output, "
+                                       "rad/s", 0.0, 10.0)
+    k_cross: float = param(1.0, "line mode: Stanley cross-track gain, 1/s", 0.0, 100.0)
+    k_soft: float = param(0.3, "line mode: Stanley softening speed, m/s", 0.0, 10.0, min_exclusive=True)
+    k_heading: float = param(2.0, "line mode: heading gain, (rad/s)/rad", 0.0, 100.0, min_exclusive=True)
+    ki_cross: float = param(0.1, "line mode: integral of the cross-track error, rad/(m s)", 0.0, 100.0)
+    k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll)",
+                          0.0, 10.0)
+
+
+# What dynamic_reconfigure may change while running (everything else needs a restart); cfg/Control2.cfg
+# offers exactly these.
 LIVE_PARAMS = ("speed", "gain", "tolerance", "max_recovery_heading", "kp", "ki", "kd", "k_cross", "k_soft",
                "k_heading", "ki_cross", "k_roll")
-
-
-def default_config(**overrides: Any) -> Dict[str, Any]:
-    """Validated configuration: the defaults with ``overrides`` applied (raises ParameterError)."""
-    raw = {spec.name: spec.default for spec in CONTROL_SPECS}
-    raw.update(overrides)
-    return validate(CONTROL_SPECS, raw)
 
 
 def _sign(value: float) -> float:
@@ -109,15 +108,15 @@ class ControlOutput:
 class StraightLineController:
     """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
 
-    def __init__(self, config: Optional[Mapping[str, Any]] = None) -> None:
-        self.config: Dict[str, Any] = dict(config) if config is not None else default_config()
+    def __init__(self, config: Optional[ControlConfig] = None) -> None:
+        self.config = config if config is not None else ControlConfig()
         self.e_stop = False
         self.rejected_inputs = 0
         self.clock_jumps_back = 0
         self._yaw_initial: Optional[float] = None
-        self._euler: Optional[tuple] = None    # (roll, pitch, yaw)
+        self._euler: Optional[Tuple[float, float, float]] = None    # (roll, pitch, yaw)
         self._euler_time: Optional[float] = None
-        self._odom_xy: Optional[tuple] = None
+        self._odom_xy: Optional[Tuple[float, float]] = None
         self._odom_time: Optional[float] = None
         self._restart()
 
@@ -151,14 +150,12 @@ class StraightLineController:
         """Latched: True stops the robot until False is received."""
         self.e_stop = bool(stop)
 
-    def reconfigure(self, changes: Mapping[str, Any]) -> Dict[str, Any]:
+    def reconfigure(self, changes: Mapping[str, Any]) -> ControlConfig:
         """Apply live changes (only LIVE_PARAMS). Raises ParameterError and keeps the old config on a bad value."""
         unknown = set(changes) - set(LIVE_PARAMS)
         if unknown:
-            raise ValueError("not changeable while running: " + ", ".join(sorted(unknown)))
-        merged = dict(self.config)
-        merged.update(changes)
-        self.config = validate(CONTROL_SPECS, merged)
+            raise params.ParameterError("not changeable while running: " + ", ".join(sorted(unknown)))
+        self.config = params.replace(self.config, **changes)
         return self.config
 
     # -- state ---------------------------------------------------------------------------------------------
@@ -168,7 +165,7 @@ class StraightLineController:
         self.finished = False
         self._lateral_dr = 0.0          # dead-reckoned lateral offset, m
         self._distance_dr = 0.0         # dead-reckoned distance, m
-        self._origin: Optional[tuple] = None   # odom position where this line starts
+        self._origin: Optional[Tuple[float, float]] = None   # odom position where this line starts
         self._integral = 0.0            # pid: integral of yaw error (rad s); line: of cross-track (m s)
         self._prev_yaw_error: Optional[float] = None
         self._yaw_rate_filtered = 0.0
@@ -180,9 +177,9 @@ class StraightLineController:
         if stamp is None:
             return False
         age = now - stamp
-        return 0.0 <= age <= self.config["sensor_timeout"]
+        return 0.0 <= age <= self.config.sensor_timeout
 
-    def _line_frame(self) -> Optional[tuple]:
+    def _line_frame(self) -> Optional[Tuple[float, float]]:
         """(along, lateral) of the odom position in the line frame, m, or None without odom/origin."""
         if self._odom_xy is None or self._origin is None or self._yaw_initial is None:
             return None
@@ -193,13 +190,13 @@ class StraightLineController:
     def _stopped(self, reason: str, yaw_error: float, lateral: float, distance: float) -> ControlOutput:
         self._last_linear = 0.0
         self._last_angular = 0.0
-        return ControlOutput(0.0, 0.0, self.config["mode"], "STOPPED", reason, yaw_error, lateral, distance)
+        return ControlOutput(0.0, 0.0, self.config.mode, "STOPPED", reason, yaw_error, lateral, distance)
 
     # -- one tick ------------------------------------------------------------------------------------------
     def step(self, now: float) -> ControlOutput:
         """Compute the command for the tick at ``now`` (s). Never NaN; |angular| <= max_angular."""
         cfg = self.config
-        mode = cfg["mode"]
+        mode = cfg.mode
         if self._last_step is not None and now < self._last_step:
             # Clock went backwards (bag loop, sim reset): data stamped "later" than now is stale; wait for new.
             self.clock_jumps_back += 1
@@ -225,7 +222,7 @@ class StraightLineController:
 
         if self.e_stop:
             return self._stopped("e_stop", yaw_error, lateral, distance)
-        if self.finished or (cfg["distance"] > 0.0 and distance >= cfg["distance"]):
+        if self.finished or (cfg.distance > 0.0 and distance >= cfg.distance):
             self.finished = True
             return self._stopped("distance_reached", yaw_error, lateral, distance)
         if self._yaw_initial is None:
@@ -234,7 +231,7 @@ class StraightLineController:
             return self._stopped("euler_angles_stale", yaw_error, lateral, distance)
         if mode == "line" and frame is None:
             return self._stopped("odom_stale", yaw_error, lateral, distance)
-        speed = cfg["speed"]
+        speed = cfg.speed
         if speed == 0.0:
             return self._stopped("speed_zero", yaw_error, lateral, distance)
 
@@ -248,9 +245,9 @@ class StraightLineController:
             self.phase = "TRACKING"
 
         if dt > 0.0:   # rate limit against the previous command
-            max_change = cfg["max_angular_accel"] * dt
+            max_change = cfg.max_angular_accel * dt
             angular = self._last_angular + _clamp(angular - self._last_angular, max_change)
-        angular = _clamp(angular, cfg["max_angular"])
+        angular = _clamp(angular, cfg.max_angular)
         if not math.isfinite(angular):  # unreachable with finite inputs; never let it reach the motors
             angular = 0.0
         self._last_linear, self._last_angular = speed, angular
@@ -258,7 +255,7 @@ class StraightLineController:
 
     def _thesis(self, yaw_error: float, speed: float) -> float:
         cfg = self.config
-        gain, tolerance = cfg["gain"], cfg["tolerance"]
+        gain, tolerance = cfg.gain, cfg.tolerance
         turn_rate = gain * abs(speed)
         offset = self._lateral_dr
         if abs(offset) > tolerance:
@@ -267,7 +264,7 @@ class StraightLineController:
             self.phase = "REALIGNING"
         if self.phase == "RECOVERING":
             # Head towards the line; reversing, the same lateral motion needs the opposite heading.
-            heading = min(cfg["max_recovery_heading"], math.sqrt(2.0 * gain * abs(offset)))
+            heading = min(cfg.max_recovery_heading, math.sqrt(2.0 * gain * abs(offset)))
             target = -_sign(offset) * _sign(speed) * heading
         else:
             target = 0.0
@@ -281,7 +278,7 @@ class StraightLineController:
 
     def _pid(self, yaw_error: float, dt: float) -> float:
         cfg = self.config
-        kp, ki, kd = cfg["kp"], cfg["ki"], cfg["kd"]
+        kp, ki, kd = cfg.kp, cfg.ki, cfg.kd
         if dt > 0.0 and self._prev_yaw_error is not None:
             raw_rate = angle_diff(yaw_error, self._prev_yaw_error) / dt
             alpha = dt / (dt + 0.05)   # 50 ms low-pass: IMU yaw noise would dominate a raw derivative
@@ -290,23 +287,23 @@ class StraightLineController:
         proportional = -(kp * yaw_error + kd * self._yaw_rate_filtered)
         if dt > 0.0 and ki > 0.0:
             candidate = self._integral + yaw_error * dt
-            unsaturated = abs(proportional - ki * candidate) < cfg["max_angular"]
+            unsaturated = abs(proportional - ki * candidate) < cfg.max_angular
             # Conditional integration: do not wind up while the output is saturated in the same direction.
             if unsaturated or abs(candidate) < abs(self._integral):
                 self._integral = candidate
-            limit = cfg["integral_limit"] / ki
+            limit = cfg.integral_limit / ki
             self._integral = _clamp(self._integral, limit)
         return proportional - ki * self._integral
 
     def _line(self, yaw_error: float, lateral: float, speed: float, dt: float) -> float:
         cfg = self.config
         direction = _sign(speed)
-        if dt > 0.0 and cfg["ki_cross"] > 0.0:
-            limit = cfg["integral_limit"] / cfg["ki_cross"]
+        if dt > 0.0 and cfg.ki_cross > 0.0:
+            limit = cfg.integral_limit / cfg.ki_cross
             self._integral = _clamp(self._integral + lateral * dt, limit)
         roll = self._euler[0] if self._euler is not None else 0.0
         # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
-        heading = (-math.atan2(cfg["k_cross"] * lateral, cfg["k_soft"] + abs(speed))
-                   - cfg["ki_cross"] * self._integral + cfg["k_roll"] * math.sin(roll))
+        heading = (-math.atan2(cfg.k_cross * lateral, cfg.k_soft + abs(speed))
+                   - cfg.ki_cross * self._integral + cfg.k_roll * math.sin(roll))
         heading = _clamp(heading, 1.2)   # never steer more than ~70 deg off the line
-        return cfg["k_heading"] * (direction * heading - yaw_error)
+        return cfg.k_heading * (direction * heading - yaw_error)

@@ -12,7 +12,8 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
-from dynamic_drive.angles import angle_diff
+from dynamic_drive.geometry import angle_diff
+from dynamic_drive.params import param
 
 # tf.transformations' threshold (numpy.finfo(float).eps * 4): the same branch points as tf near gimbal lock.
 _TF_EPS = 2.220446049250313e-16 * 4.0
@@ -30,8 +31,8 @@ REJECTION_REASONS = (NON_FINITE, ZERO_NORM, NORM_OFF, NO_ORIENTATION)
 def euler_from_quaternion(x: float, y: float, z: float, w: float) -> Tuple[float, float, float]:
     """(roll, pitch, yaw) in rad of a quaternion, exactly as tf.transformations does for axes 'sxyz'.
 
-    Pure Python (no numpy): about 2 us per call, against about 20 us for tf's numpy version. The quaternion is
-    normalised first; a zero quaternion gives (0, 0, 0) like tf's identity fallback.
+    Pure Python (no numpy), several times faster than tf's numpy version (``make bench``: euler_core_us_per_msg).
+    The quaternion is normalised first; a zero quaternion gives (0, 0, 0) like tf's identity fallback.
     """
     # Summed in the order numpy.dot pairs 4 elements, so the result matches tf to the bit near gimbal lock.
     nq = (x * x + z * z) + (y * y + w * w)
@@ -73,14 +74,17 @@ def check_quaternion(
     return (x / norm, y / norm, z / norm, w / norm), None
 
 
-@dataclass
+@dataclass(frozen=True)
 class OrientationConfig:
-    """Parameters of the euler_angles node (see README for the ROS names)."""
+    """Parameters of the orientation core (the euler_angles node's ``~deadband`` ...)."""
 
-    deadband: float = 1e-5            # rad; |yaw - yaw_initial| <= deadband publishes exactly yaw_initial
-    hold_when_stopped: bool = True    # hold yaw at yaw_initial while the last cmd_vel was a zero Twist
-    cmd_timeout: float = 0.5          # s; an older cmd_vel no longer counts as "commanded to stand still"
-    norm_tolerance: float = 0.1       # accepted |norm - 1| of the quaternion before normalising
+    deadband: float = param(1e-5, "|yaw - yaw_initial| (rad) within which exactly yaw_initial is published "
+                                  "(thesis 5.2.2)", 0.0, 3.14159)
+    hold_when_stopped: bool = param(True, "hold yaw at yaw_initial while the last cmd_vel was a zero Twist")
+    cmd_timeout: float = param(0.5, "s after which a zero cmd_vel no longer counts as standing still", 0.0, 3600.0,
+                               min_exclusive=True)
+    norm_tolerance: float = param(0.1, "accepted |quaternion norm - 1| (then normalised), else dropped",
+                                  0.0, 0.9, min_exclusive=True)
 
 
 @dataclass

@@ -1,12 +1,30 @@
-"""Parameter specifications and validation, shared by the nodes and their tests. ROS-free.
+"""Parameters, each declared once: a field of a frozen config dataclass next to the core that uses it. ROS-free.
 
-A node declares its private parameters as :class:`ParamSpec` s; :func:`validate` turns the raw values (from
-the parameter server, a launch file or dynamic_reconfigure) into checked Python values, or raises
-:class:`ParameterError` whose message names the parameter, the value and the allowed range.
+::
+
+    @dataclass(frozen=True)
+    class ControlConfig:
+        gain: float = param(0.2, "thesis mode: ...", 0.0, 5.0, min_exclusive=True)
+
+The field is the declaration: its name is the node's ``~name``, its default the default, its annotation the
+type, and :func:`param` adds the meaning and the allowed range. Everything else derives from it: the
+:class:`ParamSpec` list (:func:`specs`), the node's ``~param`` reading and validation (:func:`load`), the
+README's parameter tables (:func:`markdown_table`), and the checks of launch files, ``cfg/*.cfg`` and
+``config/*.yaml`` against it (tests). A bad value raises :class:`ParameterError`, whose message names the
+parameter, the value and the allowed range.
+
+A field whose default is a config dataclass (:func:`group`) contributes that dataclass's parameters, with a
+name prefix. A field made without :func:`param` or :func:`group` is no parameter (e.g. a start pose set in code).
 """
+import dataclasses
 import math
+import typing
 from dataclasses import dataclass
-from typing import Any, Dict, Iterable, Mapping, Optional, Sequence
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Type, TypeVar
+
+_PARAM = "dynamic_drive.param"
+_GROUP = "dynamic_drive.group"
+Config = TypeVar("Config")
 
 
 class ParameterError(ValueError):
@@ -77,14 +95,89 @@ class ParamSpec:
         return number
 
 
-def validate(specs: Iterable[ParamSpec], raw: Mapping[str, Any]) -> Dict[str, Any]:
-    """Check every spec against ``raw`` (missing names take their default). Unknown names are ignored."""
-    return {spec.name: spec.check(raw.get(spec.name, spec.default)) for spec in specs}
+@dataclass(frozen=True)
+class _Declared:
+    description: str
+    minimum: Optional[float]
+    maximum: Optional[float]
+    min_exclusive: bool
+    choices: Optional[Sequence[str]]
 
 
-def markdown_table(specs: Iterable[ParamSpec]) -> str:
+def param(default: Any, description: str, minimum: Optional[float] = None, maximum: Optional[float] = None, *,
+          min_exclusive: bool = False, choices: Optional[Sequence[str]] = None) -> Any:
+    """A config field that is a parameter: its default, meaning (with units) and allowed range."""
+    declared = _Declared(description, minimum, maximum, min_exclusive, None if choices is None else tuple(choices))
+    return dataclasses.field(default=default, metadata={_PARAM: declared})
+
+
+def group(config_class: type, prefix: str = "") -> Any:
+    """A config field holding another config dataclass, whose parameters are named ``prefix + name``."""
+    return dataclasses.field(default_factory=config_class, metadata={_GROUP: prefix})
+
+
+def _fields(config_class: type) -> List[Tuple[dataclasses.Field, type]]:
+    hints = typing.get_type_hints(config_class)
+    return [(f, hints[f.name]) for f in dataclasses.fields(config_class)]
+
+
+def _spec(f: dataclasses.Field, kind: type, prefix: str) -> ParamSpec:
+    d = f.metadata[_PARAM]
+    return ParamSpec(prefix + f.name, f.default, d.description, kind, d.minimum, d.maximum, d.min_exclusive,
+                     d.choices)
+
+
+def specs(config_class: type, prefix: str = "") -> List[ParamSpec]:
+    """The parameters of a config dataclass (and of its groups), in declaration order."""
+    found: List[ParamSpec] = []
+    for f, kind in _fields(config_class):
+        if _GROUP in f.metadata:
+            found.extend(specs(kind, prefix + f.metadata[_GROUP]))
+        elif _PARAM in f.metadata:
+            found.append(_spec(f, kind, prefix))
+    return found
+
+
+def load(config_class: Type[Config], raw: Mapping[str, Any], prefix: str = "") -> Config:
+    """A validated config from ``raw`` ({parameter name: value}; a missing name takes its default, an unknown
+    one is ignored). Raises ParameterError naming the first bad parameter."""
+    values: Dict[str, Any] = {}
+    for f, kind in _fields(config_class):
+        if _GROUP in f.metadata:
+            values[f.name] = load(kind, raw, prefix + f.metadata[_GROUP])
+        elif _PARAM in f.metadata:
+            spec = _spec(f, kind, prefix)
+            values[f.name] = spec.check(raw.get(spec.name, spec.default))
+    return config_class(**values)
+
+
+def replace(config: Config, **changes: Any) -> Config:
+    """``config`` with ``changes`` to its own parameters (not its groups'), each validated: ParameterError on a
+    bad value or an unknown name, and ``config`` itself is never changed."""
+    own = {f.name: _spec(f, kind, "") for f, kind in _fields(type(config)) if _PARAM in f.metadata}
+    unknown = sorted(set(changes) - set(own))
+    if unknown:
+        raise ParameterError("unknown parameter(s): " + ", ".join(unknown))
+    checked = {name: own[name].check(value) for name, value in changes.items()}
+    return dataclasses.replace(config, **checked)  # type: ignore[type-var]
+
+
+def as_dict(config: Any, prefix: str = "") -> Dict[str, Any]:
+    """{parameter name: value} of a config (groups flattened with their prefixes), e.g. for a results file."""
+    values: Dict[str, Any] = {}
+    for f, _ in _fields(type(config)):
+        if _GROUP in f.metadata:
+            values.update(as_dict(getattr(config, f.name), prefix + f.metadata[_GROUP]))
+        elif _PARAM in f.metadata:
+            values[prefix + f.name] = getattr(config, f.name)
+    return values
+
+
+def markdown_table(parameters: Sequence[ParamSpec]) -> str:
     """The parameters as a markdown table (name, default, allowed, meaning), for the README."""
     rows = ["| parameter | default | allowed | meaning |", "|---|---|---|---|"]
-    for spec in specs:
-        rows.append(f"| `~{spec.name}` | `{spec.default!r}` | {spec.allowed()} | {spec.description} |")
+    for spec in parameters:
+        default = "`{}`".format(str(spec.default).lower() if spec.kind is bool else repr(spec.default))
+        meaning = spec.description.replace("|", "\\|")   # a bare | would end the cell
+        rows.append(f"| `~{spec.name}` | {default} | {spec.allowed()} | {meaning} |")
     return "\n".join(rows)

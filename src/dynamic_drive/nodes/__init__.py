@@ -1,1 +1,1 @@
-"""Thin rospy adapters around the ROS-free cores. Each module has ``main()``; scripts/ calls it."""
+"""The rospy nodes: thin adapters around the ROS-free cores, one per executable in scripts/, each with main()."""

@@ -11,7 +11,7 @@ import roslib.launcher
 import rospy
 
 # dynamic_reconfigure.server calls roslib.load_manifest (a rosbuild relic: catkin already has every path),
-# which parses manifests with rosdep: 0.3 s of CPU at every start, and "the rosdep view is empty" on a
+# which parses manifests with rosdep: CPU time at every start, and "the rosdep view is empty" on a
 # machine without `rosdep init`. Marking it loaded skips just that.
 if hasattr(roslib.launcher, "_bootstrapped") and "dynamic_reconfigure" not in roslib.launcher._bootstrapped:
     roslib.launcher._bootstrapped.append("dynamic_reconfigure")
@@ -21,11 +21,12 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, Float64
 
 from dynamic_drive.cfg import Control2Config
-from dynamic_drive.heading_control import CONTROL_SPECS, LIVE_PARAMS, ControlOutput, StraightLineController
+from dynamic_drive.heading_control import LIVE_PARAMS, ControlConfig, ControlOutput, StraightLineController
 from dynamic_drive.msg import ControllerState, EulerAngles
-from dynamic_drive.nodes.common import SYNCHRONOUS_PUBLISH, load_params, make_publisher
+from dynamic_drive.node_support import PublishConfig, load_config, make_publisher
 from dynamic_drive.params import ParameterError
 
+CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in the order of its docs table
 WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
 
@@ -33,11 +34,11 @@ class Control2Node:
     """rospy wiring around StraightLineController. Callbacks and the timer share the core under one lock."""
 
     def __init__(self) -> None:
-        self.core = StraightLineController(load_params(CONTROL_SPECS))
+        self.core = StraightLineController(load_config(ControlConfig))
         self.lock = threading.Lock()
         self.last_stop_reason = ""
         cfg = self.core.config
-        synchronous = load_params([SYNCHRONOUS_PUBLISH])["synchronous_publish"]   # a node setting, not the core's
+        synchronous = load_config(PublishConfig).synchronous_publish
         self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
         self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
         rospy.Subscriber("yaw_initial", Float64, self._on_yaw_initial, queue_size=1)
@@ -47,9 +48,9 @@ class Control2Node:
         self.reconfigure = ReconfigureServer(Control2Config, self._on_reconfigure)
         rospy.on_shutdown(self._on_shutdown)
         # reset=True: when /clock jumps back (bag loop, sim reset) the timer restarts instead of dying.
-        self.timer = rospy.Timer(rospy.Duration(1.0 / cfg["rate"]), self._on_timer, reset=True)
-        rospy.loginfo("control2: mode %s, speed %.3f m/s, rate %.0f Hz, distance %s", cfg["mode"], cfg["speed"],
-                      cfg["rate"], cfg["distance"] or "unlimited")
+        self.timer = rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True)
+        rospy.loginfo("control2: mode %s, speed %.3f m/s, rate %.0f Hz, distance %s", cfg.mode, cfg.speed,
+                      cfg.rate, cfg.distance or "unlimited")
 
     def _on_yaw_initial(self, msg: Float64) -> None:
         with self.lock:
@@ -80,7 +81,7 @@ class Control2Node:
                 rospy.logerr("control2: rejected reconfigure: %s", error)
                 applied = self.core.config
         for name in LIVE_PARAMS:
-            config[name] = applied[name]
+            config[name] = getattr(applied, name)
         return config
 
     def _on_timer(self, _event: rospy.timer.TimerEvent) -> None:

@@ -5,6 +5,8 @@ Subscribes ``imu/data`` (sensor_msgs/Imu) and ``cmd_vel`` (geometry_msgs/Twist);
 (std_msgs/Float64, latched). Service ``~reset`` (std_srvs/Trigger) re-captures yaw_initial. Health on
 /diagnostics. All the logic is in :mod:`dynamic_drive.orientation`.
 """
+from dataclasses import dataclass
+
 import diagnostic_msgs.msg
 import diagnostic_updater
 import rospy
@@ -14,21 +16,19 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
 
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.nodes.common import SYNCHRONOUS_PUBLISH, load_params, make_publisher
+from dynamic_drive.node_support import PublishConfig, load_config, make_publisher
 from dynamic_drive.orientation import OrientationConfig, OrientationFilter
-from dynamic_drive.params import ParamSpec
+from dynamic_drive.params import param
 
-EULER_SPECS = [
-    ParamSpec("deadband", 1e-5, "|yaw - yaw_initial| (rad) within which yaw_initial is published (thesis 5.2.2)",
-              float, 0.0, 3.14159),
-    ParamSpec("hold_when_stopped", True, "hold yaw at yaw_initial while the last cmd_vel was a zero Twist", bool),
-    ParamSpec("cmd_timeout", 0.5, "s after which a zero cmd_vel no longer counts as standing still", float,
-              0.0, 3600.0, min_exclusive=True),
-    ParamSpec("norm_tolerance", 0.1, "accepted |quaternion norm - 1| (normalised), else dropped", float,
-              0.0, 0.9, min_exclusive=True),
-    ParamSpec("queue_size", 100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", int, 1, 100000),
-    SYNCHRONOUS_PUBLISH,
-]
+
+@dataclass(frozen=True)
+class ImuInputConfig:
+    """How euler_angles subscribes to the IMU."""
+
+    queue_size: int = param(100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", 1, 100000)
+
+
+CONFIGS = (OrientationConfig, ImuInputConfig, PublishConfig)   # every ~parameter of the node, in the order of its docs table
 WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
 
@@ -36,12 +36,12 @@ class EulerAnglesNode:
     """rospy wiring around OrientationFilter."""
 
     def __init__(self) -> None:
-        params = load_params(EULER_SPECS)
-        self.core = OrientationFilter(OrientationConfig(
-            deadband=params["deadband"], hold_when_stopped=params["hold_when_stopped"],
-            cmd_timeout=params["cmd_timeout"], norm_tolerance=params["norm_tolerance"]))
+        config = load_config(OrientationConfig)
+        imu_input = load_config(ImuInputConfig)
+        self.core = OrientationFilter(config)
         self.last_yaw = float("nan")
-        self.euler_pub = make_publisher("euler_angles", EulerAngles, 100, params["synchronous_publish"])
+        synchronous = load_config(PublishConfig).synchronous_publish
+        self.euler_pub = make_publisher("euler_angles", EulerAngles, 100, synchronous)
         self.yaw_initial_pub = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("imu")
@@ -51,12 +51,12 @@ class EulerAnglesNode:
         self.updater.add("orientation", self._diagnose)
         rospy.Service("~reset", Trigger, self._on_reset)
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=10)
-        rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=params["queue_size"], tcp_nodelay=True)
+        rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=imu_input.queue_size, tcp_nodelay=True)
         # reset=True: a rospy.Timer dies when /clock jumps back (bag loop) unless it may restart. force_update:
         # Updater.update() compares with its last publish time and stays silent after the clock jumps back.
         self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.force_update(), reset=True)
-        rospy.loginfo("euler_angles: deadband %.3g rad, hold_when_stopped %s", params["deadband"],
-                      params["hold_when_stopped"])
+        rospy.loginfo("euler_angles: deadband %.3g rad, hold_when_stopped %s", config.deadband,
+                      config.hold_when_stopped)
 
     def _on_reset(self, _request: Trigger) -> TriggerResponse:
         self.core.request_reset()

@@ -15,7 +15,8 @@ import struct
 import sys
 import threading
 import time
-from typing import Dict
+from dataclasses import dataclass
+from typing import Dict, Optional, Tuple
 
 import rospy
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
@@ -24,60 +25,29 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
-from dynamic_drive.analysis import along_line
-from dynamic_drive.nodes.common import fail_startup, load_params, make_publisher
-from dynamic_drive.params import ParamSpec
-from dynamic_drive.simulation.drive import Disturbance
-from dynamic_drive.simulation.pacing import InputPacer
-from dynamic_drive.simulation.robots import ROBOTS
-from dynamic_drive.simulation.sensors import ImuNoise, navsat_from_xyz, quat_conjugate, rotate
+from dynamic_drive.geometry import along_line
+from dynamic_drive.node_support import fail_startup, load_config, make_publisher
+from dynamic_drive.params import param
+from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
+from dynamic_drive.simulation.sensors import navsat_from_xyz, quat_conjugate, rotate
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
-SIM_SPECS = [
-    ParamSpec("world", "empty", "world name (worlds/NAME.yaml)", str),
-    ParamSpec("location", "", "start location of the world; empty = its first", str),
-    ParamSpec("robot", "husky", "robot model", str, choices=tuple(ROBOTS)),
-    ParamSpec("gui", False, "open the pybullet window", bool),
-    ParamSpec("real_time_factor", 1.0, "pace: 1 = real time, 0 = as fast as possible", float, 0.0, 1000.0),
-    ParamSpec("physics_rate", 240.0, "physics steps per sim second, Hz", float, 50.0, 2000.0),
-    ParamSpec("clock_rate", 100.0, "/clock messages per sim second, Hz", float, 1.0, 2000.0),
-    ParamSpec("imu_rate", 50.0, "imu/data rate, Hz", float, 0.0, 2000.0, min_exclusive=True),
-    ParamSpec("odom_rate", 50.0, "odometry and tf rate, Hz", float, 0.0, 2000.0, min_exclusive=True),
-    ParamSpec("navsat_rate", 5.0, "navsat/fix rate, Hz", float, 0.0, 100.0, min_exclusive=True),
-    ParamSpec("navsat_noise", 0.0, "navsat/fix horizontal noise, m (1 sigma)", float, 0.0, 100.0),
-    ParamSpec("seed", 0, "seed of every noise and disturbance", int, 0, 2 ** 31 - 1),
-    ParamSpec("max_linear", 1.0, "drive controller speed limit, m/s (thesis drove up to 1.57)", float, 0.0, 5.0,
-              min_exclusive=True),
-    ParamSpec("cmd_timeout", 0.25, "stop when cmd_vel is older than this, s", float, 0.0, 10.0, min_exclusive=True),
-    ParamSpec("yaw_rate_bias", 7.8e-4, "track disturbance: speed-independent (right - left track speed) / "
-              "separation, rad/s", float, -1.0, 1.0),
-    ParamSpec("traction_asymmetry", 0.0, "track disturbance: right/left speed ratio - 1", float, -0.5, 0.5),
-    ParamSpec("traction_noise", 0.002, "track disturbance: 1 s correlated asymmetry noise, 1 sigma", float, 0.0, 0.5),
-    ParamSpec("friction", 1.0, "tyre-ground friction coefficient", float, 0.05, 3.0),
-    ParamSpec("imu_rate_noise", 0.005, "angular velocity noise, rad/s", float, 0.0, 10.0),
-    ParamSpec("imu_accel_noise", 0.005, "linear acceleration noise, m/s^2", float, 0.0, 100.0),
-    ParamSpec("imu_orientation_noise", 5.1e-4, "roll and pitch noise, rad", float, 0.0, 1.0),
-    ParamSpec("imu_yaw_noise", 5.1e-4, "yaw noise, rad", float, 0.0, 1.0),
-    ParamSpec("imu_yaw_drift", 0.0, "yaw bias random walk, rad (1 sigma, 1 h correlation)", float, 0.0, 1.0),
-    ParamSpec("duration", 0.0, "stop the simulation after this many sim seconds; 0 = never", float, 0.0),
-    ParamSpec("end_distance", 0.0, "stop the simulation once the robot is this far along its start line (m), "
-              "after ~end_settle more seconds; 0 = never", float, 0.0),
-    ParamSpec("sync_topics", "", "comma-separated header-stamped topics the simulator follows (e.g. euler_angles): "
-              "it waits while the newest one's stamp is more than ~max_lag behind", str),
-    ParamSpec("max_lag", 0.1, "wait (on the wall clock) while the newest cmd_vel, or a ~sync_topics stamp, is older "
-              "than this many sim seconds, so the nodes in the loop are not outrun; 0 = never wait", float, 0.0, 10.0),
-    ParamSpec("max_wait", 0.5, "longest wall-clock wait per step; an input silent that long is not waited for "
-              "again until its next message, s", float, 0.0, 10.0),
-    ParamSpec("wait_for_subscribers", "", "comma-separated topic:count of this node's topics (e.g. imu/data:2): "
-              "sim time stays at 0 until each has that many subscribers (and every ~sync_topics is heard)", str),
-    ParamSpec("start_timeout", 10.0, "longest wall-clock hold at t = 0 for ~wait_for_subscribers and ~sync_topics, "
-              "s; 0 = start at once", float, 0.0, 600.0),
-    ParamSpec("end_settle", 2.0, "sim s to keep running after ~end_distance is reached", float, 0.0, 60.0),
-    ParamSpec("odom_frame", "odom", "frame of the odometry and tf parent", str),
-    ParamSpec("base_frame", "base_link", "robot frame", str),
-    ParamSpec("imu_frame", "imu_link", "frame_id of imu/data", str),
-]
+
+@dataclass(frozen=True)
+class SimOutputConfig:
+    """What the pybullet_sim node publishes: rates (per sim second) and frames."""
+
+    imu_rate: float = param(50.0, "imu/data rate, Hz", 0.0, 2000.0, min_exclusive=True)
+    odom_rate: float = param(50.0, "odometry and tf rate, Hz", 0.0, 2000.0, min_exclusive=True)
+    navsat_rate: float = param(5.0, "navsat/fix rate, Hz", 0.0, 100.0, min_exclusive=True)
+    navsat_noise: float = param(0.0, "navsat/fix horizontal noise, m (1 sigma)", 0.0, 100.0)
+    odom_frame: str = param("odom", "frame of the odometry and tf parent")
+    base_frame: str = param("base_link", "robot frame")
+    imu_frame: str = param("imu_link", "frame_id of imu/data")
+
+
+CONFIGS = (SimConfig, PacingConfig, SimOutputConfig)   # every ~parameter of the node, in the order of its docs table
 
 
 # Every topic the simulator publishes at its sensors' rates, and its type (~wait_for_subscribers names these).
@@ -105,40 +75,34 @@ class PybulletSimNode:
     """Steps the Simulation and publishes its sensors on sim time."""
 
     def __init__(self) -> None:
-        p = load_params(SIM_SPECS)
-        if p["world"] not in available_worlds():
+        config = load_config(SimConfig)
+        pacing = load_config(PacingConfig)
+        self.outputs = load_config(SimOutputConfig)
+        if config.world not in available_worlds():
             fail_startup("parameter ~world = {!r}: unknown world; allowed: one of {}".format(
-                p["world"], ", ".join(available_worlds())))
-        self.params = p
-        if p["max_lag"] > 0.0 and 1.0 / p["clock_rate"] >= p["max_lag"]:
+                config.world, ", ".join(available_worlds())))
+        self.pacing = pacing
+        if pacing.max_lag > 0.0 and 1.0 / pacing.clock_rate >= pacing.max_lag:
             # The nodes only act on /clock: they would always look max_lag behind, and every step would wait.
             fail_startup("parameter ~max_lag = {} with ~clock_rate = {} Hz: the /clock period must be shorter than "
-                         "~max_lag; allowed: clock_rate > 1 / max_lag, or max_lag = 0".format(p["max_lag"],
-                                                                                          p["clock_rate"]))
-        self.wanted_subscribers = _parse_wanted_subscribers(p["wait_for_subscribers"])
-        config = SimConfig(
-            world=p["world"], location=p["location"], robot=p["robot"], physics_rate=p["physics_rate"],
-            seed=p["seed"], gui=p["gui"], max_linear=p["max_linear"], cmd_timeout=p["cmd_timeout"],
-            friction=p["friction"],
-            disturbance=Disturbance(p["yaw_rate_bias"], p["traction_asymmetry"], p["traction_noise"]),
-            imu_noise=ImuNoise(rate_noise=p["imu_rate_noise"], accel_noise=p["imu_accel_noise"],
-                               roll_pitch_noise=p["imu_orientation_noise"], yaw_noise=p["imu_yaw_noise"],
-                               yaw_drift=p["imu_yaw_drift"]))
+                         "~max_lag; allowed: clock_rate > 1 / max_lag, or max_lag = 0".format(pacing.max_lag,
+                                                                                          pacing.clock_rate))
+        self.wanted_subscribers = _parse_wanted_subscribers(pacing.wait_for_subscribers)
         try:
             self.sim = Simulation(config)
         except ValueError as error:   # e.g. an unknown location
             fail_startup(str(error))
         self.lock = threading.Lock()
-        self.pending_cmd = None
+        self.pending_cmd: Optional[Tuple[float, float]] = None
         # Callbacks note what they heard under input_arrived; the stepping loop waits on it (see pacing).
         self.input_arrived = threading.Condition(self.lock)
-        self.pacer = InputPacer(p["max_lag"])
+        self.pacer = InputPacer(pacing.max_lag)
         self.rejected_cmds = 0
         self.stopping = False
         self.left_terrain = False
-        self.header_checked = {}
+        self.header_checked: Dict[str, bool] = {}
         # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
-        # that cost the stepping loop ~0.3 ms per message (measured: half the simulator's time). Writing
+        # per message that took much of the stepping loop's time (docs/simulator.md). Writing
         # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
         # behind slows the simulation down instead of losing messages.
         self.publishers = {topic: make_publisher(topic, msg_class, None, synchronous=True)
@@ -149,28 +113,28 @@ class PybulletSimNode:
         self.navsat_pub, self.tf_pub = self.publishers["navsat/fix"], self.publishers["/tf"]
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
-        self.sync_topics = [t.strip() for t in p["sync_topics"].split(",") if t.strip()]
+        self.sync_topics = [t.strip() for t in pacing.sync_topics.split(",") if t.strip()]
         for topic in self.sync_topics:
             # AnyMsg: the stamp is read straight from the serialized header, whatever the message type.
             rospy.Subscriber(topic, rospy.AnyMsg, self._on_sync_message, callback_args=topic, queue_size=1,
                              tcp_nodelay=True)
         rospy.on_shutdown(self._on_shutdown)
-        self.rng_navsat = random.Random(p["seed"] + 2)
+        self.rng_navsat = random.Random(config.seed + 2)
         self._publish_start_pose()
         loc = self.sim.location
-        rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", p["robot"],
-                      p["world"], loc.name, loc.x, loc.y, loc.yaw, p["real_time_factor"])
+        rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", config.robot,
+                      config.world, loc.name, loc.x, loc.y, loc.yaw, pacing.real_time_factor)
 
     def _hold_until_connected(self) -> None:
         """Keep sim time at 0 until the graph is connected (``~wait_for_subscribers``, ``~sync_topics``).
 
         Flat out, the stepping loop starves the threads that accept subscriber connections: without the
-        hold, euler_angles and rosbag record connected after 5-8 s of sim time, while the robot crept on the
+        hold, euler_angles and rosbag record connected seconds of sim time late, while the robot crept on the
         slope with the brakes on and yaw_initial was taken from a pose that was no longer the start pose.
         Meanwhile the t = 0 IMU reading and ground truth are republished (the same messages: the noise
         sequence does not depend on how long the hold lasts), so the nodes start from the start pose.
         """
-        timeout = self.params["start_timeout"]
+        timeout = self.pacing.start_timeout
         if timeout <= 0.0 or not (self.wanted_subscribers or self.sync_topics):
             return
         imu = self._imu_message(0.0)
@@ -232,12 +196,12 @@ class PybulletSimNode:
                 if not behind:
                     return
                 if deadline is None:
-                    deadline = time.monotonic() + self.params["max_wait"]
+                    deadline = time.monotonic() + self.pacing.max_wait
                 remaining = deadline - time.monotonic()
                 if remaining <= 0.0:
                     self.pacer.give_up(behind)
                     rospy.loginfo("pybullet_sim: no %s for %.1f s wall at t = %.2f; not waiting for it until it "
-                                  "publishes again", " or ".join(behind), self.params["max_wait"], now)
+                                  "publishes again", " or ".join(behind), self.pacing.max_wait, now)
                     return
                 self.input_arrived.wait(remaining)
 
@@ -254,11 +218,11 @@ class PybulletSimNode:
 
     def run(self) -> None:
         """Step until shutdown (or ~duration), publishing at each sensor's rate on the sim clock."""
-        p, sim = self.params, self.sim
-        periods = {"clock": 1.0 / p["clock_rate"], "imu": 1.0 / p["imu_rate"], "odom": 1.0 / p["odom_rate"],
-                   "navsat": 1.0 / p["navsat_rate"]}
+        pacing, out, sim = self.pacing, self.outputs, self.sim
+        periods = {"clock": 1.0 / pacing.clock_rate, "imu": 1.0 / out.imu_rate, "odom": 1.0 / out.odom_rate,
+                   "navsat": 1.0 / out.navsat_rate}
         next_due = dict.fromkeys(periods, 0.0)
-        rtf = p["real_time_factor"]
+        rtf = pacing.real_time_factor
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
         self.clock_pub.publish(Clock(clock=_stamp(0.0)))
@@ -287,21 +251,21 @@ class PybulletSimNode:
             if now >= next_due["navsat"]:
                 self._publish_navsat(now)
                 next_due["navsat"] += periods["navsat"]
-            if p["duration"] and now >= p["duration"]:
-                rospy.loginfo("pybullet_sim: duration %.1f s reached", p["duration"])
+            if pacing.duration and now >= pacing.duration:
+                rospy.loginfo("pybullet_sim: duration %.1f s reached", pacing.duration)
                 break
             if sim.steps % 24 == 0:   # every 0.1 s at the default physics rate
                 if not sim.on_terrain():
                     x, y, _ = sim.position()
                     rospy.logerr("pybullet_sim: the robot left the %s map at (%.1f, %.1f), t = %.1f s; stopping "
-                                 "(a heightfield world ends at its edge)", p["world"], x, y, now)
+                                 "(a heightfield world ends at its edge)", sim.config.world, x, y, now)
                     self.left_terrain = True
                     break
-                if p["end_distance"] and end_at is None:
+                if pacing.end_distance and end_at is None:
                     x, y, _ = sim.position()
                     along = abs(along_line(x, y, (start.x, start.y, start.yaw)))
-                    if along >= p["end_distance"]:
-                        end_at = now + p["end_settle"]
+                    if along >= pacing.end_distance:
+                        end_at = now + pacing.end_settle
                         rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)
             if end_at is not None and now >= end_at:
                 break
@@ -320,7 +284,7 @@ class PybulletSimNode:
     def _imu_message(self, now: float) -> Imu:
         reading = self.sim.imu()
         msg = Imu()
-        msg.header.stamp, msg.header.frame_id = _stamp(now), self.params["imu_frame"]
+        msg.header.stamp, msg.header.frame_id = _stamp(now), self.outputs.imu_frame
         o = msg.orientation
         o.x, o.y, o.z, o.w = reading.orientation
         msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = reading.angular_velocity
@@ -333,12 +297,12 @@ class PybulletSimNode:
 
     def _odometry(self, now: float, child: str) -> Odometry:
         msg = Odometry()
-        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _stamp(now), self.params["odom_frame"], child
+        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _stamp(now), self.outputs.odom_frame, child
         return msg
 
     def _publish_odometry(self, now: float) -> None:
         sim = self.sim
-        base = self.params["base_frame"]
+        base = self.outputs.base_frame
         truth = self._odometry(now, base)
         truth.header.frame_id = "world"
         (x, y, z), q = sim.pose()
@@ -374,7 +338,7 @@ class PybulletSimNode:
 
     def _publish_navsat(self, now: float) -> None:
         (x, y, z), _ = self.sim.pose()
-        sigma = self.params["navsat_noise"]
+        sigma = self.outputs.navsat_noise
         if sigma > 0.0:
             x += self.rng_navsat.gauss(0.0, sigma)
             y += self.rng_navsat.gauss(0.0, sigma)
@@ -391,7 +355,7 @@ class PybulletSimNode:
 def main() -> None:
     """Entry point of ``rosrun dynamic_drive pybullet_sim``."""
     # The simulator is the clock: with /use_sim_time set, rospy would also subscribe this node to its own
-    # /clock (a GIL-contending callback per message, ~15 % of the stepping loop). Its stamps come from
+    # /clock (a GIL-contending callback per message, taken from the stepping loop). Its stamps come from
     # Simulation.time, and its logs and pacing use wall time, so it opts out, as Gazebo's server does.
     import rospy.impl.simtime
     rospy.impl.simtime._is_use_simtime = lambda: False

@@ -6,6 +6,9 @@ import random
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
+from angles import normalize_angle
+
+from dynamic_drive.params import param
 from dynamic_drive.simulation.robots import RobotSpec
 
 
@@ -15,36 +18,35 @@ def _limit(value: float, previous: float, max_value: float, max_rate: float, dt:
     return previous + max(-step, min(step, value - previous))
 
 
-@dataclass
-class Disturbance:
-    """What pushes an uncontrolled robot off its line (all seeded). Defaults are documented in the README.
+@dataclass(frozen=True)
+class TrackDisturbance:
+    """What pushes an uncontrolled robot off its line (seeded by the simulation's seed).
 
-    ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset), as
-    (right - left track speed) / separation, rad/s. Table 6's Teleop drift (10.1 m, 7.0 m and 3.7 m after
-    50 m at 0.11, 0.15 and 0.25 m/s) fits drift = b * L^2 / (2 v) with b = 8.8e-4 rad/s of yaw rate; this
-    simulator's contact model turns a little more than that for a given track difference, so its default
-    is 7.8e-4, with which the simulated Teleop drifts 9.7, 7.0 and 4.2 m (README, "Disturbances").
-    ``traction_asymmetry``: the right track's achieved speed is (1 + a/2) times, the left's (1 - a/2) times
-    the commanded one (a worn or muddy track): a drift proportional to distance.
-    ``traction_noise``: standard deviation of a slowly varying (1 s correlation) extra asymmetry.
+    ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset). Table 6's
+    Teleop drift (10.1 m, 7.0 m and 3.7 m after 50 m at 0.11, 0.15 and 0.25 m/s) fits drift = b L^2 / (2 v)
+    with b = 8.8e-4 rad/s of yaw rate; this simulator's contact model turns a little more than that for a
+    given track difference, so the default is calibrated on the flat world to give the same drift
+    (docs/simulator.md). ``traction_asymmetry``: a worn or muddy track, a drift proportional to distance.
     """
 
-    yaw_rate_bias: float = 7.8e-4
-    traction_asymmetry: float = 0.0
-    traction_noise: float = 0.002
-    seed: int = 0
+    yaw_rate_bias: float = param(7.8e-4, "speed-independent track difference, (right - left track speed) / "
+                                         "separation, rad/s (calibrated to the thesis's Table 6 Teleop drift)",
+                                 -1.0, 1.0)
+    traction_asymmetry: float = param(0.0, "right/left achieved track speed ratio - 1 (the right track runs "
+                                           "(1 + a/2) times, the left (1 - a/2) times the command)", -0.5, 0.5)
+    traction_noise: float = param(0.002, "1 s correlated extra traction asymmetry, 1 sigma", 0.0, 0.5)
 
 
 class DiffDriveController:
     """cmd_vel -> wheel angular speeds (rad/s), with the controller's limits and its cmd_vel timeout."""
 
     def __init__(self, robot: RobotSpec, cmd_timeout: float = 0.25, max_linear: Optional[float] = None,
-                 disturbance: Optional[Disturbance] = None) -> None:
+                 disturbance: Optional[TrackDisturbance] = None, seed: int = 0) -> None:
         self.robot = robot
         self.cmd_timeout = cmd_timeout
         self.max_linear = robot.max_linear if max_linear is None else max_linear
-        self.disturbance = disturbance or Disturbance()
-        self._rng = random.Random(self.disturbance.seed)
+        self.disturbance = disturbance or TrackDisturbance()
+        self._rng = random.Random(seed)
         self._noise = 0.0
         self._cmd: Tuple[float, float] = (0.0, 0.0)
         self._cmd_time: Optional[float] = None
@@ -97,4 +99,4 @@ class WheelOdometry:
         heading = self.yaw + self.angular * dt / 2.0   # midpoint integration
         self.x += self.linear * math.cos(heading) * dt
         self.y += self.linear * math.sin(heading) * dt
-        self.yaw = math.atan2(math.sin(self.yaw + self.angular * dt), math.cos(self.yaw + self.angular * dt))
+        self.yaw = normalize_angle(self.yaw + self.angular * dt)

@@ -1,8 +1,9 @@
-"""How far ahead of the nodes in the loop a flat-out simulator may run. ROS-free.
+"""The simulator's pace: real time or flat out, when it starts and stops, and how far ahead of the nodes in
+the loop a flat-out simulator may run. ROS-free.
 
 Stepping as fast as it can, the simulator would outrun the Python nodes it feeds: their outputs arrive late
-in sim time, and a controller that sees its input as stale stops the robot (with an 0.2 s sensor timeout at
-15x real time, a node that is descheduled for 14 ms of wall time is enough). So the simulator follows its
+in sim time, and a controller that sees its input as stale stops the robot (at 15x real time, a 0.2 s sensor
+timeout is 13 ms of wall time: one scheduling delay). So the simulator follows its
 inputs: for each one it knows the sim time its newest message reflects (the arrival time for ``cmd_vel``,
 which has no stamp; the header stamp for stamped topics such as ``euler_angles``, which carries the stamp of
 the IMU message it was computed from), and it waits while any of them is more than ``max_lag`` behind.
@@ -13,7 +14,34 @@ heard and its own topics have their subscribers, so that nothing runs before the
 An input that stays silent for the whole wait is given up (a node that died or was never there must not slow
 the run down) until its next message.
 """
+from dataclasses import dataclass
 from typing import Dict, List, Optional
+
+from dynamic_drive.params import param
+
+
+@dataclass(frozen=True)
+class PacingConfig:
+    """Parameters of the pybullet_sim node's stepping loop (sim seconds unless it says wall)."""
+
+    real_time_factor: float = param(1.0, "pace: 1 = real time, 0 = as fast as possible", 0.0, 1000.0)
+    clock_rate: float = param(100.0, "/clock messages per sim second, Hz", 1.0, 2000.0)
+    duration: float = param(0.0, "stop the simulation after this many sim seconds; 0 = never", 0.0)
+    end_distance: float = param(0.0, "stop the simulation once the robot is this far along its start line (m), "
+                                     "after ~end_settle more seconds; 0 = never", 0.0)
+    end_settle: float = param(2.0, "sim s to keep running after ~end_distance is reached", 0.0, 60.0)
+    sync_topics: str = param("", "comma-separated header-stamped topics the simulator follows (e.g. "
+                                 "euler_angles): it waits while the newest one's stamp is more than ~max_lag behind")
+    max_lag: float = param(0.1, "wait (on the wall clock) while the newest cmd_vel, or a ~sync_topics stamp, is "
+                                "older than this many sim seconds, so the nodes in the loop are not outrun; "
+                                "0 = never wait", 0.0, 10.0)
+    max_wait: float = param(0.5, "longest wall-clock wait per step; an input silent that long is not waited for "
+                                 "again until its next message, s", 0.0, 10.0)
+    wait_for_subscribers: str = param("", "comma-separated topic:count of this node's topics (e.g. imu/data:2): "
+                                          "sim time stays at 0 until each has that many subscribers (and every "
+                                          "~sync_topics is heard)")
+    start_timeout: float = param(10.0, "longest wall-clock hold at t = 0 for ~wait_for_subscribers and "
+                                       "~sync_topics, s; 0 = start at once", 0.0, 600.0)
 
 
 class InputPacer:

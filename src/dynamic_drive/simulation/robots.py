@@ -128,8 +128,8 @@ def urdf_text(spec: RobotSpec) -> str:
             f'    <inertial><mass value="{m:.3f}"/><inertia ixx="{wheel_ixx:.6g}" ixy="0" ixz="0" '
             f'iyy="{wheel_iyy:.6g}" iyz="0" izz="{wheel_ixx:.6g}"/></inertial>',
             f'    <visual>{cylinder}<material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>',
-            # Spheres, not cylinders: one contact point per wheel instead of four (the simulator runs ~2.5x
-            # faster) and a tyre-like rounded profile on uneven ground.
+            # Spheres, not cylinders: one contact point per wheel instead of four (a much faster step) and a
+            # tyre-like rounded profile on uneven ground.
             f'    <collision><geometry><sphere radius="{r}"/></geometry></collision>',
             "  </link>",
             f'  <joint name="{joint}" type="fixed"><parent link="base_link"/><child link="{link}"/>'

@@ -7,7 +7,9 @@ Rates and accelerations are computed over the publish period (the mean over it),
 import math
 import random
 from dataclasses import dataclass
-from typing import List, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
+
+from dynamic_drive.params import param
 
 GRAVITY = 9.80665
 Quat = Tuple[float, float, float, float]   # x, y, z, w
@@ -68,17 +70,18 @@ class GaussMarkov:
         return self.bias + (self.rng.gauss(0.0, self.noise) if self.noise > 0.0 else 0.0)
 
 
-@dataclass
+@dataclass(frozen=True)
 class ImuNoise:
-    """Standard deviations: rates rad/s, accelerations m/s^2, orientation rad. Drifts are bias random walks."""
+    """The IMU's errors, as hector_gazebo's: white noise plus a drifting bias (random walk, 1 h correlation)."""
 
-    rate_noise: float = 0.005
-    accel_noise: float = 0.005
-    rate_drift: float = 0.0
-    accel_drift: float = 0.0
-    roll_pitch_noise: float = 5.1e-4   # ~ the thesis's Gazebo IMU: orientation_covariance 2.6e-7 rad^2
-    yaw_noise: float = 5.1e-4
-    yaw_drift: float = 0.0
+    rate_noise: float = param(0.005, "angular velocity noise, rad/s", 0.0, 10.0)
+    accel_noise: float = param(0.005, "linear acceleration noise, m/s^2", 0.0, 100.0)
+    rate_drift: float = param(0.0, "angular velocity bias random walk, rad/s (1 sigma)", 0.0, 10.0)
+    accel_drift: float = param(0.0, "linear acceleration bias random walk, m/s^2 (1 sigma)", 0.0, 100.0)
+    # ~ the thesis's Gazebo IMU: orientation_covariance 2.6e-7 rad^2
+    orientation_noise: float = param(5.1e-4, "roll and pitch noise, rad", 0.0, 1.0)
+    yaw_noise: float = param(5.1e-4, "yaw noise, rad", 0.0, 1.0)
+    yaw_drift: float = param(0.0, "yaw bias random walk, rad (1 sigma)", 0.0, 1.0)
 
 
 @dataclass
@@ -95,6 +98,13 @@ def _diagonal(values: Sequence[float]) -> List[float]:
     return [values[0], 0.0, 0.0, 0.0, values[1], 0.0, 0.0, 0.0, values[2]]
 
 
+def _with_errors(values: Vec, errors: Sequence[GaussMarkov], dt: float) -> Vec:
+    """Each axis plus its own error process, sampled x, y, z in that order (the noise sequence is the seed's)."""
+    x = values[0] + errors[0](dt)
+    y = values[1] + errors[1](dt)
+    return x, y, values[2] + errors[2](dt)
+
+
 class ImuModel:
     """Turns the true orientation and world velocity, sampled at each publish, into an ImuReading."""
 
@@ -103,13 +113,13 @@ class ImuModel:
         rng = random.Random(seed)
         self.rate = [GaussMarkov(rng, noise.rate_noise, noise.rate_drift) for _ in range(3)]
         self.accel = [GaussMarkov(rng, noise.accel_noise, noise.accel_drift) for _ in range(3)]
-        self.tilt = [GaussMarkov(rng, noise.roll_pitch_noise) for _ in range(2)]
+        self.tilt = [GaussMarkov(rng, noise.orientation_noise) for _ in range(2)]
         self.yaw = GaussMarkov(rng, noise.yaw_noise, noise.yaw_drift)
-        self._previous = None   # (time, orientation, world velocity)
+        self._previous: Optional[Tuple[float, Quat, Vec]] = None   # (time, orientation, world velocity)
 
     def measure(self, now: float, orientation: Quat, velocity_world: Vec) -> ImuReading:
         """``orientation``: true IMU frame in world; ``velocity_world``: true IMU velocity, m/s."""
-        angular = (0.0, 0.0, 0.0)
+        angular: Vec = (0.0, 0.0, 0.0)
         accel_world = (0.0, 0.0, GRAVITY)
         dt = 0.0
         if self._previous is not None and now > self._previous[0]:
@@ -117,9 +127,10 @@ class ImuModel:
             dt = now - t0
             # Mean body rate over the period: the rotation from the last orientation to this one, in body axes.
             delta = quat_multiply(quat_conjugate(q0), orientation)
-            angular = tuple(c / dt for c in rotation_vector(delta))
-            accel_world = tuple((v - u) / dt for v, u in zip(velocity_world, v0))
-            accel_world = (accel_world[0], accel_world[1], accel_world[2] + GRAVITY)
+            rx, ry, rz = rotation_vector(delta)
+            angular = (rx / dt, ry / dt, rz / dt)
+            accel_world = ((velocity_world[0] - v0[0]) / dt, (velocity_world[1] - v0[1]) / dt,
+                           (velocity_world[2] - v0[2]) / dt + GRAVITY)
         self._previous = (now, orientation, velocity_world)
         specific_force = rotate(quat_conjugate(orientation), accel_world)   # into the IMU frame
         n = self.noise
@@ -127,9 +138,9 @@ class ImuModel:
         q = quat_multiply(error, orientation)   # error applied in the world frame: yaw error is about world z
         return ImuReading(
             orientation=q,
-            angular_velocity=tuple(a + e(dt) for a, e in zip(angular, self.rate)),
-            linear_acceleration=tuple(a + e(dt) for a, e in zip(specific_force, self.accel)),
-            orientation_covariance=_diagonal([max(n.roll_pitch_noise, 1e-9) ** 2] * 2 + [max(n.yaw_noise, 1e-9) ** 2]),
+            angular_velocity=_with_errors(angular, self.rate, dt),
+            linear_acceleration=_with_errors(specific_force, self.accel, dt),
+            orientation_covariance=_diagonal([max(n.orientation_noise, 1e-9) ** 2] * 2 + [max(n.yaw_noise, 1e-9) ** 2]),
             angular_velocity_covariance=_diagonal([max(n.rate_noise, 1e-9) ** 2] * 3),
             linear_acceleration_covariance=_diagonal([max(n.accel_noise, 1e-9) ** 2] * 3),
         )

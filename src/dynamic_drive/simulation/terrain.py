@@ -181,7 +181,7 @@ def available_worlds() -> List[str]:
 
 
 def main(argv: Optional[List[str]] = None) -> None:
-    """``python -m dynamic_drive.simulation.terrain``: slope statistics of every world's runs (README table)."""
+    """``python -m dynamic_drive.simulation.terrain``: slope statistics of every world's runs (docs/simulator.md)."""
     del argv
     print("| world | location | run | max grade % | mean grade % | max cross-slope % | mean cross-slope % | rise m |")
     print("|---|---|---|---|---|---|---|---|")

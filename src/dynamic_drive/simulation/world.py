@@ -8,14 +8,16 @@ import ctypes
 import math
 import os
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional, Tuple
 
 import pybullet
+from angles import shortest_angular_distance
 from pybullet_utils import bullet_client
 
-from dynamic_drive.angles import yaw_from_quaternion
-from dynamic_drive.simulation.drive import DiffDriveController, Disturbance, WheelOdometry
+from dynamic_drive.geometry import yaw_from_quaternion
+from dynamic_drive.params import group, param
+from dynamic_drive.simulation.drive import DiffDriveController, TrackDisturbance, WheelOdometry
 from dynamic_drive.simulation.robots import ROBOTS, urdf_path
 from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading, rotate
 from dynamic_drive.simulation.terrain import Location, Terrain, load_world
@@ -23,29 +25,32 @@ from dynamic_drive.simulation.terrain import Location, Terrain, load_world
 SETTLE_TIME = 1.0   # s of physics with the brakes on before t = 0, so the run does not start with a drop
 
 
-@dataclass
+@dataclass(frozen=True)
 class SimConfig:
-    """Everything that defines a run. Units: m, rad, s, Hz."""
+    """Everything that defines a physics run (the pybullet_sim node's physics parameters). Units: m, rad, s, Hz."""
 
-    world: str = "empty"
-    location: str = ""                  # a location of the world; "" = its first
-    robot: str = "husky"
-    physics_rate: float = 240.0
-    seed: int = 0
-    gui: bool = False
-    max_linear: Optional[float] = None  # None = the robot's (Husky 1.0 m/s; the thesis drove up to 1.57)
-    cmd_timeout: float = 0.25
-    friction: float = 1.0               # ground-wheel friction coefficient (traction and side grip limits)
-    slip_velocity: float = 0.05         # m/s of slip at which a wheel's force reaches friction * load
-    solver_iterations: int = 10         # Bullet's default 50 costs 2x the time for no visible difference here
-    # Bullet makes contacts this far (m) before surfaces touch. Its 0.02 gave each wheel sphere speculative
-    # contacts with 3-4 neighbouring heightfield triangles (14-16 a step for the 2-4 that carry load): 11 % of
-    # every step. 5 mm is more than a wheel closes in one 240 Hz step below 1.2 m/s; a faster impact is caught
-    # a little inside the ground and pushed out by Bullet's penetration recovery.
-    contact_threshold: float = 0.005
-    disturbance: Disturbance = field(default_factory=Disturbance)
-    imu_noise: ImuNoise = field(default_factory=ImuNoise)
-    start: Optional[Tuple[float, float, float]] = None   # (x, y, yaw) instead of the location's
+    world: str = param("empty", "world name (worlds/NAME.yaml)")
+    location: str = param("", "start location of the world; empty = its first")
+    robot: str = param("husky", "robot model", choices=tuple(ROBOTS))
+    gui: bool = param(False, "open the pybullet window")
+    physics_rate: float = param(240.0, "physics steps per sim second, Hz", 50.0, 2000.0)
+    seed: int = param(0, "seed of every noise and disturbance", 0, 2 ** 31 - 1)
+    max_linear: float = param(0.0, "drive controller speed limit, m/s; 0 = the robot's own (Husky 1.0; the thesis "
+                                   "drove it at up to 1.57)", 0.0, 5.0)
+    cmd_timeout: float = param(0.25, "the drive stops when cmd_vel is older than this, s", 0.0, 10.0,
+                               min_exclusive=True)
+    friction: float = param(1.0, "tyre-ground friction coefficient (traction and side grip limits)", 0.05, 3.0)
+    slip_velocity: float = param(0.05, "slip at which a tyre's force reaches friction x load, m/s", 0.001, 1.0)
+    # Bullet's default of 50 iterations costs twice the time for no visible difference here.
+    solver_iterations: int = param(10, "Bullet's constraint solver iterations per step", 1, 1000)
+    # Bullet's own 0.02 gave each wheel sphere speculative contacts with 3-4 neighbouring heightfield triangles
+    # for the 2-4 that carry load. 5 mm is more than a wheel closes in one 240 Hz step below 1.2 m/s; a faster
+    # impact is caught a little inside the ground and pushed out by Bullet's penetration recovery.
+    contact_threshold: float = param(0.005, "distance at which Bullet makes a contact before surfaces touch, m",
+                                     0.0, 0.1)
+    disturbance: TrackDisturbance = group(TrackDisturbance)
+    imu_noise: ImuNoise = group(ImuNoise, prefix="imu_")
+    start: Optional[Tuple[float, float, float]] = None   # (x, y, yaw) instead of the location's; not a parameter
 
 
 @contextlib.contextmanager
@@ -71,7 +76,7 @@ class Simulation:
         self.config = config
         self.terrain = terrain or load_world(config.world)
         self.robot = ROBOTS[config.robot]
-        self._flat = self.terrain.is_flat   # a plane, not a heightfield (is_flat scans the map: 0.14 ms)
+        self._flat = self.terrain.is_flat   # a plane, not a heightfield (is_flat scans the whole map: once)
         self.dt = 1.0 / config.physics_rate
         self.time = 0.0
         self.steps = 0
@@ -88,15 +93,15 @@ class Simulation:
         with _quiet_stdout():
             self.client = bullet_client.BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
         c = self.client
-        self.cid = c._client   # hot paths call pybullet directly: BulletClient's __getattr__ costs ~10 us a call
+        self.cid = c._client   # hot paths call pybullet directly: BulletClient's __getattr__ is slow per call
         c.resetSimulation()
         c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=config.solver_iterations,
                                     deterministicOverlappingPairs=1, contactBreakingThreshold=config.contact_threshold)
         c.setGravity(0.0, 0.0, -9.80665)
         self._make_terrain()
         self._make_robot()
-        self.drive = DiffDriveController(self.robot, config.cmd_timeout, config.max_linear,
-                                         Disturbance(**{**config.disturbance.__dict__, "seed": config.seed}))
+        self.drive = DiffDriveController(self.robot, config.cmd_timeout, config.max_linear or None, config.disturbance,
+                                         seed=config.seed)
         self.imu_model = ImuModel(config.imu_noise, seed=config.seed + 1)
         x, y, _ = self.position()
         self.odometry = WheelOdometry(self.robot, x, y, self.location.yaw)
@@ -106,9 +111,9 @@ class Simulation:
     def _make_terrain(self) -> None:
         t, c = self.terrain, self.client
         if self._flat:
-            # A plane, not a heightfield of equal heights: building the heightfield's accelerator took 1 s of
-            # every run's start, and each sphere-wheel touched several of its triangles (16 contacts instead of
-            # 4, a third of the step time).
+            # A plane, not a heightfield of equal heights: building the heightfield's accelerator slows every
+            # run's start, and each sphere-wheel would touch several of its triangles (several contacts instead
+            # of one per wheel, each costing step time).
             shape = c.createCollisionShape(c.GEOM_PLANE)
             position = [0.0, 0.0, float(t.heights.flat[0])]
             visual = -1   # a plane's own visual is one quad
@@ -124,9 +129,8 @@ class Simulation:
             cx, cy = t.center
             position = [cx, cy, (float(t.heights.min()) + float(t.heights.max())) / 2.0]
             # Without a window nothing draws the terrain, but a body without a visual shape gets one made from
-            # its collision shape: a triangle mesh of the whole map for pybullet's software renderer, 0.4 s
-            # (inspection) to 0.7 s (agriculture) of every start. An invisible speck stands in for it; the
-            # physics is the same.
+            # its collision shape: a triangle mesh of the whole map for pybullet's software renderer, built at
+            # every start. An invisible speck stands in for it; the physics is the same.
             visual = -1 if self.config.gui else c.createVisualShape(c.GEOM_SPHERE, radius=0.001,
                                                                     rgbaColor=[0, 0, 0, 0])
         self.terrain_id = c.createMultiBody(0, shape, baseVisualShapeIndex=visual, basePosition=position)
@@ -177,7 +181,7 @@ class Simulation:
         """Tyre forces at every wheel in contact, for track speeds ``left``/``right`` (wheel rad/s).
 
         Bullet's Coulomb friction sticks at small speed differences, so a velocity-driven skid-steer robot
-        does not respond to small steering commands at all (measured: 8 % of a 0.02 rad/s command). Instead the
+        ignores most of a small steering command (docs/simulator.md, "Contact model"). Instead the
         wheels touch the ground without friction and each gets a slip-proportional force, saturated at
         friction * normal load (a linear-region brush tyre): longitudinal from the track speed minus the
         ground speed under the wheel, lateral against the wheel's sideways sliding. Gravity, slopes and load
@@ -295,7 +299,7 @@ class Simulation:
 
 def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0) -> float:
     """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
-    config = SimConfig(world="empty", robot=robot, disturbance=Disturbance(0.0, 0.0, 0.0),
+    config = SimConfig(world="empty", robot=robot, disturbance=TrackDisturbance(0.0, 0.0, 0.0),
                        imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
     sim = Simulation(config)
     try:
@@ -310,7 +314,7 @@ def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6
             if k >= half:
                 if yaw0 is None:
                     yaw0 = before
-                total += math.atan2(math.sin(sim.yaw() - before), math.cos(sim.yaw() - before))
+                total += shortest_angular_distance(before, sim.yaw())
         return total / (half / rate)
     finally:
         sim.close()
@@ -331,7 +335,7 @@ def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "
 
 def main() -> None:
     """``python -m dynamic_drive.simulation.world``: commanded vs achieved yaw rate on flat ground, and the
-    Teleop drift after 50 m (README)."""
+    Teleop drift after 50 m (docs/simulator.md)."""
     print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
     print("|---|---|---|---|---|")
     for robot in ROBOTS:

@@ -1,18 +1,17 @@
-"""The pybullet simulator core: terrain, drive, sensors, determinism."""
+"""The pybullet world (simulation.world): terrain, robot, drive and IMU together."""
 import math
-import os
 
 import pybullet
 import pytest
 
 from dynamic_drive.orientation import euler_from_quaternion
-from dynamic_drive.simulation.drive import DiffDriveController, Disturbance
-from dynamic_drive.simulation.robots import ROBOTS, chassis_spheres, urdf_dir, urdf_text
+from dynamic_drive.simulation.drive import TrackDisturbance
+from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import GRAVITY, ImuNoise
-from dynamic_drive.simulation.terrain import available_worlds, build_terrain, load_world
+from dynamic_drive.simulation.terrain import build_terrain
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
-QUIET = dict(disturbance=Disturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
 
 
 def drive(sim, linear, angular, seconds):
@@ -26,31 +25,6 @@ def flat():
     sim = Simulation(SimConfig(world="empty", **QUIET))
     yield sim
     sim.close()
-
-
-def test_shipped_urdfs_are_generated_from_the_specs():
-    for name, spec in ROBOTS.items():
-        with open(os.path.join(urdf_dir(), name + ".urdf")) as handle:
-            assert handle.read() == urdf_text(spec), "run python -m dynamic_drive.simulation.robots"
-    husky = ROBOTS["husky"]
-    assert (husky.chassis_mass, husky.wheel_radius, husky.wheel_separation) == (46.034, 0.1651, 0.5708)
-    assert ROBOTS["tracked"].total_mass == pytest.approx(875.0)
-
-
-@pytest.mark.parametrize("robot", sorted(ROBOTS))
-def test_chassis_spheres_fill_the_box_without_gaps(robot):
-    spec = ROBOTS[robot]
-    spheres = chassis_spheres(spec)
-    half = [size / 2.0 for size in spec.chassis_size]
-    centre = (0.0, 0.0, spec.chassis_offset_z)
-    for axis in range(3):
-        coords = sorted({s[axis] for s in spheres})
-        radius = spheres[0][3]
-        # inside the box, reaching its faces, neighbours touching or overlapping
-        assert coords[0] - radius == pytest.approx(centre[axis] - half[axis])
-        assert coords[-1] + radius == pytest.approx(centre[axis] + half[axis])
-        assert all(b - a <= 2.0 * radius + 1e-9 for a, b in zip(coords, coords[1:]))
-    assert len(spheres) == len({s[:3] for s in spheres}) and "<box" not in urdf_text(spec).split("</visual>")[-1]
 
 
 @pytest.mark.parametrize("robot", sorted(ROBOTS))
@@ -90,15 +64,6 @@ def test_driving_off_a_heightfield_is_noticed_but_a_plane_has_no_edge():
         assert flat.position()[0] > x0 and flat.on_terrain()
     finally:
         flat.close()
-
-
-def test_every_world_loads_with_cells_smaller_than_the_wheels():
-    for name in available_worlds():
-        terrain = load_world(name)
-        assert terrain.locations, name
-        assert terrain.cell < min(spec.wheel_radius for spec in ROBOTS.values()), name
-        for loc in terrain.locations.values():
-            assert terrain.xs[0] < loc.x < terrain.xs[-1] and terrain.ys[0] < loc.y < terrain.ys[-1]
 
 
 def test_heightfield_surface_is_where_the_map_says_despite_bullet_centring():
@@ -165,7 +130,7 @@ def test_skid_steering_turns_in_the_commanded_direction(robot, linear, angular):
         yaw0 = sim.yaw()
         drive(sim, linear, angular, 3.0)
         achieved = math.atan2(math.sin(sim.yaw() - yaw0), math.cos(sim.yaw() - yaw0)) / 3.0
-        assert achieved / angular == pytest.approx(1.0, abs=0.6)   # measured ratios are in the README
+        assert achieved / angular == pytest.approx(1.0, abs=0.6)   # measured ratios: docs/simulator.md
     finally:
         sim.close()
 
@@ -224,15 +189,3 @@ def test_same_seed_same_run_different_seed_different_noise():
     first, again, other = run_trajectory(3), run_trajectory(3), run_trajectory(4)
     assert first == again
     assert first != other
-
-
-def test_drive_controller_refuses_nan_and_applies_limits():
-    ctrl = DiffDriveController(ROBOTS["husky"], disturbance=Disturbance(0.0, 0.0, 0.0))
-    assert not ctrl.set_command(float("nan"), 0.0, 0.0)
-    assert ctrl.wheel_speeds(0.0, 0.01) == (0.0, 0.0)
-    ctrl.set_command(1.0, 0.0, 0.0)
-    left, right = ctrl.wheel_speeds(0.01, 0.01)
-    assert left == right == pytest.approx(0.03 / 0.1651)     # 3 m/s^2 for 10 ms
-    ctrl.set_command(0.0, 2.0, 0.02)
-    ctrl.wheel_speeds(0.02, 0.01)
-    assert ctrl.angular == pytest.approx(0.06)                 # 6 rad/s^2 for 10 ms

@@ -2,25 +2,27 @@
 
 Unicycle in the plane (REP-103, m, rad, s) following cmd_vel through a first-order lag, with the
 disturbances that make an uncontrolled skid-steer robot drift: a constant yaw-rate bias (one track slipping;
-about 8.8e-4 rad/s reproduces the thesis's Teleop drift in Table 6, see README) and a lateral slip velocity
+about 8.8e-4 rad/s reproduces the thesis's Teleop drift in Table 6: docs/simulator.md) and a lateral slip velocity
 (sliding sideways on a cross slope: invisible to a heading controller). The IMU yaw carries seeded gaussian
-noise. The pipeline is the real one: quaternion -> OrientationFilter -> StraightLineController.
+noise. The cores are wired by :class:`dynamic_drive.pipeline.DrivePipeline`, as the nodes are.
 
-``python -m dynamic_drive.kinematic`` prints the 50 m table quoted in the README.
+``python -m dynamic_drive.simulation.kinematic`` prints the 50 m table of docs/simulator.md.
 """
 import argparse
 import math
 import random
 from dataclasses import dataclass, field
-from typing import Any, Dict, List, Optional
+from typing import Any, List, Optional
 
-from dynamic_drive.heading_control import StraightLineController, default_config
-from dynamic_drive.orientation import OrientationConfig, OrientationFilter
+from dynamic_drive import params
+from dynamic_drive.heading_control import ControlConfig
+from dynamic_drive.pipeline import DrivePipeline
+from dynamic_drive.teleop import DRIVERS, TELEOP
 
 
 @dataclass
-class Disturbance:
-    """What pushes the robot off its line."""
+class KinematicDisturbance:
+    """What pushes the kinematic robot off its line."""
 
     yaw_rate_bias: float = 8.8e-4   # rad/s added to the achieved yaw rate
     lateral_slip: float = 0.0       # m/s sideways (to the robot's left positive), e.g. sliding down a slope
@@ -45,21 +47,24 @@ def _yaw_quaternion(yaw: float) -> tuple:
 
 
 def simulate(
-    mode: Optional[str],
+    driver: str,
     distance: float = 50.0,
     speed: float = 0.25,
-    disturbance: Optional[Disturbance] = None,
+    disturbance: Optional[KinematicDisturbance] = None,
     seed: int = 0,
     rate: float = 50.0,
     physics_dt: float = 0.01,
     **overrides: Any,
 ) -> RunResult:
-    """Drive ``distance`` metres along +x from the origin. ``mode`` None is Teleop (constant cmd_vel)."""
-    dist = disturbance or Disturbance()
+    """Drive ``distance`` metres along +x from the origin; ``driver`` is one of DRIVERS ("teleop": a constant
+    cmd_vel). ``overrides``: control2 parameters."""
+    if driver not in DRIVERS:
+        raise ValueError("driver {!r}: one of {}".format(driver, ", ".join(DRIVERS)))
+    dist = disturbance or KinematicDisturbance()
     rng = random.Random(seed)
-    config: Dict[str, Any] = default_config(speed=speed, mode=mode or "thesis", rate=rate, **overrides)
-    orientation = OrientationFilter(OrientationConfig())
-    controller = StraightLineController(config)
+    teleop = driver == TELEOP
+    control = None if teleop else params.load(ControlConfig, dict(overrides, speed=speed, mode=driver, rate=rate))
+    pipeline = DrivePipeline(control=control)
     x = y = yaw = 0.0
     v = w = 0.0
     cmd_v, cmd_w = (speed, 0.0)
@@ -73,14 +78,11 @@ def simulate(
         if step % steps_per_tick == 0:
             noisy_yaw = yaw + rng.gauss(0.0, dist.yaw_noise)
             qx, qy, qz, qw = _yaw_quaternion(noisy_yaw)
-            orientation.on_cmd_vel(cmd_v, cmd_w, t)
-            euler = orientation.on_imu(qx, qy, qz, qw, 0.0, t)
-            if mode is not None:
-                if euler is not None:
-                    controller.set_yaw_initial(euler.yaw_initial)
-                    controller.on_euler(euler.roll, euler.pitch, euler.yaw, t)
-                controller.on_odom(x, y, t)
-                out = controller.step(t)
+            pipeline.on_cmd_vel(cmd_v, cmd_w, t)
+            pipeline.on_imu(qx, qy, qz, qw, 0.0, t)
+            if not teleop:
+                pipeline.on_odom(x, y, t)
+                out = pipeline.tick(t)
                 cmd_v, cmd_w = out.linear, out.angular
                 result.max_abs_angular = max(result.max_abs_angular, abs(cmd_w))
         alpha = physics_dt / (dist.lag + physics_dt)
@@ -109,14 +111,14 @@ def main(argv: Optional[List[str]] = None) -> None:
     parser.add_argument("--distance", type=float, default=50.0)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
-    cases = [("no slip", Disturbance()), ("lateral slip 0.01 m/s", Disturbance(lateral_slip=0.01))]
-    print("| speed m/s | disturbance | teleop | thesis | pid | line |")
-    print("|---|---|---|---|---|---|")
+    cases = [("no slip", KinematicDisturbance()), ("lateral slip 0.01 m/s", KinematicDisturbance(lateral_slip=0.01))]
+    print("| speed m/s | disturbance | " + " | ".join(DRIVERS) + " |")
+    print("|---" * (2 + len(DRIVERS)) + "|")
     for speed in (0.11, 0.25, 1.0, -0.25):
         for label, dist in cases:
             cells = []
-            for mode in (None, "thesis", "pid", "line"):
-                res = simulate(mode, args.distance, speed, dist, seed=args.seed)
+            for driver in DRIVERS:
+                res = simulate(driver, args.distance, speed, dist, seed=args.seed)
                 cells.append(f"{res.final_lateral:+.3f}")
             print("| {} | {} | {} |".format(speed, label, " | ".join(cells)))
 

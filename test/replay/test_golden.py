@@ -1,27 +1,25 @@
-"""Offline bag replay (no master): the cores must reproduce what the golden bags recorded."""
+"""The golden bags (replay.golden), replayed offline through the cores (replay.compare, replay.bagio; no
+master): the cores must reproduce what the golden bags recorded."""
 import math
 import os
 import subprocess
 
 import pytest
 
-from dynamic_drive.nodes.bagio import read_bag, write_bag
-from dynamic_drive.nodes.record_golden import GOLDEN
-from dynamic_drive.orientation import OrientationFilter
-from dynamic_drive.replay import hostile_events, lockstep_run, replay
+from dynamic_drive import params
+from dynamic_drive.orientation import OrientationConfig, OrientationFilter
+from dynamic_drive.replay.bagio import read_events, write_events
+from dynamic_drive.replay.compare import replay_events
+from dynamic_drive.replay.events import hostile_events
+from dynamic_drive.replay.golden import GOLDEN, lockstep_run
 
-BAGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bags")
-CONTROLLED = [name for name, spec in GOLDEN.items() if spec[2] is not None]
-
-
-def control_params(name):
-    _, _, mode, speed, _, _ = GOLDEN[name]
-    return {"mode": mode, "speed": speed}
+BAGS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags")
+CONTROLLED = [name for name, run in GOLDEN.items() if run.control() is not None]
 
 
 @pytest.mark.parametrize("name", CONTROLLED)
 def test_replay_reproduces_the_recording(name):
-    report = replay(read_bag(os.path.join(BAGS, name + ".bag")), control_params(name))
+    report = replay_events(read_events(os.path.join(BAGS, name + ".bag")), GOLDEN[name].control())
     assert report.euler_compared > 500 and report.state_compared > 500
     # Stated tolerances: euler_angles is a pure function of its inputs (1e-9 rad); control2 reruns the same
     # arithmetic on the same inputs in the same order (1e-6 rad/s, 1e-6 m), phases identical.
@@ -29,7 +27,7 @@ def test_replay_reproduces_the_recording(name):
 
 
 def test_teleop_bag_replays_euler_angles_exactly():
-    report = replay(read_bag(os.path.join(BAGS, "flat_teleop.bag")), {"speed": 0.5})
+    report = replay_events(read_events(os.path.join(BAGS, "flat_teleop.bag")))
     assert report.euler_compared > 500 and report.euler_missing == 0 and report.euler_max_error <= 1e-9
 
 
@@ -40,23 +38,22 @@ def test_teleop_bag_replays_euler_angles_exactly():
 ])
 def test_a_changed_controller_parameter_is_reported(name, change):
     """The comparison can fail: one changed gain makes the replay differ from the recording."""
-    params = dict(control_params(name), **change)
-    assert not replay(read_bag(os.path.join(BAGS, name + ".bag")), params).within()
+    changed = params.replace(GOLDEN[name].control(), **change)
+    assert not replay_events(read_events(os.path.join(BAGS, name + ".bag")), changed).within()
 
 
 def test_a_changed_deadband_is_reported():
-    report = replay(read_bag(os.path.join(BAGS, "flat_thesis.bag")), control_params("flat_thesis"),
-                    euler_params={"deadband": 1e-3})
+    report = replay_events(read_events(os.path.join(BAGS, "flat_thesis.bag")), GOLDEN["flat_thesis"].control(),
+                           OrientationConfig(deadband=1e-3))
     assert report.euler_max_error > 1e-6
 
 
 def test_golden_bags_are_regenerated_identically(tmp_path):
-    world, location, mode, speed, seconds, seed = GOLDEN["flat_thesis"]
-    fresh = lockstep_run(world, location, mode, speed, seconds, seed)
+    fresh = lockstep_run(GOLDEN["flat_thesis"])
     path = str(tmp_path / "again.bag")
-    write_bag(path, fresh)
-    again = read_bag(path)
-    golden = read_bag(os.path.join(BAGS, "flat_thesis.bag"))
+    write_events(path, fresh)
+    again = read_events(path)
+    golden = read_events(os.path.join(BAGS, "flat_thesis.bag"))
     assert [(e.kind, e.time) for e in again] == [(e.kind, e.time) for e in golden]
     # Bitwise equal on the machine that made them; another CPU or pybullet build may differ in the last bits.
     worst = max(abs(a - b) for x, y in zip(again, golden) for a, b in zip(x.values, y.values))
@@ -64,7 +61,7 @@ def test_golden_bags_are_regenerated_identically(tmp_path):
 
 
 def test_hostile_bag_never_produces_nan_and_counts_every_drop():
-    events = read_bag(os.path.join(BAGS, "hostile.bag"))
+    events = read_events(os.path.join(BAGS, "hostile.bag"))
     core = OrientationFilter()
     for e in events:
         if e.kind == "cmd_vel":

@@ -14,7 +14,7 @@ from sensor_msgs.msg import Imu
 from std_msgs.msg import Float64
 
 from dynamic_drive.msg import ControllerState, EulerAngles
-from dynamic_drive.replay import Event
+from dynamic_drive.replay.events import Event
 
 # kind -> (topic, message class)
 TOPICS: Dict[str, Tuple[str, Type[genpy.Message]]] = {
@@ -89,12 +89,17 @@ def from_message(kind: str, msg: genpy.Message, time: float) -> Event:
     raise ValueError("unknown event kind " + kind)
 
 
-def write_bag(path: str, events: Iterable[Event]) -> int:
-    """Write events as a ROS 1 bag (receive time = event time). Returns the number of messages."""
-    if os.path.exists(path):
-        os.remove(path)
+def write_events(path: str, events: Iterable[Event]) -> int:
+    """Write events as a ROS 1 bag (receive time = event time). Returns the number of messages.
+
+    The bag is written next to ``path`` under a temporary name and renamed when complete: an interrupted
+    write never leaves a half-written bag at ``path``.
+    """
+    partial = path + ".partial"
+    if os.path.exists(partial):
+        os.remove(partial)   # rosbags' Writer refuses an existing file
     count = 0
-    with Writer(path) as writer:
+    with Writer(partial) as writer:
         connections = {}
         for event in sorted(events, key=lambda e: e.time):
             topic, cls = TOPICS[event.kind]
@@ -109,10 +114,11 @@ def write_bag(path: str, events: Iterable[Event]) -> int:
             msg.serialize(buffer)
             writer.write(connections[topic], max(0, int(round(event.time * 1e9))), buffer.getvalue())
             count += 1
+    os.replace(partial, path)
     return count
 
 
-def read_bag(path: str, kinds: Iterable[str] = tuple(TOPICS)) -> List[Event]:
+def read_events(path: str, kinds: Iterable[str] = tuple(TOPICS)) -> List[Event]:
     """Events of the known topics in a bag, in bag order, timed by receive time."""
     wanted = {TOPICS[k][0] for k in kinds}
     events: List[Event] = []

@@ -1,0 +1,6 @@
+"""The thesis's chapter 5 campaign in the simulator, through the real ROS graph (``rosrun dynamic_drive
+experiments``): :mod:`grid` (what runs), :mod:`graph` (a private ROS master per run, its processes),
+:mod:`runner` (runs and reads back a run), :mod:`results` (summaries and their files), :mod:`thesis` (the
+thesis's tables and formulas), :mod:`report` (tables and plots), :mod:`cli` (the command line). The benchmarks
+(bench/) use the same graph helpers.
+"""

@@ -1,0 +1,97 @@
+"""``experiments``: the thesis's chapter 5 campaign in the simulator, through the real ROS graph.
+
+Every run is ``sim.launch`` (use_sim_time, the simulator stepping as fast as it can) on its own ROS master
+port, driven by Teleop (a constant cmd_vel) or a control2 mode, recorded to a bag. The bags are then read back
+and summarised: ``summary.json``, ``summary.csv``, ``campaign.json``, ``tables.md`` (printed) and PNG plots
+in ``--out``.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import signal
+import sys
+import time
+from typing import List, Optional
+
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, grid, rates_text
+from dynamic_drive.campaign.report import write_report
+from dynamic_drive.campaign.results import RunSummary, atomic_write, write_summary
+from dynamic_drive.campaign.runner import Runner
+from dynamic_drive.simulation.robots import ROBOTS
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    """Entry point of ``rosrun dynamic_drive experiments``."""
+    parser = argparse.ArgumentParser(description="Reproduce the thesis's chapter 5 experiments in the simulator.")
+    kinds = parser.add_mutually_exclusive_group()
+    kinds.add_argument("--quick", action="store_const", dest="kind", const="quick",
+                       help="one speed per location, every mode vs Teleop, one repeat (the default)")
+    kinds.add_argument("--full", action="store_const", dest="kind", const="full",
+                       help="the thesis's grid (Tables 2-9), every mode and the tracked robot: 74 runs")
+    kinds.add_argument("--sweeps", action="store_const", dest="kind", const="sweeps",
+                       help="the gain (Fig 5.4) and deadband (Fig 5.5) sweeps: 16 runs")
+    kinds.add_argument("--all", action="store_const", dest="kind", const="all",
+                       help="--full and --sweeps together")
+    kinds.add_argument("--report", metavar="DIR",
+                       help="run nothing: rewrite DIR's tables and plots from its summary.json (after changing the "
+                            "analysis)")
+    parser.add_argument("--out", default="results", help="output folder (default: results/)")
+    parser.add_argument("--jobs", type=int, default=2, help="runs in parallel, each on its own master (default 2)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--robot", default="husky", choices=tuple(ROBOTS))
+    parser.add_argument("--real-time-factor", type=float, default=0.0, help="simulator pace; 0 = flat out")
+    parser.add_argument("--only", default="", help="comma-separated locations to run (e.g. location1,location4)")
+    parser.add_argument("--node-rates", action="store_true",
+                        help="run at the nodes' default message rates ({}) instead of the campaign's ({})".format(
+                            rates_text(NODE_DEFAULT_RATES), rates_text(CAMPAIGN_RATES)))
+    parser.add_argument("--keep-logs", action="store_true", help="keep roslaunch logs of successful runs")
+    args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error("--jobs must be >= 1")
+    if args.report:
+        print(write_report(os.path.abspath(args.report)))
+        return 0
+    specs = grid(args.kind or "quick", args.robot, args.seed)
+    if args.only:
+        wanted = set(args.only.split(","))
+        specs = [s for s in specs if s.location in wanted]
+    out_dir = os.path.abspath(args.out)
+    rates = NODE_DEFAULT_RATES if args.node_rates else CAMPAIGN_RATES
+    runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates)
+    results: List[Optional[RunSummary]] = [None] * len(specs)
+    started = time.monotonic()
+    from tqdm import tqdm
+
+    previous_sigint = signal.getsignal(signal.SIGINT)
+    signal.signal(signal.SIGINT, lambda *_: runner.interrupt())
+    try:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool, \
+                tqdm(total=len(specs), unit="run", desc="campaign", file=sys.stderr) as bar:
+            futures = {pool.submit(runner.run, spec): i for i, spec in enumerate(specs)}
+            for future in concurrent.futures.as_completed(futures):
+                index = futures[future]
+                result = results[index] = future.result()
+                if result.error:
+                    tqdm.write("run {} failed: {}".format(specs[index].name, result.error), file=sys.stderr)
+                bar.update(1)
+        runner.finish()
+    finally:
+        signal.signal(signal.SIGINT, previous_sigint)
+    runs = [r for r in results if r is not None]
+    write_summary(runs, out_dir)
+    wall = time.monotonic() - started
+    with atomic_write(os.path.join(out_dir, "campaign.json")) as handle:
+        json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
+                   "rates": rates, "only": args.only, "runs": len(runs), "failed": sum(1 for r in runs if r.error),
+                   "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
+    print(write_report(out_dir, runs))
+    print("{} runs ({} failed) in {:.0f} s wall (to the last bag read); summary, tables and plots in {}".format(
+        len(runs), sum(1 for r in runs if r.error), wall, out_dir))
+    return 1 if runner.interrupted or any(r.error for r in runs) else 0
+
+
+
+
+if __name__ == "__main__":
+    sys.exit(main())

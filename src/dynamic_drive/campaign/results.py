@@ -1,0 +1,112 @@
+"""The results of a campaign: one :class:`RunSummary` per run, summarised from its ground truth, and their
+``summary.json`` / ``summary.csv``. ROS-free.
+
+World frame (x, y) in m, yaw in rad. The intended line passes through the start position along the start yaw
+(``yaw_initial``); the lateral deviation is positive to the left of it, looking along the start yaw.
+"""
+import contextlib
+import csv
+import json
+import math
+import os
+import tempfile
+from dataclasses import asdict, dataclass, field
+from typing import Dict, Iterator, List, Sequence, TextIO, Tuple
+
+from dynamic_drive.campaign.thesis import expected_by_dead_reckoning, expected_by_line_equation
+from dynamic_drive.geometry import Line, along_line, lateral_offset
+
+
+@dataclass
+class RunSummary:
+    """One run of the campaign (the keys of summary.json)."""
+
+    world: str
+    location: str
+    robot: str
+    mode: str                 # teleop | thesis | pid | line
+    speed: float              # m/s, signed
+    repeat: int
+    seed: int
+    distance_m: float = float("nan")
+    final_lateral_m: float = float("nan")
+    rms_lateral_m: float = float("nan")
+    max_lateral_m: float = float("nan")
+    start: List[float] = field(default_factory=list)           # x, y, yaw
+    final: List[float] = field(default_factory=list)           # x, y, yaw
+    expected_final: Dict[str, List[float]] = field(default_factory=dict)
+    sim_s: float = float("nan")
+    wall_s: float = float("nan")
+    bag: str = ""
+    error: str = ""
+    driving_s: float = float("nan")
+    sweep: str = ""           # "gain" or "deadband" for the tuning sweeps (kept out of the location tables)
+    sweep_value: float = float("nan")
+    trajectory: List[List[float]] = field(default_factory=list)   # [x, y] subsampled, for plots (not in CSV)
+
+
+def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, float]],
+              start: Line) -> RunSummary:
+    """Fill ``run`` from ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw)."""
+    if not samples:
+        run.error = run.error or "no ground-truth samples"
+        return run
+    lateral = [lateral_offset(x, y, start) for _, x, y, _ in samples]
+    t_end, x_end, y_end, yaw_end = samples[-1]
+    run.start = list(start)
+    run.final = [x_end, y_end, yaw_end]
+    run.final_lateral_m = lateral[-1]
+    run.max_lateral_m = max(abs(v) for v in lateral)
+    run.rms_lateral_m = math.sqrt(sum(v * v for v in lateral) / len(lateral))
+    run.distance_m = abs(along_line(x_end, y_end, start))
+    moving = [t for (t, x, y, _), (_, x2, y2, _) in zip(samples, samples[1:]) if math.hypot(x2 - x, y2 - y) > 1e-3]
+    run.driving_s = (moving[-1] - moving[0]) if len(moving) > 1 else 0.0
+    run.sim_s = t_end - samples[0][0]
+    run.expected_final = {
+        "line_equation": list(expected_by_line_equation(start, x_end, y_end)),
+        "dead_reckoning": list(expected_by_dead_reckoning(start, run.speed, run.driving_s)),
+    }
+    step = max(1, len(samples) // 400)
+    run.trajectory = [[x, y] for _, x, y, _ in samples[::step]] + [[x_end, y_end]]
+    return run
+
+
+CSV_KEYS = ("world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m", "final_lateral_m",
+            "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error",
+            "sweep", "sweep_value")
+
+
+@contextlib.contextmanager
+def atomic_write(path: str) -> Iterator[TextIO]:
+    """Open ``path`` for writing text so that it appears only complete: written to a temporary file beside it,
+    renamed over it on success, removed on error (a reader never sees half a file, an old one survives)."""
+    descriptor, temporary = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)), prefix=".tmp-",
+                                             suffix=os.path.basename(path))
+    try:
+        with os.fdopen(descriptor, "w", newline="") as handle:
+            yield handle
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
+
+
+def write_summary(runs: Sequence[RunSummary], out_dir: str) -> None:
+    """summary.json (every key, with trajectories) and summary.csv (scalars, no trajectories)."""
+    os.makedirs(out_dir, exist_ok=True)
+    with atomic_write(os.path.join(out_dir, "summary.json")) as handle:
+        json.dump([asdict(r) for r in runs], handle, indent=1)
+    with atomic_write(os.path.join(out_dir, "summary.csv")) as handle:
+        writer = csv.writer(handle)
+        writer.writerow(CSV_KEYS)
+        for r in runs:
+            row = asdict(r)
+            writer.writerow([json.dumps(row[k]) if isinstance(row[k], (list, dict)) else row[k] for k in CSV_KEYS])
+
+
+def load_summary(out_dir: str) -> List[RunSummary]:
+    """The runs of a campaign's ``summary.json`` (as written by :func:`write_summary`)."""
+    with open(os.path.join(out_dir, "summary.json")) as handle:
+        return [RunSummary(**entry) for entry in json.load(handle)]
+
+

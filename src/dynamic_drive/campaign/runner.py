@@ -1,0 +1,236 @@
+"""Runs a campaign's runs: each as ``sim.launch`` under its own roslaunch, master, ROS_HOME and bag, then reads
+the bag's ground truth back into a :class:`~dynamic_drive.campaign.results.RunSummary`.
+"""
+import contextlib
+import io
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+import threading
+import time
+from typing import Dict, List, Optional, TextIO, Tuple
+
+from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES, RunSpec
+from dynamic_drive.campaign.results import RunSummary, summarise
+from dynamic_drive.geometry import Line, yaw_from_quaternion
+
+
+def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
+    """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag."""
+    import rosbag  # ROS's own reader: the bags are written by rosbag record
+
+    samples = []
+    start = None
+    with rosbag.Bag(path) as bag:
+        for topic, msg, _ in bag.read_messages(["/odometry/ground_truth", "/pybullet_sim/start_pose"]):
+            q = msg.pose.pose.orientation if topic == "/odometry/ground_truth" else msg.pose.orientation
+            p = msg.pose.pose.position if topic == "/odometry/ground_truth" else msg.pose.position
+            yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
+            if topic == "/pybullet_sim/start_pose":
+                start = (p.x, p.y, yaw)
+            else:
+                samples.append((msg.header.stamp.to_sec(), p.x, p.y, yaw))
+    return samples, start
+
+
+class Runner:
+    """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
+
+    def __init__(self, out_dir: str, rtf: float, keep_logs: bool = False,
+                 rates: Optional[Dict[str, float]] = None) -> None:
+        self.out_dir = out_dir
+        self.bag_dir = os.path.join(out_dir, "bags")
+        self.log_dir = os.path.join(out_dir, "logs")
+        os.makedirs(self.bag_dir, exist_ok=True)
+        os.makedirs(self.log_dir, exist_ok=True)
+        self.rtf = rtf
+        self.rates = dict(CAMPAIGN_RATES if rates is None else rates)
+        self.keep_logs = keep_logs
+        self.processes: Dict[str, subprocess.Popen] = {}
+        self.cleanups: List[threading.Thread] = []
+        self.lock = threading.Lock()
+        self.interrupted = False
+
+    def run(self, spec: RunSpec) -> RunSummary:
+        summary = RunSummary(spec.world, spec.location, spec.robot, spec.driver, spec.speed, spec.repeat,
+                             spec.seed, sweep=spec.sweep, sweep_value=spec.sweep_value)
+        if self.interrupted:
+            summary.error = "not run (interrupted)"
+            return summary
+        bag = os.path.join(self.bag_dir, spec.name + ".bag")
+        summary.bag = os.path.relpath(bag, self.out_dir)
+        for stale in (bag, bag + ".active"):
+            if os.path.exists(stale):
+                os.remove(stale)
+        port = free_port()
+        ros_home = tempfile.mkdtemp(prefix="dd_run_")
+        env = local_graph_env(port, ros_home)
+        # The simulator ends the run 2 s after the robot is `distance` along its start line (control2 stops it
+        # there; Teleop drives on); `duration` only caps a run that never gets there.
+        sim_duration = 2.0 * spec.drive_time + 20.0
+        args = ["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch",
+                "world:=" + spec.world, "location:=" + spec.location, "robot:=" + spec.robot,
+                "mode:=" + spec.driver, "speed:={:.6f}".format(spec.speed), "seed:={}".format(spec.seed),
+                "distance:={:.3f}".format(spec.distance), "end_distance:={:.3f}".format(spec.distance),
+                "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
+                "record:=" + bag]
+        args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
+        args += ["{}:={:g}".format(name, rate) for name, rate in sorted(self.rates.items())]
+        log_path = os.path.join(self.log_dir, spec.name + ".log")
+        started = time.monotonic()
+        # Generous: the simulator runs several times faster than real time even on a loaded machine.
+        wall_limit = 60.0 + sim_duration * (1.0 / self.rtf if self.rtf > 0 else 0.5)
+        analysed = threading.Event()   # the log may be deleted (successful run) only once the bag is read
+        log = open(log_path, "w")   # noqa: SIM115 -- closed by _clean_up, which may outlive this call
+        try:
+            proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
+                                    start_new_session=True)
+        except OSError as error:
+            summary.error = "could not start roslaunch: {}".format(error)
+            log.close()
+            shutil.rmtree(ros_home, ignore_errors=True)
+            return summary
+        sim_ended = threading.Event()
+        sim_errors: List[str] = []
+        reader = threading.Thread(target=self._copy_log, args=(proc, log, sim_ended, sim_errors), daemon=True)
+        reader.start()
+        with self.lock:
+            self.processes[spec.name] = proc
+        try:
+            self._wait(proc, started + wall_limit, sim_ended)
+        except subprocess.TimeoutExpired:
+            summary.error = "timed out after {:.0f} s wall (see {})".format(wall_limit, log_path)
+            self._stop(proc)
+        # roslaunch may still be stopping its master: let it finish while this job starts the next run.
+        cleanup = threading.Thread(target=self._clean_up, args=(spec.name, proc, reader, log, ros_home, summary,
+                                                                analysed))
+        cleanup.start()
+        with self.lock:
+            self.cleanups.append(cleanup)
+        try:
+            summary.wall_s = time.monotonic() - started
+            if self.interrupted and not summary.error:
+                summary.error = "interrupted"
+            if sim_errors and not summary.error:
+                summary.error = sim_errors[0]
+            self._finish_bag(bag)
+            if not os.path.exists(bag):
+                summary.error = summary.error or "no bag written (see {})".format(log_path)
+                return summary
+            samples, start = read_ground_truth(bag)
+            if start is None:
+                summary.error = summary.error or "bag has no start pose"
+                return summary
+            summarise(summary, samples, start)
+            return summary
+        except Exception as error:   # one failed run must not stop the campaign
+            summary.error = summary.error or "{}: {}".format(type(error).__name__, error)
+            return summary
+        finally:
+            analysed.set()
+
+    def _clean_up(self, name: str, proc: subprocess.Popen, reader: threading.Thread, log: TextIO, ros_home: str,
+                  summary: RunSummary, analysed: threading.Event) -> None:
+        """After a run: reap roslaunch (stopping it if it hangs), close and maybe delete the log, drop ROS_HOME."""
+        try:
+            proc.wait(timeout=20.0)
+        except subprocess.TimeoutExpired:
+            self._stop(proc)
+        with self.lock:
+            self.processes.pop(name, None)
+        reader.join(timeout=5.0)
+        log.close()
+        shutil.rmtree(ros_home, ignore_errors=True)
+        analysed.wait()
+        if not summary.error and not self.keep_logs and os.path.exists(log.name):
+            os.remove(log.name)
+
+    def finish(self) -> None:
+        """Wait for every run's clean-up (roslaunch exits, logs closed)."""
+        with self.lock:
+            cleanups, self.cleanups = self.cleanups, []
+        for cleanup in cleanups:
+            cleanup.join()
+
+    @staticmethod
+    def _copy_log(proc: subprocess.Popen, log: TextIO, sim_ended: threading.Event, sim_errors: List[str]) -> None:
+        """roslaunch's output into the run's log; flags the simulator's exit (it is the run's required node)
+        and collects the errors that spoil the run (the robot left the map) into ``sim_errors``."""
+        try:
+            assert proc.stdout is not None   # started with stdout=PIPE
+            for line in io.TextIOWrapper(proc.stdout, errors="replace"):
+                log.write(line)
+                if "pybullet_sim: the robot left the" in line:
+                    sim_errors.append(line.split("pybullet_sim: ", 1)[1].strip())
+                if "pybullet_sim: simulated" in line or "REQUIRED process [pybullet_sim" in line:
+                    sim_ended.set()   # its closing log line, or roslaunch's word that it died
+        except ValueError:   # the log was closed: a node outlived roslaunch and still holds the pipe
+            pass
+
+    @staticmethod
+    def _wait(proc: subprocess.Popen, deadline: float, sim_ended: threading.Event) -> None:
+        """Wait until roslaunch exits, or its bag recorder once the run is over; TimeoutExpired after ``deadline``.
+
+        Once the simulator has ended the run, every node is sent SIGINT at once: roslaunch would wait for the
+        simulator's own exit and then stop the nodes one after another, a large share of a short run.
+        rosbag record closes its bag on SIGINT as it does when roslaunch stops it; once it has
+        exited the bag is complete, and the rest (the other nodes' rospy shutdown, roslaunch stopping its
+        master and server) need not hold up the job's next run: see _clean_up.
+        """
+        recorder: Optional[List[int]] = None
+        while True:
+            try:
+                proc.wait(timeout=0.02)
+                return
+            except subprocess.TimeoutExpired:
+                if time.monotonic() > deadline:
+                    raise
+            if not sim_ended.is_set():
+                continue
+            if recorder is None:
+                nodes = node_pids(proc.pid)
+                for pid in nodes:
+                    with contextlib.suppress(ProcessLookupError):
+                        os.kill(pid, signal.SIGINT)
+                recorder = [pid for pid, command in nodes.items() if b"rosbag/record" in command]
+            elif not any(running(pid) for pid in recorder):
+                return
+
+    @staticmethod
+    def _stop(proc: subprocess.Popen) -> None:
+        """SIGINT the run's process group (rosbag closes its bag), then escalate."""
+        for sig, wait in ((signal.SIGINT, 15.0), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+            if proc.poll() is not None:
+                return
+            try:
+                os.killpg(proc.pid, sig)
+            except ProcessLookupError:
+                return
+            try:
+                proc.wait(timeout=wait)
+            except subprocess.TimeoutExpired:
+                continue
+
+    @staticmethod
+    def _finish_bag(bag: str) -> None:
+        """A bag left ``.active`` by an interrupted recorder is reindexed so rosbag tools read it."""
+        active = bag + ".active"
+        if os.path.exists(active) and not os.path.exists(bag):
+            subprocess.run(["rosbag", "reindex", "--output-dir", os.path.dirname(active), active],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+            os.replace(active, bag)
+            orig = bag + ".orig.active"
+            if os.path.exists(orig):
+                os.remove(orig)
+
+    def interrupt(self) -> None:
+        self.interrupted = True
+        with self.lock:
+            running = list(self.processes.values())
+        for proc in running:
+            self._stop(proc)
+
+

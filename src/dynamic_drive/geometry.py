@@ -1,0 +1,44 @@
+"""Angles and the straight line: shared by the orientation and control cores, the simulator and the campaign.
+ROS-free (ROS's pure-Python ``angles`` module does the wrapping).
+
+World or odom frame (x, y) in m, yaw in rad, REP-103. A line is ``(x0, y0, yaw0)``: it passes through
+(x0, y0) along yaw0; positions off it are positive to its left, looking along yaw0.
+"""
+import math
+from typing import Tuple
+
+from angles import normalize_angle, shortest_angular_distance
+
+Line = Tuple[float, float, float]
+
+
+def angle_diff(a: float, b: float) -> float:
+    """Shortest signed angle from ``b`` to ``a`` (a - b), in [-pi, pi], rad.
+
+    ``angle_diff(3.1, -3.1)`` is about -0.083, not 6.2: headings either side of the +-pi seam are close.
+    Each angle is wrapped first, so huge finite inputs (garbage that passed a finiteness check) cannot
+    overflow the difference to inf.
+    """
+    return shortest_angular_distance(normalize_angle(b), normalize_angle(a))
+
+
+def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
+    """Yaw (rad, about z, REP-103) of a unit quaternion (x, y, z, w); the sxyz yaw of tf for |pitch| < pi/2."""
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def is_finite(*values: float) -> bool:
+    """True when every value is a finite float (no NaN, no inf)."""
+    return all(math.isfinite(v) for v in values)
+
+
+def lateral_offset(x: float, y: float, line: Line) -> float:
+    """Signed distance (m) of (x, y) from ``line``, left positive."""
+    x0, y0, yaw0 = line
+    return -(x - x0) * math.sin(yaw0) + (y - y0) * math.cos(yaw0)
+
+
+def along_line(x: float, y: float, line: Line) -> float:
+    """Signed distance (m) of (x, y) along ``line`` from its start (negative behind it, e.g. reversing)."""
+    x0, y0, yaw0 = line
+    return (x - x0) * math.cos(yaw0) + (y - y0) * math.sin(yaw0)

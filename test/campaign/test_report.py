@@ -1,0 +1,39 @@
+"""The campaign's tables (campaign.report)."""
+
+
+from dynamic_drive.campaign.report import deviation_markdown, tables_markdown
+from dynamic_drive.campaign.results import RunSummary, summarise
+
+
+def test_failed_runs_are_reported_not_hidden():
+    failed = RunSummary("inspection", "location3", "husky", "line", -1.0718, 0, 0, error="timed out")
+    assert "timed out" in tables_markdown([failed])
+    assert summarise(RunSummary("e", "l", "husky", "pid", 1.0, 0, 0), [], (0, 0, 0)).error
+
+
+def test_sweeps_get_their_own_table_and_stay_out_of_the_location_tables():
+    start = (0.0, 0.0, 0.0)
+    regular = summarise(RunSummary("empty", "location1", "husky", "thesis", 0.25, 0, 0),
+                        [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, 0.02, 0.0)], start)
+    sweep = summarise(RunSummary("empty", "location1", "husky", "thesis", 0.25, 0, 0, sweep="gain", sweep_value=0.7),
+                      [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, 3.0, 0.0)], start)
+    table = tables_markdown([regular, sweep])
+    location_part, sweep_part = table.split("### Sweep")
+    assert "| final lateral m | 0.020 |" in location_part and "3.000" not in location_part
+    assert "Fig 5.4" in sweep_part and "| 0.7 | 3.000 |" in sweep_part
+
+
+def test_deviation_table_gives_mean_range_and_count_of_repeats():
+    start = (0.0, 0.0, 0.0)
+
+    def run(mode, repeat, lateral, robot="husky"):
+        return summarise(RunSummary("empty", "location1", robot, mode, 0.25, repeat, repeat),
+                         [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, lateral, 0.0)], start)
+
+    runs = [run("thesis", 0, 0.01), run("thesis", 1, 0.03), run("teleop", 0, 4.0), run("line", 0, -0.002, "tracked")]
+    table = deviation_markdown(runs + [RunSummary("empty", "location1", "husky", "pid", 0.25, 0, 0, error="x")])
+    lines = table.splitlines()
+    assert lines[2] == "| husky | location1 | 0.25 | +0.020 (+0.010..+0.030, n=2) | - | - | +4.000 |"
+    assert lines[3] == "| tracked | location1 | 0.25 | - | - | -0.002 | - |"   # after the Husky rows
+    assert len(lines) == 4   # the failed pid run is not a row of its own
+    assert table in tables_markdown(runs)

@@ -1,0 +1,40 @@
+"""Run summaries and their files (campaign.results)."""
+import json
+import math
+from dataclasses import asdict
+
+import pytest
+
+from dynamic_drive.campaign.report import tables_markdown
+from dynamic_drive.campaign.results import RunSummary, load_summary, summarise, write_summary
+
+
+def test_summarise_a_synthetic_run_and_write_it(tmp_path):
+    start = (0.0, 0.0, 0.0)
+    samples = [(0.2 * k, 0.05 * k, 0.001 * k, 0.0) for k in range(1001)]
+    run = summarise(RunSummary("empty", "location1", "husky", "thesis", 0.25, 0, 0), samples, start)
+    assert run.final_lateral_m == pytest.approx(1.0)
+    assert run.max_lateral_m == pytest.approx(1.0)
+    assert run.rms_lateral_m == pytest.approx(math.sqrt(sum((0.001 * k) ** 2 for k in range(1001)) / 1001))
+    assert run.distance_m == pytest.approx(50.0)
+    assert run.sim_s == pytest.approx(200.0)
+    write_summary([run], str(tmp_path))
+    loaded = json.loads((tmp_path / "summary.json").read_text())
+    assert set(loaded[0]) >= {"world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m",
+                              "final_lateral_m", "rms_lateral_m", "max_lateral_m", "start", "final",
+                              "expected_final", "sim_s", "wall_s", "bag"}
+    assert (tmp_path / "summary.csv").read_text().splitlines()[0].startswith("world,location,robot,mode")
+    table = tables_markdown([run])
+    # the thesis's Code y final at 0.25 m/s is printed beside ours
+    assert "location1" in table and "thesis Table 2" in table and "0.1571" in table
+
+
+def test_summary_json_loads_back_into_the_same_runs(tmp_path):
+    run = summarise(RunSummary("inspection", "location3", "tracked", "line", -1.0718, 1, 1, sweep="", bag="b.bag"),
+                    [(0.0, 16.0, -10.46, 0.0), (40.0, -25.0, -10.5, 0.01)], (16.0, -10.46, 0.0))
+    failed = RunSummary("empty", "location1", "husky", "pid", 0.11, 0, 0, error="timed out")
+    write_summary([run, failed], str(tmp_path))
+    again = load_summary(str(tmp_path))
+    # NaN fields (never compare equal) are compared through their JSON text
+    assert [json.dumps(asdict(r)) for r in again] == [json.dumps(asdict(r)) for r in (run, failed)]
+    assert isinstance(again[0], RunSummary) and again[0].trajectory == run.trajectory

@@ -1,0 +1,18 @@
+"""The worlds (simulation.terrain)."""
+
+
+from dynamic_drive.simulation.drive import TrackDisturbance
+from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.simulation.sensors import ImuNoise
+from dynamic_drive.simulation.terrain import available_worlds, load_world
+
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+
+
+def test_every_world_loads_with_cells_smaller_than_the_wheels():
+    for name in available_worlds():
+        terrain = load_world(name)
+        assert terrain.locations, name
+        assert terrain.cell < min(spec.wheel_radius for spec in ROBOTS.values()), name
+        for loc in terrain.locations.values():
+            assert terrain.xs[0] < loc.x < terrain.xs[-1] and terrain.ys[0] < loc.y < terrain.ys[-1]
