@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""make bench: latency, CPU, simulation speed, replay throughput, memory. Writes bench/results.json.
+"""make bench: latency, CPU, simulation speed, replay throughput, memory. Writes bench/results.json and
+docs/benchmarks.md (``python bench/run.py --render`` rewrites the latter from the former alone).
 
 Every figure is the median of --repeats runs (spread = min..max), measured now on this machine; each ROS
 measurement starts with 1 s of warm-up that is not counted. Run it on an idle machine: the load average
@@ -26,6 +27,40 @@ from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+RESULTS = os.path.join(HERE, "results.json")
+DOCUMENT = os.path.join(os.path.dirname(HERE), "docs", "benchmarks.md")
+# What each key of results.json measures (docs/benchmarks.md lists them in this order).
+KEYS = {
+    "euler_core_us_per_msg": "the orientation core alone, per IMU message (pure Python, no ROS)",
+    "control_core_us_per_tick": "the control core alone, per tick of line mode",
+    "euler_latency_ms_p50": "IMU message published (stamp = send time) -> its `euler_angles` received, through "
+                            "ROS on localhost, at 100 Hz and 1 kHz input",
+    "euler_latency_ms_p99": "the same, 99th percentile",
+    "euler_messages_1khz": "IMU messages sent and `euler_angles` received in a 1 kHz window",
+    "euler_cpu_percent_1khz": "euler_angles' CPU at 1 kHz input, per cent of one core (/proc)",
+    "euler_cpu_percent_100hz": "the same at 100 Hz",
+    "control_latency_ms_p99": "a step in `euler_angles` published -> the first `cmd_vel` that moves with it "
+                              "(bounded by the 20 ms timer period)",
+    "control_latency_ms_p50": "the same, median",
+    "control_period_ms": "control2's `cmd_vel` period at `~rate` 50",
+    "control2_cpu_percent": "control2's CPU at 50 Hz",
+    "control2_200hz": "deviation of the `cmd_vel` inter-arrival time from the 5 ms period at `~rate` 200, and CPU",
+    "stall_zero_twist_ms": "last `euler_angles` message -> first zero Twist, `~sensor_timeout` 0.2 s",
+    "sim_rtf_physics_only": "the simulator's physics alone on the inspection world (no ROS), x real time",
+    "sim_rtf_inspection": "the simulator with euler_angles and control2 (line mode) in the loop on the inspection "
+                          "world, flat out at the nodes' default rates (`roslaunch dynamic_drive sim.launch "
+                          "real_time_factor:=0 ...`, so with SCHED_BATCH nodes)",
+    "sim_rtf_inspection_normal_scheduling": "the same with `batch_nodes:=false`",
+    "sim_rtf_inspection_pinned": "the same launched as `taskset -c 1 chrt --batch 0 roslaunch ... sim_cpus:=0` "
+                                 "(the simulator alone on the first CPU)",
+    "sim_rtf_inspection_campaign_rates": "as `sim_rtf_inspection`, at the campaign's 25 Hz rates",
+    "graph_cpu_s_per_sim_s": "CPU seconds of every process of that launch (simulator, nodes, master, rosout) per "
+                             "simulated second of its 40 s run, start-up included, at both rate sets",
+    "replay_offline_x_realtime": "a 400 s, 30 Hz recording read with rosbags and replayed through the cores",
+    "memory_mb": "peak resident memory of each node",
+    "campaign_full_wall_s": "one `experiments --full` from start to exit (once: it takes minutes), with the count "
+                            "of runs and failed runs",
+}
 
 
 def percentile(values: List[float], q: float) -> float:
@@ -306,7 +341,13 @@ def main() -> None:
     parser.add_argument("--no-campaign", action="store_true",
                         help="skip campaign_full_wall_s (one `experiments --full`, about 10 minutes)")
     parser.add_argument("--campaign-out", default="", help="keep that campaign's results in this folder")
+    parser.add_argument("--render", action="store_true", help="measure nothing: rewrite docs/benchmarks.md from "
+                                                              "bench/results.json")
     args = parser.parse_args()
+    if args.render:
+        with open(RESULTS) as handle:
+            write_atomically(DOCUMENT, document(json.load(handle)))
+        return
     load_before = os.getloadavg()
     ticks_started = cpu_ticks()
     started = time.time()
@@ -368,12 +409,45 @@ def main() -> None:
                           "load_before": load_before, "load_after": os.getloadavg(), "steal_percent": steal,
                           "repeats": args.repeats, "window_s": args.seconds, "bench_wall_s": time.time() - started,
                           "warm_up": "1 s before each ROS window and 2000 calls before core timings, not counted"}
-    with open(os.path.join(HERE, "results.json"), "w") as handle:
-        json.dump(results, handle, indent=1)
+    results["machine"]["commit"] = subprocess.run(["git", "-C", HERE, "describe", "--always", "--dirty"],
+                                                  stdout=subprocess.PIPE, text=True, check=False).stdout.strip()
+    write_atomically(RESULTS, json.dumps(results, indent=1))
+    write_atomically(DOCUMENT, document(results))
     print(render(results))
 
 
+def write_atomically(path: str, text: str) -> None:
+    """``path`` appears complete or not at all (written beside it, then renamed)."""
+    partial = path + ".partial"
+    with open(partial, "w") as handle:
+        handle.write(text)
+    os.replace(partial, path)
+
+
+def document(results: Dict[str, object]) -> str:
+    """docs/benchmarks.md: what each key measures, and the figures of ``results`` (bench/results.json)."""
+    machine = results["machine"]
+    assert isinstance(machine, dict)
+    lines = ["# Benchmarks", "",
+             "Generated from [`bench/results.json`](../bench/results.json) by `python bench/run.py --render`; "
+             "`make bench` measures anew on the machine it runs on and rewrites both (about 15 minutes, one "
+             "`--full` campaign included; `python bench/run.py --no-campaign` skips that). Each figure is the "
+             "median of {} runs (min..max); {}. Latencies go through ROS on localhost, each node in its own "
+             "process on its own master; CPU is per cent of one core, from /proc. `make soak` runs the same "
+             "harness with 60 s load windows, without the campaign.".format(machine["repeats"], machine["warm_up"]),
+             "", "Targets: `sim_rtf_inspection` at least 20x and `campaign_full_wall_s` at most 600 s on 2 cores.",
+             "", render(results), "",
+             "Measured at commit `{}`.".format(machine.get("commit", "unknown")), "", "| key | what it measures |",
+             "|---|---|"]
+    lines += ["| `{}` | {} |".format(key, meaning) for key, meaning in KEYS.items()]
+    lines += ["", "`machine.steal_percent`: the share of all CPU time that the hypervisor gave to other guests "
+              "during the simulator figures, the campaign and the whole bench; on a shared VM the same work runs "
+              "at different speeds from one hour to the next, and steal shows only part of that.", ""]
+    return "\n".join(lines)
+
+
 def render(results: Dict[str, object]) -> str:
+    """The figures of ``results`` as a markdown table, and the machine they were measured on."""
     def cell(value: object) -> str:
         if isinstance(value, dict) and "median" in value:
             return "{:.3g} ({:.3g}..{:.3g})".format(value["median"], value["min"], value["max"])

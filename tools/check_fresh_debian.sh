@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Check the README's two commands on a fresh Debian, as a new user would meet them:
 #
-#   sudo tools/check_fresh_debian.sh RELEASE [WORKDIR]      # RELEASE: bookworm (12) or trixie (13)
+#   sudo bash tools/check_fresh_debian.sh RELEASE [WORKDIR]      # RELEASE: bookworm (12) or trixie (13)
 #
 # Makes a `debootstrap --variant=minbase RELEASE` chroot in WORKDIR (default /var/tmp/dd-fresh-RELEASE), adds
 # only python3, python3-venv, git and make, clones this repository's HEAD into it and runs there:
@@ -74,7 +74,7 @@ timed() {   # timed NAME COMMAND: runs COMMAND inside, prints its wall seconds
   start=$(date +%s.%N)
   inside "$2" || { say "$1 FAILED (see $log)"; tail -n 30 "$log"; exit 1; }
   end=$(date +%s.%N)
-  python3 -c "print(round($end - $start))"
+  python3 -c "print(round($end - $start, 1))"
 }
 
 python=$(chroot "$root" /usr/bin/python3 --version | cut -d' ' -f2)

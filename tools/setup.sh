@@ -9,6 +9,10 @@ log() { printf '[setup] %s\n' "$*"; }
 SUDO=
 [ "$(id -u)" -eq 0 ] || SUDO=sudo
 
+step_start=$SECONDS
+step_times=()
+step_done() { step_times+=("$1 $((SECONDS - step_start)) s"); step_start=$SECONDS; }
+
 # 1. Debian packages ---------------------------------------------------------------------------------------
 mapfile -t pkgs < <(grep -vE '^\s*(#|$)' "$DD_ROOT/tools/apt-packages.txt")
 missing=()
@@ -22,6 +26,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   log "apt: all ${#pkgs[@]} packages present"
 fi
+
+step_done apt
 
 # 2. venv --------------------------------------------------------------------------------------------------
 mkdir -p "$DD_CACHE"
@@ -43,6 +49,8 @@ else
   log "venv: up to date ($DD_VENV)"
 fi
 
+step_done venv
+
 # 3. catkin workspace ---------------------------------------------------------------------------------------
 mkdir -p "$DD_WS/src"
 ln -sfn "$DD_ROOT" "$DD_WS/src/dynamic_drive"
@@ -60,10 +68,13 @@ else
   log "workspace: up to date ($DD_WS)"
 fi
 
+step_done workspace
+
 # 4. bytecode ----------------------------------------------------------------------------------------------
 # Where PYTHONDONTWRITEBYTECODE is set (this machine sets it), every node start compiled the package's modules
 # again: ~0.03 CPU-s per node, four nodes per campaign run. Compiled once here instead; Python checks each
 # file against its source, so an edited module is still compiled afresh, never run stale.
 "$DD_VENV/bin/python" -m compileall -q "$DD_ROOT/src/dynamic_drive" "$DD_WS"/devel/lib/python3*/dist-packages/dynamic_drive \
   > /dev/null
-log "done: source env.sh"
+step_done bytecode
+log "done in $SECONDS s ($(printf '%s, ' "${step_times[@]}" | sed 's/, $//')): source env.sh"

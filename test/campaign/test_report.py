@@ -1,8 +1,8 @@
 """The campaign's tables (campaign.report)."""
-
+import os
 
 from dynamic_drive.campaign.report import deviation_markdown, tables_markdown
-from dynamic_drive.campaign.results import RunSummary, summarise
+from dynamic_drive.campaign.results import RunSummary, load_summary, summarise
 
 
 def test_failed_runs_are_reported_not_hidden():
@@ -37,3 +37,10 @@ def test_deviation_table_gives_mean_range_and_count_of_repeats():
     assert lines[3] == "| tracked | location1 | 0.25 | - | - | -0.002 | - |"   # after the Husky rows
     assert len(lines) == 4   # the failed pid run is not a row of its own
     assert table in tables_markdown(runs)
+
+
+def test_the_docs_deviation_table_is_the_one_of_the_committed_campaign():
+    docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
+    table = deviation_markdown(load_summary(os.path.join(docs, "campaign")))
+    with open(os.path.join(docs, "campaign.md")) as handle:
+        assert table in handle.read(), "docs/campaign.md's table is not docs/campaign/summary.csv's"

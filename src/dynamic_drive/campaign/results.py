@@ -10,8 +10,9 @@ import json
 import math
 import os
 import tempfile
+import typing
 from dataclasses import asdict, dataclass, field
-from typing import Dict, Iterator, List, Sequence, TextIO, Tuple
+from typing import Any, Dict, Iterator, List, Sequence, TextIO, Tuple
 
 from dynamic_drive.campaign.thesis import expected_by_dead_reckoning, expected_by_line_equation
 from dynamic_drive.geometry import Line, along_line, lateral_offset
@@ -105,8 +106,22 @@ def write_summary(runs: Sequence[RunSummary], out_dir: str) -> None:
 
 
 def load_summary(out_dir: str) -> List[RunSummary]:
-    """The runs of a campaign's ``summary.json`` (as written by :func:`write_summary`)."""
-    with open(os.path.join(out_dir, "summary.json")) as handle:
-        return [RunSummary(**entry) for entry in json.load(handle)]
+    """The runs of a campaign (as written by :func:`write_summary`): from ``summary.json``, or where only
+    ``summary.csv`` is kept (docs/campaign: without the trajectories), from that."""
+    path = os.path.join(out_dir, "summary.json")
+    if os.path.exists(path):
+        with open(path) as handle:
+            return [RunSummary(**entry) for entry in json.load(handle)]
+    kinds = typing.get_type_hints(RunSummary)
+    runs = []
+    with open(os.path.join(out_dir, "summary.csv"), newline="") as handle:
+        for row in csv.DictReader(handle):
+            values: Dict[str, Any] = {}
+            for key, text in row.items():
+                kind = kinds[key]
+                values[key] = (json.loads(text) if kind not in (str, int, float)
+                               else text if kind is str else kind(text))
+            runs.append(RunSummary(**values))
+    return runs
 
 

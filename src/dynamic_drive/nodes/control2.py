@@ -26,7 +26,7 @@ from dynamic_drive.msg import ControllerState, EulerAngles
 from dynamic_drive.node_support import PublishConfig, load_config, make_publisher
 from dynamic_drive.params import ParameterError
 
-CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in the order of its docs table
+CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in table order
 WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
 

@@ -28,7 +28,7 @@ class ImuInputConfig:
     queue_size: int = param(100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", 1, 100000)
 
 
-CONFIGS = (OrientationConfig, ImuInputConfig, PublishConfig)   # every ~parameter of the node, in the order of its docs table
+CONFIGS = (OrientationConfig, ImuInputConfig, PublishConfig)   # every ~parameter of the node, in table order
 WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
 

@@ -47,7 +47,7 @@ class SimOutputConfig:
     imu_frame: str = param("imu_link", "frame_id of imu/data")
 
 
-CONFIGS = (SimConfig, PacingConfig, SimOutputConfig)   # every ~parameter of the node, in the order of its docs table
+CONFIGS = (SimConfig, PacingConfig, SimOutputConfig)   # every ~parameter of the node, in table order
 
 
 # Every topic the simulator publishes at its sensors' rates, and its type (~wait_for_subscribers names these).
