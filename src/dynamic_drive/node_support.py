@@ -9,6 +9,8 @@ import rospy
 from dynamic_drive import params
 from dynamic_drive.params import Config, ParameterError, param
 
+WARN_PERIOD = 5.0   # s between repeated (throttled) warnings of one kind, in every node
+
 
 def load_config(config_class: Type[Config]) -> Config:
     """Read ``~name`` for every parameter of ``config_class``, validate, and exit (status 2) with a message

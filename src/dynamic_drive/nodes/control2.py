@@ -23,11 +23,10 @@ from std_msgs.msg import Bool, Float64
 from dynamic_drive.cfg import Control2Config
 from dynamic_drive.heading_control import LIVE_PARAMS, ControlConfig, ControlOutput, StraightLineController
 from dynamic_drive.msg import ControllerState, EulerAngles
-from dynamic_drive.node_support import PublishConfig, load_config, make_publisher
+from dynamic_drive.node_support import WARN_PERIOD, PublishConfig, load_config, make_publisher
 from dynamic_drive.params import ParameterError
 
 CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in table order
-WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
 
 class Control2Node:

@@ -16,7 +16,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
 
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.node_support import PublishConfig, load_config, make_publisher
+from dynamic_drive.node_support import WARN_PERIOD, PublishConfig, load_config, make_publisher
 from dynamic_drive.orientation import OrientationConfig, OrientationFilter
 from dynamic_drive.params import param
 
@@ -29,7 +29,6 @@ class ImuInputConfig:
 
 
 CONFIGS = (OrientationConfig, ImuInputConfig, PublishConfig)   # every ~parameter of the node, in table order
-WARN_PERIOD = 5.0  # s between repeated warnings of one kind
 
 
 class EulerAnglesNode:

@@ -26,7 +26,7 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
 from dynamic_drive.geometry import along_line
-from dynamic_drive.node_support import fail_startup, load_config, make_publisher
+from dynamic_drive.node_support import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
 from dynamic_drive.simulation.sensors import navsat_from_xyz, quat_conjugate, rotate
@@ -236,7 +236,7 @@ class PybulletSimNode:
                     cmd, self.pending_cmd = self.pending_cmd, None
             if cmd is not None and not sim.set_cmd_vel(*cmd):
                 self.rejected_cmds += 1
-                rospy.logwarn_throttle(5.0, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
+                rospy.logwarn_throttle(WARN_PERIOD, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
             sim.step()
             now = sim.time
             if now >= next_due["clock"]:
