@@ -1,24 +1,13 @@
-# Steep slopes: thesis section 5.1.5 (Tables 4, 5, 8, 9).
-# location3: flat start, slight slopes, then a steep final slope, about 41 m. The thesis drove it in reverse
-#   (x falls from 15.98 to about -25 while yaw stays near 0).
-# location4: average slopes all the way, about 39 m forward from (-23.07, -27.50) along yaw 0.04 rad.
+# Clearpath's inspection world as the thesis ran it (cpr_inspection_gazebo at commit 417815e, BSD-3:
+# LICENSE.clearpath.txt): both collision meshes Gazebo loaded, at the origin, unrotated, scale 1, converted by
+# tools/convert_worlds.py into inspection.npz. Start poses: the mean over the six columns of the thesis's
+# Tables 4 and 5 (the campaign's --thesis grid uses each column's own).
+# location3: a flat start, slight slopes, then the steep climb at its west end; driven in reverse (x falls
+#   from 15.98 to about -25 while yaw stays near 0, Tables 4 and 8).
+# location4: average slopes all the way, about 39 m forward along yaw 0.04 rad (Tables 5 and 9).
 name: inspection
-description: hilly inspection site with a steep embankment in the west
-size: [62.0, 38.0]
-center: [-5.0, -19.0]
-cell: 0.1
-features:
-  - {type: plane, grade_x: 0.0, grade_y: 0.012}
-  # location 3: gentle bumps in the middle, then the steep embankment at its west end
-  - {type: hill, x: 0.0, y: -13.5, sigma_x: 5.0, sigma_y: 4.0, height: 0.5}
-  - {type: hill, x: -32.0, y: -9.0, sigma_x: 7.5, sigma_y: 6.0, height: 3.6}
-  # location 4: a wavy slope crossed all the way, with cross-slope from hills beside the track
-  - {type: ridge, x0: -15.0, y0: -27.5, angle: 1.2, sigma: 3.0, height: 0.9}
-  - {type: ridge, x0: -2.0, y0: -27.5, angle: 1.9, sigma: 3.5, height: 1.1}
-  - {type: ridge, x0: 9.0, y0: -27.5, angle: 1.4, sigma: 2.5, height: 0.7}
-  - {type: hill, x: -8.0, y: -33.0, sigma_x: 9.0, sigma_y: 4.0, height: 1.5}
-  - {type: hill, x: 6.0, y: -21.0, sigma_x: 8.0, sigma_y: 3.5, height: 1.2}
-  - {type: roughness, amplitude: 0.02, wavelength: 2.5, seed: 7}
+description: Clearpath's inspection site (hills, a steep embankment, a pond)
+mesh: inspection.npz
 locations:
-  location3: {x: 15.98, y: -10.46, yaw: 0.0, distance: 41.0, direction: reverse}
-  location4: {x: -23.07, y: -27.50, yaw: 0.04, distance: 39.0, direction: forward}
+  location3: {x: 15.9784, y: -10.4597, yaw: -0.030255, distance: 41.0, direction: reverse}
+  location4: {x: -23.0647, y: -27.5009, yaw: 0.040873, distance: 39.0, direction: forward}

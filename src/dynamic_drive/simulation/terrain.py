@@ -1,6 +1,13 @@
-"""Terrain worlds: a heightmap made from a few named features in a YAML file, with start poses. ROS-free.
+"""Terrain worlds: a triangle mesh (Clearpath's worlds, converted by tools/convert_worlds.py) or a heightmap
+made from a few named features, in a YAML file with start poses. ROS-free.
 
-World frame: REP-103 ENU-like (x east, y north, z up), m. A world file (``worlds/NAME.yaml``) says::
+World frame: REP-103 ENU-like (x east, y north, z up), m. A mesh world file (``worlds/NAME.yaml``) says::
+
+    name: inspection
+    mesh: inspection.npz    # beside the YAML: triangles and a height map of the highest surface
+    locations: ...
+
+and a heightmap world file says::
 
     name: inspection
     size: [64.0, 48.0]      # x, y extent, m
@@ -20,13 +27,34 @@ reverse (the thesis drove location 3 in reverse: x decreases while yaw stays nea
 """
 import math
 import os
+import zipfile
 from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import yaml
 
+from dynamic_drive.simulation.collada import heights_under
+
 FEATURE_TYPES = ("plane", "hill", "ridge", "ramp", "roughness")
+
+
+class WorldFileError(ValueError):
+    """A world file (YAML or mesh) that is missing or cannot be read; the message names the file."""
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """A static triangle mesh in the world frame: what the simulator collides a mesh world with."""
+
+    vertices: np.ndarray   # (m, 3), m
+    indices: np.ndarray    # (n, 3) into vertices
+    source: str            # the .npz file it came from
+
+    @property
+    def triangles(self) -> np.ndarray:
+        """(n, 3, 3) vertex coordinates, m."""
+        return self.vertices[self.indices]
 
 
 @dataclass
@@ -48,7 +76,9 @@ class Location:
 
 @dataclass
 class Terrain:
-    """A heightmap on a regular grid. ``heights[i, j]`` is the height at x = xs[i], y = ys[j] (m)."""
+    """A heightmap on a regular grid. ``heights[i, j]`` is the height at x = xs[i], y = ys[j] (m). A mesh world
+    also has its ``mesh``: then the heightmap is the mesh's highest surface sampled for plots and map-edge checks
+    (NaN where the mesh is not), and heights are taken from the triangles themselves."""
 
     name: str
     xs: np.ndarray
@@ -57,22 +87,31 @@ class Terrain:
     cell: float
     locations: Dict[str, Location] = field(default_factory=dict)
     description: str = ""
+    mesh: Optional[Mesh] = None
 
     @property
     def is_flat(self) -> bool:
         """Every height the same (the empty world)."""
-        return float(np.ptp(self.heights)) == 0.0
+        return self.mesh is None and float(np.ptp(self.heights)) == 0.0
 
     @property
     def center(self) -> Tuple[float, float]:
         return float((self.xs[0] + self.xs[-1]) / 2.0), float((self.ys[0] + self.ys[-1]) / 2.0)
 
     def contains(self, x: float, y: float) -> bool:
-        """Whether world (x, y) (m) is over the map."""
-        return bool(self.xs[0] <= x <= self.xs[-1] and self.ys[0] <= y <= self.ys[-1])
+        """Whether world (x, y) (m) is over the map (for a mesh world: over a cell the mesh covers)."""
+        if not (self.xs[0] <= x <= self.xs[-1] and self.ys[0] <= y <= self.ys[-1]):
+            return False
+        if self.mesh is None:
+            return True
+        i, j = int(round((x - self.xs[0]) / self.cell)), int(round((y - self.ys[0]) / self.cell))
+        return bool(np.isfinite(self.heights[i, j]))
 
     def height_at(self, x: float, y: float) -> float:
-        """Bilinear height (m) at world (x, y); clamped at the map's edge."""
+        """Height (m) at world (x, y): of a mesh world's highest surface there (NaN off the mesh), else bilinear
+        in the heightmap, clamped at the map's edge."""
+        if self.mesh is not None:
+            return float(heights_under(self.mesh.triangles, np.array([[x, y]]))[0])
         fx = float(np.clip((x - self.xs[0]) / self.cell, 0.0, len(self.xs) - 1.000001))
         fy = float(np.clip((y - self.ys[0]) / self.cell, 0.0, len(self.ys) - 1.000001))
         i, j = int(fx), int(fy)
@@ -148,12 +187,14 @@ def build_terrain(spec: Dict[str, Any]) -> Terrain:
     for feature in spec.get("features", []):
         feature = dict(feature)
         heights += _feature(feature.pop("type"), feature, gx, gy)
-    locations = {
-        name: Location(name, float(p["x"]), float(p["y"]), float(p.get("yaw", 0.0)), float(p.get("distance", 50.0)),
-                       str(p.get("direction", "forward")))
-        for name, p in (spec.get("locations") or {}).items()
-    }
-    return Terrain(str(spec.get("name", "world")), xs, ys, heights, cell, locations, str(spec.get("description", "")))
+    return Terrain(str(spec.get("name", "world")), xs, ys, heights, cell, _locations(spec),
+                   str(spec.get("description", "")))
+
+
+def _locations(spec: Dict[str, Any]) -> Dict[str, Location]:
+    return {name: Location(name, float(p["x"]), float(p["y"]), float(p.get("yaw", 0.0)),
+                           float(p.get("distance", 50.0)), str(p.get("direction", "forward")))
+            for name, p in (spec.get("locations") or {}).items()}
 
 
 def worlds_dir() -> str:
@@ -169,11 +210,44 @@ def worlds_dir() -> str:
         raise FileNotFoundError("cannot find the dynamic_drive worlds/ folder") from error
 
 
+def _load_mesh(spec: Dict[str, Any], folder: str) -> Terrain:
+    path = os.path.join(folder, str(spec["mesh"]))
+    try:
+        with np.load(path) as data:
+            vertices, indices = np.asarray(data["vertices"], dtype=float), np.asarray(data["indices"])
+            raster = np.asarray(data["raster"], dtype=float)
+            x0, y0, cell = float(data["raster_x0"]), float(data["raster_y0"]), float(data["raster_cell"])
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError) as error:   # missing, not an npz,
+        # truncated, or a key missing
+        raise WorldFileError("{}: not a readable world mesh ({}: {})".format(path, type(error).__name__,
+                                                                          error)) from None
+    if (vertices.ndim != 2 or vertices.shape[1] != 3 or indices.ndim != 2 or indices.shape[1] != 3
+            or not len(indices) or indices.min() < 0 or indices.max() >= len(vertices)
+            or not np.isfinite(vertices).all()):
+        raise WorldFileError("{}: not a triangle mesh (vertices {}, indices {})".format(path, vertices.shape,
+                                                                                       indices.shape))
+    xs = x0 + cell * np.arange(raster.shape[0])
+    ys = y0 + cell * np.arange(raster.shape[1])
+    return Terrain(str(spec.get("name", "world")), xs, ys, raster, cell, _locations(spec),
+                   str(spec.get("description", "")), Mesh(vertices, indices.astype(np.int64), path))
+
+
 def load_world(name_or_path: str) -> Terrain:
-    """Load ``worlds/NAME.yaml`` (or a path to a world YAML)."""
+    """Load ``worlds/NAME.yaml`` (or a path to a world YAML); WorldFileError names a missing or bad file."""
     path = name_or_path if name_or_path.endswith(".yaml") else os.path.join(worlds_dir(), name_or_path + ".yaml")
-    with open(path) as handle:
-        return build_terrain(yaml.safe_load(handle))
+    try:
+        with open(path) as handle:
+            spec = yaml.safe_load(handle)
+    except (OSError, yaml.YAMLError) as error:
+        raise WorldFileError("{}: cannot read the world file ({})".format(path, error)) from None
+    if not isinstance(spec, dict):
+        raise WorldFileError("{}: not a world description (a YAML mapping)".format(path))
+    if "mesh" in spec:
+        return _load_mesh(spec, os.path.dirname(os.path.abspath(path)))
+    try:
+        return build_terrain(spec)
+    except (KeyError, TypeError, ValueError) as error:
+        raise WorldFileError("{}: bad world description ({}: {})".format(path, type(error).__name__, error)) from None
 
 
 def available_worlds() -> List[str]:
