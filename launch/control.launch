@@ -5,7 +5,7 @@
   <arg name="cmd_vel_topic" default="cmd_vel"/>
   <arg name="odom_topic" default="odom"/>
   <arg name="e_stop_topic" default="e_stop"/>
-  <arg name="mode" default="thesis" doc="thesis | pid | line"/>
+  <arg name="mode" default="thesis" doc="thesis | pid | line | listing"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
   <arg name="gain" default="0.2"/>
   <arg name="tolerance" default="0.1"/>

@@ -3,20 +3,21 @@
      "Code": mode thesis, pid or line) or a constant cmd_vel (its "Teleop": mode teleop). Everything runs on
      the simulator's /clock. -->
 <launch>
-  <arg name="world" default="empty" doc="empty | agriculture | inspection"/>
+  <arg name="world" default="empty" doc="empty | agriculture | inspection | synthetic_agriculture | synthetic_inspection"/>
   <arg name="location" default="" doc="start location of the world (empty: its first)"/>
-  <arg name="robot" default="husky" doc="husky | tracked"/>
+  <arg name="start_pose" default="" doc="x,y,yaw to start from instead of the location's pose (its run stays)"/>
+  <arg name="robot" default="husky" doc="husky | turtlebot3 | tracked"/>
   <arg name="gui" default="false"/>
   <arg name="real_time_factor" default="1.0" doc="1 = real time, 0 = as fast as possible"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
-  <arg name="mode" default="thesis" doc="thesis | pid | line: euler_angles + control2 (Code); teleop: a constant cmd_vel"/>
+  <arg name="mode" default="thesis" doc="thesis | pid | line | listing: euler_angles + control2 (Code); teleop: a constant cmd_vel"/>
   <arg name="gain" default="0.2"/>
   <arg name="deadband" default="1e-5"/>
   <arg name="distance" default="0.0" doc="m to drive, then stop (0 = unlimited)"/>
   <arg name="duration" default="0.0" doc="sim s after which the simulator stops (0 = never)"/>
   <arg name="end_distance" default="0.0" doc="m along the start line after which the simulator stops (0 = never)"/>
   <arg name="teleop_duration" default="0.0" doc="Teleop: sim s to drive, then zero Twists (0 = forever)"/>
-  <arg name="max_linear" default="1.6" doc="drive controller limit, m/s (Husky's own is 1.0; the thesis drove 1.57)"/>
+  <arg name="max_linear" default="0.0" doc="drive controller limit, m/s; 0 = the robot's own (husky_control: 1.0)"/>
   <arg name="seed" default="0"/>
   <arg name="clock_rate" default="100.0" doc="/clock messages per sim second"/>
   <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
@@ -29,7 +30,7 @@
   <arg name="max_lag" default="0.1" doc="sim s the simulator may run ahead of cmd_vel and sync_topics"/>
   <arg name="start_timeout" default="10.0" doc="wall s to hold t = 0 until the nodes (and the recorder) are connected"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
-  <arg name="yaw_rate_bias" default="7.8e-4" doc="rad/s; calibrated to the thesis's Teleop drift (docs/simulator.md)"/>
+  <arg name="yaw_rate_bias" default="0.0" doc="rad/s of track difference added to the robot's own (docs/simulator.md)"/>
   <arg name="traction_asymmetry" default="0.0"/>
   <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
        the simulator's own core and lets preempt it. SCHED_BATCH nodes never preempt on wakeup (they wait for
@@ -51,6 +52,7 @@
         launch-prefix="$(eval ('taskset -c ' + str(arg('sim_cpus'))) if str(arg('sim_cpus')) else '')">
     <param name="world" value="$(arg world)"/>
     <param name="location" value="$(arg location)"/>
+    <param name="start_pose" value="$(arg start_pose)"/>
     <param name="robot" value="$(arg robot)"/>
     <param name="gui" value="$(arg gui)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>

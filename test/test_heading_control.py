@@ -156,3 +156,68 @@ def test_control_commands_are_finite_and_bounded(mode, speed, max_angular, input
         assert abs(out.angular) <= max_angular + 1e-12
         assert abs(out.linear) <= abs(speed) + 1e-12
         assert out.linear in (0.0, speed)
+
+
+def listing(**overrides):
+    settings = dict(mode="listing", speed=0.5, gain=0.2, tolerance=0.1, max_angular_accel=1000.0)
+    settings.update(overrides)
+    ctrl = StraightLineController(ControlConfig(**settings))
+    ctrl.set_yaw_initial(0.0)   # where cos(yaw in degrees) is about 1, as on location 1
+    return ctrl
+
+
+def tick(ctrl, yaw, now):
+    ctrl.on_euler(0.0, 0.0, yaw, now)
+    return ctrl.step(now)
+
+
+def test_listing_starts_only_on_exactly_yaw_initial_then_turns_back_bang_bang():
+    ctrl = listing()
+    out = tick(ctrl, 1e-4, 0.0)     # not equal: the listing's Twist is still zero, nothing detected
+    assert (out.linear, out.angular) == (0.0, 0.0)
+    out = tick(ctrl, 0.0, 0.02)           # euler_angles snapped it to yaw_initial: straight at speed
+    assert (out.linear, out.angular, out.phase) == (0.5, 0.0, "STRAIGHT")
+    out = tick(ctrl, 1e-3, 5.0)     # left of the heading at t = 5 s: |cos(yaw deg) v t| ~ 2.5 m > 0.1
+    assert out.phase == "RECOVERING" and out.angular == pytest.approx(-0.2 * 0.5)   # right, at gain x speed
+    out = tick(ctrl, -1e-3, 5.02)    # overshot: the other way at once
+    assert out.angular == pytest.approx(0.2 * 0.5)
+    out = tick(ctrl, 0.0, 5.04)           # exactly on heading: the loop's last branch, straight again
+    assert (out.linear, out.angular, out.phase) == (0.5, 0.0, "STRAIGHT")
+
+
+def test_listing_keeps_its_operator_precedence_and_its_unfinished_turn():
+    # `yaw > yi or yaw < yi and linear > 0`: reversing, a yaw below yaw_initial is no deviation at all.
+    ctrl = listing(speed=-0.5)
+    tick(ctrl, 0.0, 0.0)
+    out = tick(ctrl, -1e-3, 5.0)
+    assert (out.linear, out.angular, out.phase) == (-0.5, 0.0, "STRAIGHT")
+    # Early on, |deviation| = |cos(yaw deg) v t| is within tolerance: detected but no recovery loop.
+    ctrl = listing()
+    tick(ctrl, 0.0, 0.0)
+    out = tick(ctrl, 1e-3, 0.1)
+    assert (out.angular, out.phase) == (0.0, "DEVIATION")
+    # Recovering until |recover| (v t since the deviation) catches up with |deviation| (v t at it): at
+    # t = 2 s the deviation is 1 m, so the loop ends near t = 4 s with the command still turning.
+    out = tick(ctrl, 1e-3, 2.0)
+    assert out.phase == "RECOVERING" and out.angular < 0.0
+    out = tick(ctrl, 1e-3, 3.9)
+    assert out.phase == "RECOVERING"
+    out = tick(ctrl, 1e-3, 4.0)     # balanced: out of the loop, the turn left as it was
+    assert out.angular == pytest.approx(-0.1)
+
+
+def test_listing_stops_like_every_mode():
+    ctrl = listing()
+    tick(ctrl, 0.0, 0.0)
+    assert ctrl.step(1.0).stop_reason == "euler_angles_stale"
+    out = tick(ctrl, 1e-3, 1.02)    # its Twist was reset by the stop: nothing moves until on heading
+    assert (out.linear, out.angular) == (0.0, 0.0)
+
+
+def test_listing_takes_the_cosine_of_the_yaw_in_degrees():
+    # Location 2 heads +y (yaw_initial 1.5786 rad, "90.45 degrees"): cos(90.45) is -0.79, not cos(1.5786) = -0.008.
+    ctrl = listing()
+    ctrl.set_yaw_initial(1.5786)
+    tick(ctrl, 1.5786, 0.0)
+    tick(ctrl, 1.5796, 0.3)
+    assert ctrl._listing_deviation == pytest.approx(math.cos(1.5796 * 180.0 / math.pi) * 0.5 * 0.3)

@@ -23,7 +23,6 @@ TABLE_FILES = {"euler_angles": "README.md", "control2": "README.md", "constant_c
 # Launch-file defaults that differ from the node's own, on purpose; each must still be inside the range.
 INTENTIONAL = {
     ("sim.launch", "sensor_timeout"): "flat out at 20x real time, 0.2 s of sim time is 10 ms of wall time",
-    ("sim.launch", "max_linear"): "the thesis drove the Husky at 1.5692 m/s, above its controller's 1.0",
     ("sim.launch", "sync_topics"): "the simulator follows euler_angles so that it never outruns the nodes",
 }
 

@@ -19,6 +19,9 @@ to the left of the line (looking along it). Modes:
 * ``line`` -- holds the line itself from ``odom`` position: a Stanley-type law (heading towards the line by
   ``atan(k_cross * e / (k_soft + |v|))``) plus an integral of the offset and a roll feed-forward that points
   uphill on a cross slope, so sideways sliding, which no heading controller sees, is corrected too.
+* ``listing`` -- what Annex B does when it runs, one pass of its loops per tick (:meth:`_listing`; docs/thesis.md
+  lists each quirk kept): straight only while yaw equals yaw_initial exactly, a bang-bang turn at gain x speed
+  towards yaw_initial, and the listing's deviation and recovery "distances" deciding when the turn ends.
 
 Every mode's angular command is rate limited (``max_angular_accel``) and saturated (``max_angular``). The
 command is a zero Twist when data is missing or stale, on e-stop, and after ``distance``.
@@ -31,7 +34,7 @@ from dynamic_drive import params
 from dynamic_drive.geometry import along_line, angle_diff, is_finite, lateral_offset
 from dynamic_drive.params import param
 
-CONTROL_MODES = ("thesis", "pid", "line")
+CONTROL_MODES = ("thesis", "pid", "line", "listing")
 
 # thesis mode: time constant (s) of the heading turn-back below the rate limit. The listing turns at a fixed
 # rate (bang-bang), which chatters around the target at every tick; inside gain*|v|*tau of the target the
@@ -172,6 +175,15 @@ class StraightLineController:
         self._last_linear = 0.0
         self._last_angular = 0.0
         self._last_step: Optional[float] = None
+        self._listing_reset()
+
+    def _listing_reset(self) -> None:
+        """Annex B's state as at its start: the Twist it keeps publishing, and its recovery loop not entered."""
+        self._listing_command = (0.0, 0.0)   # the listing's `velocity` (linear.x, angular.z)
+        self._listing_recovering = False      # inside its inner `while` loop
+        self._listing_deviation = 0.0         # dist_deviation
+        self._listing_recover = 0.0           # dist_recover
+        self._listing_deviation_time = 0.0    # time_deviation, s
 
     def _fresh(self, stamp: Optional[float], now: float) -> bool:
         if stamp is None:
@@ -190,6 +202,7 @@ class StraightLineController:
     def _stopped(self, reason: str, yaw_error: float, lateral: float, distance: float) -> ControlOutput:
         self._last_linear = 0.0
         self._last_angular = 0.0
+        self._listing_reset()
         return ControlOutput(0.0, 0.0, self.config.mode, "STOPPED", reason, yaw_error, lateral, distance)
 
     # -- one tick ------------------------------------------------------------------------------------------
@@ -235,8 +248,11 @@ class StraightLineController:
         if speed == 0.0:
             return self._stopped("speed_zero", yaw_error, lateral, distance)
 
+        linear = speed
         if mode == "thesis":
             angular = self._thesis(yaw_error, speed)
+        elif mode == "listing":
+            linear, angular = self._listing(now)
         elif mode == "pid":
             angular = self._pid(yaw_error, dt)
             self.phase = "TRACKING"
@@ -250,8 +266,8 @@ class StraightLineController:
         angular = _clamp(angular, cfg.max_angular)
         if not math.isfinite(angular):  # unreachable with finite inputs; never let it reach the motors
             angular = 0.0
-        self._last_linear, self._last_angular = speed, angular
-        return ControlOutput(speed, angular, mode, self.phase, "", yaw_error, lateral, distance)
+        self._last_linear, self._last_angular = linear, angular
+        return ControlOutput(linear, angular, mode, self.phase, "", yaw_error, lateral, distance)
 
     def _thesis(self, yaw_error: float, speed: float) -> float:
         cfg = self.config
@@ -275,6 +291,56 @@ class StraightLineController:
             elif self.phase == "STRAIGHT":
                 self.phase = "DEVIATION"
         return _clamp(error / THESIS_HEADING_TIME_CONSTANT, turn_rate)
+
+    def _listing(self, now: float) -> Tuple[float, float]:
+        """One pass of Annex B's loops: of its outer loop, or of its inner recovery loop while inside it.
+
+        As executed: ``yaw == yaw_initial`` and the comparisons are on the raw angles (no wrap at +-pi); the
+        deviation test is ``yaw > yaw_initial or (yaw < yaw_initial and linear > 0)`` (Python's ``and`` binds
+        first); the "distances" take the cosine of the yaw in degrees times the linear command times the clock
+        (``now``, s: the node's clock, sim time since the simulator started; the listing's
+        ``rospy.Time.now()`` in Gazebo counted from the world's start) and, while recovering, times the time
+        since the deviation; the turn is ``gain x speed`` towards yaw_initial; the recovery loop ends when
+        ``| |deviation| - |recover| | <= tolerance`` (the command is left as it was: still turning) or when yaw
+        equals yaw_initial (then angular 0). Returns the command (linear m/s, angular rad/s).
+        """
+        cfg = self.config
+        assert self._euler is not None and self._yaw_initial is not None   # step() checked both
+        yaw, yaw_initial, speed = self._euler[2], self._yaw_initial, cfg.speed
+        linear, angular = self._listing_command
+        if not self._listing_recovering:
+            self._listing_deviation = self._listing_recover = 0.0
+            if yaw == yaw_initial:
+                linear, angular = speed, 0.0
+                self.phase = "STRAIGHT"
+            elif yaw > yaw_initial or (yaw < yaw_initial and linear > 0.0):
+                self._listing_deviation_time = now
+                self._listing_deviation = math.cos(yaw * (180.0 / math.pi)) * linear * now
+                self.phase = "DEVIATION"
+            self._listing_recovering = self._listing_unbalanced()
+        if self._listing_recovering:
+            self.phase = "RECOVERING"
+            turn = cfg.gain * linear if speed > 0.0 else -cfg.gain * linear
+            elapsed = now - self._listing_deviation_time
+            if yaw < yaw_initial:
+                self._listing_recover = math.cos(-yaw * (180.0 / math.pi)) * linear * elapsed
+                angular = turn
+            elif yaw > yaw_initial:
+                self._listing_recover = math.cos(-yaw * (180.0 / math.pi)) * linear * elapsed
+                angular = -turn
+            else:
+                self._listing_deviation = self._listing_recover = 0.0
+                angular = 0.0
+                self._listing_recovering = False
+                self.phase = "STRAIGHT"
+            if self._listing_recovering:
+                self._listing_recovering = self._listing_unbalanced()
+        self._listing_command = (linear, angular)
+        return linear, angular
+
+    def _listing_unbalanced(self) -> bool:
+        """The condition of Annex B's recovery loop: | |dist_deviation| - |dist_recover| | > tolerance (m)."""
+        return abs(abs(self._listing_deviation) - abs(self._listing_recover)) > self.config.tolerance
 
     def _pid(self, yaw_error: float, dt: float) -> float:
         cfg = self.config

@@ -30,11 +30,13 @@ def test_deviation_table_gives_mean_range_and_count_of_repeats():
         return summarise(RunSummary("empty", "location1", robot, mode, 0.25, repeat, repeat),
                          [(0.0, 0.0, 0.0, 0.0), (200.0, 50.0, lateral, 0.0)], start)
 
-    runs = [run("thesis", 0, 0.01), run("thesis", 1, 0.03), run("teleop", 0, 4.0), run("line", 0, -0.002, "tracked")]
-    table = deviation_markdown(runs + [RunSummary("empty", "location1", "husky", "pid", 0.25, 0, 0, error="x")])
+    runs = [run("thesis", 0, 0.01, "turtlebot3"), run("thesis", 1, 0.03, "turtlebot3"),
+            run("teleop", 0, 4.0, "turtlebot3"), run("line", 0, -0.002, "husky")]
+    table = deviation_markdown(runs + [RunSummary("empty", "location1", "turtlebot3", "pid", 0.25, 0, 0, error="x")])
     lines = table.splitlines()
-    assert lines[2] == "| husky | location1 | 0.25 | +0.020 (+0.010..+0.030, n=2) | - | - | +4.000 |"
-    assert lines[3] == "| tracked | location1 | 0.25 | - | - | -0.002 | - |"   # after the Husky rows
+    assert lines[0] == "| robot | location | speed m/s | thesis | pid | line | listing | teleop |"
+    assert lines[2] == "| turtlebot3 | location1 | 0.25 | +0.020 (+0.010..+0.030, n=2) | - | - | - | +4.000 |"
+    assert lines[3] == "| husky | location1 | 0.25 | - | - | -0.002 | - | - |"   # after the thesis's robot
     assert len(lines) == 4   # the failed pid run is not a row of its own
     assert table in tables_markdown(runs)
 

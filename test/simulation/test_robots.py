@@ -23,8 +23,9 @@ def test_shipped_urdfs_are_generated_from_the_specs():
 def test_chassis_spheres_fill_the_box_without_gaps(robot):
     spec = ROBOTS[robot]
     spheres = chassis_spheres(spec)
+    assert "<box" not in urdf_text(spec).split("</visual>")[-1]
     half = [size / 2.0 for size in spec.chassis_size]
-    centre = (0.0, 0.0, spec.chassis_offset_z)
+    centre = (spec.chassis_offset_x, 0.0, spec.chassis_offset_z)
     for axis in range(3):
         coords = sorted({s[axis] for s in spheres})
         radius = spheres[0][3]

@@ -67,7 +67,7 @@ def test_driving_off_a_heightfield_is_noticed_but_a_plane_has_no_edge():
 
 
 def test_heightfield_surface_is_where_the_map_says_despite_bullet_centring():
-    sim = Simulation(SimConfig(world="inspection", location="location3", **QUIET))
+    sim = Simulation(SimConfig(world="synthetic_inspection", location="location3", **QUIET))
     try:
         terrain = sim.terrain
         for x, y in ((12.0, -10.46), (-24.0, -10.0), (0.0, -27.5), (-30.0, -8.0), (20.3, -1.7)):   # not under the robot
@@ -80,7 +80,7 @@ def test_heightfield_surface_is_where_the_map_says_despite_bullet_centring():
 
 def test_headless_heightfield_gets_no_render_mesh_but_still_collides():
     # A visual mesh of the whole map cost 0.4-0.7 s of every headless start; only the GUI draws the terrain.
-    sim = Simulation(SimConfig(world="agriculture", **QUIET))
+    sim = Simulation(SimConfig(world="synthetic_agriculture", **QUIET))
     try:
         visuals = pybullet.getVisualShapeData(sim.terrain_id, physicsClientId=sim.cid)
         assert [v[2] for v in visuals] == [pybullet.GEOM_SPHERE]
@@ -92,7 +92,8 @@ def test_headless_heightfield_gets_no_render_mesh_but_still_collides():
 
 
 def test_start_pose_sits_on_the_ground():
-    for world, location in (("empty", "location1"), ("inspection", "location4"), ("agriculture", "location2")):
+    for world, location in (("empty", "location1"), ("inspection", "location3"), ("inspection", "location4"),
+                            ("agriculture", "location2"), ("synthetic_inspection", "location4")):
         sim = Simulation(SimConfig(world=world, location=location, **QUIET))
         try:
             x, y, z = sim.position()
@@ -189,3 +190,10 @@ def test_same_seed_same_run_different_seed_different_noise():
     first, again, other = run_trajectory(3), run_trajectory(3), run_trajectory(4)
     assert first == again
     assert first != other
+
+
+@pytest.mark.parametrize("start, fragment", [((500.0, 500.0, 0.0), "off the terrain"),
+                                             ((-1.5, 20.6, 0.0), "inside or on an obstacle")])   # the barn
+def test_a_start_pose_off_the_terrain_or_in_an_obstacle_is_refused_by_name(start, fragment):
+    with pytest.raises(ValueError, match="start pose .* in world 'agriculture': " + fragment):
+        Simulation(SimConfig(world="agriculture", start=start, **QUIET))

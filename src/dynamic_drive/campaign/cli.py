@@ -28,18 +28,23 @@ def main(argv: Optional[List[str]] = None) -> int:
     kinds.add_argument("--quick", action="store_const", dest="kind", const="quick",
                        help="one speed per location, every mode vs Teleop, one repeat (the default)")
     kinds.add_argument("--full", action="store_const", dest="kind", const="full",
-                       help="the thesis's grid (Tables 2-9), every mode and the tracked robot: 74 runs")
+                       help="the thesis's speeds and repeats (Tables 2-9) with the thesis mode and Teleop, our other "
+                            "modes at one speed, and the tracked robot: 82 runs")
+    kinds.add_argument("--thesis", action="store_const", dest="kind", const="thesis",
+                       help="the thesis's grid exactly (each column's start pose, Code = listing, Teleop), plus our "
+                            "modes on the same cells, and validation.md against Tables 6-9: 90 runs")
     kinds.add_argument("--sweeps", action="store_const", dest="kind", const="sweeps",
-                       help="the gain (Fig 5.4) and deadband (Fig 5.5) sweeps: 16 runs")
+                       help="the gain (Fig 5.4) and deadband (Fig 5.5) sweeps in listing and thesis mode: 32 runs")
     kinds.add_argument("--all", action="store_const", dest="kind", const="all",
-                       help="--full and --sweeps together")
+                       help="--full, --thesis and --sweeps together")
     kinds.add_argument("--report", metavar="DIR",
                        help="run nothing: rewrite DIR's tables and plots from its summary.json (after changing the "
                             "analysis)")
     parser.add_argument("--out", default="results", help="output folder (default: results/)")
     parser.add_argument("--jobs", type=int, default=2, help="runs in parallel, each on its own master (default 2)")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--robot", default="husky", choices=tuple(ROBOTS))
+    parser.add_argument("--robot", default="", choices=("",) + tuple(ROBOTS),
+                        help="every run's robot (default: the thesis's, the Turtlebot on location 1, else the Husky)")
     parser.add_argument("--real-time-factor", type=float, default=0.0, help="simulator pace; 0 = flat out")
     parser.add_argument("--only", default="", help="comma-separated locations to run (e.g. location1,location4)")
     parser.add_argument("--node-rates", action="store_true",

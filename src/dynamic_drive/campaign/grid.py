@@ -2,9 +2,10 @@
 rates they run at. ROS-free.
 """
 from dataclasses import dataclass, field
-from typing import Dict, List, Sequence
+from typing import Dict, List, Optional, Sequence
 
-from dynamic_drive.campaign.thesis import SPEEDS_EMPTY_WORLD, SPEEDS_SLOPES
+from dynamic_drive.campaign.thesis import CODE, TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START
+from dynamic_drive.geometry import Line
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import load_world
 from dynamic_drive.teleop import DRIVERS, TELEOP
@@ -16,11 +17,11 @@ from dynamic_drive.teleop import DRIVERS, TELEOP
 # the two sets.
 CAMPAIGN_RATES = {"imu_rate": 25.0, "control_rate": 25.0, "odom_rate": 25.0, "clock_rate": 25.0}
 NODE_DEFAULT_RATES = {"imu_rate": 50.0, "control_rate": 50.0, "odom_rate": 50.0, "clock_rate": 100.0}
-LOCATIONS = (("empty", "location1"), ("agriculture", "location2"), ("inspection", "location3"),
-             ("inspection", "location4"))
-CAMPAIGN_KINDS = ("quick", "full", "sweeps", "all")
+CAMPAIGN_KINDS = ("quick", "full", "thesis", "sweeps", "all")
 SWEEP_GAINS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7)        # thesis Fig 5.4
 SWEEP_DEADBANDS = tuple(10.0 ** -exponent for exponent in range(2, 10))   # thesis Fig 5.5: 1e-2 .. 1e-9
+SWEEP_MODES = ("listing", "thesis")   # the sweeps run what Annex B did, and our reading of chapter 4
+QUICK_SPEEDS = {"location1": 0.25, "location2": 1.0718, "location3": 1.0718, "location4": 1.0718}
 
 
 @dataclass
@@ -37,6 +38,7 @@ class RunSpec:
     distance: float       # m along the start line
     params: Dict[str, float] = field(default_factory=dict)   # node parameters that differ from their defaults
     sweep: str = ""       # the parameter a tuning sweep varies ("gain", "deadband"); "" for the grid
+    start: Optional[Line] = None   # (x, y, yaw) instead of the location's pose: the thesis's column's
 
     @property
     def name(self) -> str:
@@ -50,43 +52,54 @@ class RunSpec:
 
     @property
     def drive_time(self) -> float:
-        """s to drive the distance, plus the time lost to the drive controller's acceleration ramp."""
-        return self.distance / abs(self.speed) + abs(self.speed) / (2.0 * ROBOTS[self.robot].max_linear_accel)
+        """s to drive the distance at the speed the robot can reach, plus its acceleration ramp."""
+        robot = ROBOTS[self.robot]
+        speed = min(abs(self.speed), robot.max_linear)
+        return self.distance / speed + speed / (2.0 * robot.max_linear_accel)
 
 
 def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
-    """The runs of --quick, --full, --sweeps or --all (full and sweeps)."""
+    """The runs of --quick, --full, --thesis, --sweeps or --all (full, thesis and sweeps). ``robot``: every run's
+    robot; "" = the thesis's at each location (the Turtlebot on location 1, the Husky elsewhere)."""
     if kind not in CAMPAIGN_KINDS:
         raise ValueError("campaign kind {!r}: one of {}".format(kind, ", ".join(CAMPAIGN_KINDS)))
     runs: List[RunSpec] = []
 
-    def add(world: str, location: str, speeds: Sequence[float], repeats: int, drivers: Sequence[str],
-            robot_name: str = robot) -> None:
+    def add(location: str, speeds: Sequence[float], repeats: int, drivers: Sequence[str], robot_name: str = "",
+            thesis_starts: bool = False) -> None:
+        world, thesis_robot, _, _ = THESIS_LOCATIONS[location]
         loc = load_world(world).locations[location]
         for speed in speeds:
             for repeat in range(repeats):
                 for driver in drivers:
-                    runs.append(RunSpec(world, location, robot_name, driver, loc.sign * speed, repeat,
-                                        seed + repeat, loc.distance))
+                    column = TELEOP_COLUMN if driver == TELEOP else CODE
+                    start = THESIS_START[location][speed][column] if thesis_starts else None
+                    runs.append(RunSpec(world, location, robot_name or robot or thesis_robot, driver,
+                                        loc.sign * speed, repeat, seed + repeat, loc.distance, start=start))
 
     if kind == "quick":
-        add("empty", "location1", (0.25,), 1, DRIVERS)
-        for world, location in LOCATIONS[1:]:
-            add(world, location, (1.0718,), 1, DRIVERS)
-    elif kind in ("full", "all"):
-        add("empty", "location1", SPEEDS_EMPTY_WORLD, 3, ("thesis", TELEOP))
-        add("empty", "location1", SPEEDS_EMPTY_WORLD, 1, ("pid", "line"))
-        for world, location in LOCATIONS[1:]:
-            add(world, location, SPEEDS_SLOPES, 2, ("thesis", TELEOP))
-            add(world, location, (1.0718,), 1, ("pid", "line"))
-        for world, location in LOCATIONS[2:]:
-            add(world, location, (1.0718,), 1, DRIVERS, robot_name="tracked")
+        for location, speed in QUICK_SPEEDS.items():
+            add(location, (speed,), 1, DRIVERS)
+    if kind in ("full", "all"):
+        for location, (_, _, speeds, repeats) in THESIS_LOCATIONS.items():
+            add(location, speeds, repeats, ("thesis", TELEOP))
+            add(location, speeds if location == "location1" else (1.0718,), 1, ("pid", "line", "listing"))
+        for location in ("location3", "location4"):
+            add(location, (1.0718,), 1, DRIVERS, robot_name="tracked")
+    if kind in ("thesis", "all"):
+        # The thesis's grid exactly: each column's start pose, its speeds and repeats, Code as Annex B ran
+        # (listing) and Teleop; then our modes once on the same cells, from the Code column's pose.
+        for location, (_, _, speeds, repeats) in THESIS_LOCATIONS.items():
+            add(location, speeds, repeats, ("listing", TELEOP), thesis_starts=True)
+            add(location, speeds, 1, ("thesis", "pid", "line"), thesis_starts=True)
     if kind in ("sweeps", "all"):
-        loc = load_world("empty").locations["location1"]
-        for name, values in (("gain", SWEEP_GAINS), ("deadband", SWEEP_DEADBANDS)):
-            for value in values:
-                runs.append(RunSpec("empty", "location1", robot, "thesis", 0.25, 0, seed, loc.distance,
-                                    params={name: value}, sweep=name))
+        world, thesis_robot, _, _ = THESIS_LOCATIONS["location1"]
+        loc = load_world(world).locations["location1"]
+        for mode in SWEEP_MODES:
+            for name, values in (("gain", SWEEP_GAINS), ("deadband", SWEEP_DEADBANDS)):
+                for value in values:
+                    runs.append(RunSpec(world, "location1", robot or thesis_robot, mode, 0.25, 0, seed, loc.distance,
+                                        params={name: value}, sweep=name))
     return runs
 
 

@@ -4,15 +4,17 @@ the deviation summary, and the plots (Figs 5.4-5.12 style). ROS-free (matplotlib
 import json
 import math
 import os
-from typing import Any, Callable, Dict, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.campaign.grid import rates_text
 from dynamic_drive.campaign.results import RunSummary, atomic_write, load_summary
-from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_TABLE
+from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS_TABLE
+from dynamic_drive.campaign.validation import validation_markdown, validation_rows
 from dynamic_drive.heading_control import CONTROL_MODES
 from dynamic_drive.teleop import TELEOP
 
 COLUMNS = CONTROL_MODES + (TELEOP,)   # the order of the drivers in every table and plot
+COLOURS = {TELEOP: "tab:red", "thesis": "tab:green", "pid": "tab:blue", "line": "tab:purple", "listing": "tab:orange"}
 
 
 def _fmt(value: Optional[float], digits: int = 3) -> str:
@@ -31,8 +33,12 @@ def deviation_markdown(runs: Sequence[RunSummary]) -> str:
     repeated (the summary table of docs/campaign.md)."""
     ok = [r for r in runs if not r.error and not r.sweep]
     lines = ["| robot | location | speed m/s | " + " | ".join(COLUMNS) + " |", "|---" * (3 + len(COLUMNS)) + "|"]
-    for robot, location, speed in sorted({(r.robot, r.location, abs(r.speed)) for r in ok},
-                                         key=lambda k: (k[0] != "husky", k[0], k[1], k[2])):
+    def order(key: Tuple[str, str, float]) -> Tuple[bool, str, str, float]:
+        robot, location, speed = key   # the thesis's robots first, then the others, each by location and speed
+        thesis_robot = THESIS_LOCATIONS[location][1] if location in THESIS_LOCATIONS else ""
+        return robot != thesis_robot, location, robot, speed
+
+    for robot, location, speed in sorted({(r.robot, r.location, abs(r.speed)) for r in ok}, key=order):
         cells = []
         for mode in COLUMNS:
             values = [r.final_lateral_m for r in ok
@@ -95,17 +101,18 @@ def tables_markdown(runs: Sequence[RunSummary]) -> str:
         out.append("")
     sweeps = [r for r in runs if r.sweep and not r.error]
     for sweep, figure in (("gain", "Fig 5.4: recovery gain"), ("deadband", "Fig 5.5: yaw deadband")):
-        group = sorted((r for r in sweeps if r.sweep == sweep), key=lambda r: r.sweep_value)
-        if not group:
-            continue
-        out.append("### Sweep of the thesis's {} (location1, thesis mode, {} m/s)\n".format(
-            figure, abs(group[0].speed)))
-        out.append("| {} | final lateral m | RMS lateral m | max lateral m |".format(sweep))
-        out.append("|---|---|---|---|")
-        for r in group:
-            out.append("| {:g} | {} | {} | {} |".format(r.sweep_value, _fmt(r.final_lateral_m), _fmt(r.rms_lateral_m),
-                                                     _fmt(r.max_lateral_m)))
-        out.append("")
+        for mode in COLUMNS:
+            group = sorted((r for r in sweeps if r.sweep == sweep and r.mode == mode), key=lambda r: r.sweep_value)
+            if not group:
+                continue
+            out.append("### Sweep of the thesis's {} ({}, {}, {} mode, {} m/s)\n".format(
+                figure, group[0].location, group[0].robot, mode, abs(group[0].speed)))
+            out.append("| {} | final lateral m | RMS lateral m | max lateral m |".format(sweep))
+            out.append("|---|---|---|---|")
+            for r in group:
+                out.append("| {:g} | {} | {} | {} |".format(r.sweep_value, _fmt(r.final_lateral_m),
+                                                         _fmt(r.rms_lateral_m), _fmt(r.max_lateral_m)))
+            out.append("")
     failed = [r for r in runs if r.error]
     if failed:
         out.append("### Failed runs\n")
@@ -124,7 +131,7 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    colours = {TELEOP: "tab:red", "thesis": "tab:green", "pid": "tab:blue", "line": "tab:purple"}
+    colours = COLOURS
     written = []
     ok = [r for r in runs if not r.error and r.trajectory and not r.sweep]
     for robot_name, location in sorted({(r.robot, r.location) for r in ok}):
@@ -168,19 +175,21 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
         plt.close(fig)
         written.append(path)
     for sweep in ("gain", "deadband"):
-        group = sorted((r for r in runs if r.sweep == sweep and not r.error and r.trajectory),
-                       key=lambda r: r.sweep_value)
-        if not group:
+        swept = [r for r in runs if r.sweep == sweep and not r.error and r.trajectory]
+        modes = [m for m in COLUMNS if any(r.mode == m for r in swept)]
+        if not modes:
             continue
-        fig, ax = plt.subplots(figsize=(10, 5))
-        for r in group:
-            xs, ys = zip(*r.trajectory)
-            ax.plot(xs, ys, lw=1.1, label="{} {:g}".format(sweep, r.sweep_value))
-        ax.axhline(0.0, color="k", ls="--", lw=0.8)
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m] (lateral)")
-        ax.legend(fontsize=7, ncol=2)
-        ax.set_title("Trajectories by {} (thesis Fig {})".format(sweep, "5.4" if sweep == "gain" else "5.5"))
+        fig, axes = plt.subplots(len(modes), 1, figsize=(10, 4.2 * len(modes)), squeeze=False)
+        for ax, mode in zip(axes[:, 0], modes):
+            for r in sorted((r for r in swept if r.mode == mode), key=lambda r: r.sweep_value):
+                xs, ys = zip(*r.trajectory)
+                ax.plot(xs, ys, lw=1.1, label="{} {:g}".format(sweep, r.sweep_value))
+            ax.axhline(0.0, color="k", ls="--", lw=0.8)
+            ax.set_xlabel("x [m]")
+            ax.set_ylabel("y [m] (lateral)")
+            ax.legend(fontsize=7, ncol=2)
+            ax.set_title("{} mode: trajectories by {} (thesis Fig {})".format(mode, sweep,
+                                                                            "5.4" if sweep == "gain" else "5.5"))
         fig.tight_layout()
         path = os.path.join(out_dir, "sweep_{}.png".format(sweep))
         fig.savefig(path, dpi=110)
@@ -188,10 +197,10 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
         written.append(path)
     if ok:
         fig, ax = plt.subplots(figsize=(9, 4.5))
-        ok = [r for r in ok if r.robot == "husky"] or ok
+        ok = [r for r in ok if r.robot == THESIS_LOCATIONS.get(r.location, ("", r.robot))[1]] or ok
         keys = sorted({(r.location, r.mode) for r in ok})
         locations = sorted({k[0] for k in keys})
-        modes = [m for m in (TELEOP,) + CONTROL_MODES if any(k[1] == m for k in keys)]
+        modes = [m for m in (TELEOP,) + CONTROL_MODES if any(k[1] == m for k in keys)]   # Teleop first
         width = 0.8 / max(1, len(modes))
         for i, mode in enumerate(modes):
             values = [_mean([abs(r.final_lateral_m) for r in ok if r.location == loc and r.mode == mode]) or 0.0
@@ -228,5 +237,8 @@ def write_report(out_dir: str, runs: Optional[List[RunSummary]] = None) -> str:
     tables = tables_markdown(runs)
     with atomic_write(os.path.join(out_dir, "tables.md")) as handle:
         handle.write("# {}\n\n{}".format(header, tables))
+    if validation_rows(runs):
+        with atomic_write(os.path.join(out_dir, "validation.md")) as handle:
+            handle.write("# Against the thesis's Tables 6-9: {}\n\n{}\n".format(header, validation_markdown(runs)))
     plot_runs(runs, out_dir, load_world)
     return tables

@@ -77,6 +77,8 @@ class Runner:
                 "distance:={:.3f}".format(spec.distance), "end_distance:={:.3f}".format(spec.distance),
                 "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
                 "record:=" + bag]
+        if spec.start is not None:
+            args.append("start_pose:={:.6f},{:.6f},{:.6f}".format(*spec.start))
         args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
         args += ["{}:={:g}".format(name, rate) for name, rate in sorted(self.rates.items())]
         log_path = os.path.join(self.log_dir, spec.name + ".log")

@@ -10,10 +10,39 @@ from dynamic_drive.geometry import Line
 
 SPEEDS_EMPTY_WORLD = (0.11, 0.15, 0.25)        # location 1 (Tables 2 and 6)
 SPEEDS_SLOPES = (0.8053, 1.0718, 1.5692)       # locations 2-4 (Tables 3-5 and 7-9)
+CODE, TELEOP_COLUMN = "code", "teleop"         # the two columns of every table
+
+# What the thesis ran where (chapter 5): the world, the robot, the speeds and the repeats of each cell.
+THESIS_LOCATIONS: Dict[str, Tuple[str, str, Tuple[float, ...], int]] = {
+    "location1": ("empty", "turtlebot3", SPEEDS_EMPTY_WORLD, 3),
+    "location2": ("agriculture", "husky", SPEEDS_SLOPES, 2),
+    "location3": ("inspection", "husky", SPEEDS_SLOPES, 2),
+    "location4": ("inspection", "husky", SPEEDS_SLOPES, 2),
+}
+
+# The thesis's average start poses (Tables 2-5): location: {speed: {column: (x m, y m, yaw rad)}}.
+THESIS_START: Dict[str, Dict[float, Dict[str, Line]]] = {
+    "location1": {0.11: {CODE: (-0.000005, 0.000001, 0.000004), TELEOP_COLUMN: (-0.000005, 0.000001, 0.000004)},
+                  0.15: {CODE: (-0.000005, 0.000001, 0.000004), TELEOP_COLUMN: (0.000005, 0.000001, 0.000008)},
+                  0.25: {CODE: (-0.000005, 0.000001, 0.000004), TELEOP_COLUMN: (-0.000005, 0.000001, 0.000004)}},
+    "location2": {0.8053: {CODE: (57.0039, 12.9984, 1.578652), TELEOP_COLUMN: (57.0039, 12.9984, 1.578622)},
+                  1.0718: {CODE: (57.0039, 12.9986, 1.578632), TELEOP_COLUMN: (57.0039, 12.9983, 1.578634)},
+                  1.5692: {CODE: (57.0039, 12.9985, 1.578628), TELEOP_COLUMN: (57.0039, 12.9985, 1.578647)}},
+    "location3": {0.8053: {CODE: (15.9836, -10.4949, -0.059591), TELEOP_COLUMN: (15.9740, -10.4594, 0.008033)},
+                  1.0718: {CODE: (15.9762, -10.4630, -0.072311), TELEOP_COLUMN: (15.9803, -10.4619, 0.004628)},
+                  1.5692: {CODE: (15.9832, -10.4630, -0.068076), TELEOP_COLUMN: (15.9728, -10.4158, 0.005785)}},
+    "location4": {0.8053: {CODE: (-23.0718, -27.4949, 0.088506), TELEOP_COLUMN: (-23.0549, -27.5011, 0.014949)},
+                  1.0718: {CODE: (-23.0142, -27.5092, 0.042036), TELEOP_COLUMN: (-23.0724, -27.4949, 0.029483)},
+                  1.5692: {CODE: (-23.1077, -27.5038, 0.039488), TELEOP_COLUMN: (-23.0670, -27.5017, 0.030777)}},
+}
+# Table 6's "y expected" (location 1): the thesis's own prediction of each final y.
+THESIS_Y_EXPECTED = {0.11: {CODE: 0.0114602, TELEOP_COLUMN: 0.0114602}, 0.15: {CODE: 0.011663, TELEOP_COLUMN: 0.022980},
+                     0.25: {CODE: 0.011527, TELEOP_COLUMN: 0.011484}}
+LOCATION1_RUN = 50.0   # m: "approximately 50 meters"; Table 6 gives no x final
 
 # The thesis's average measurements (Tables 2-9) to print next to ours. Speeds in m/s.
 THESIS_FINAL: Dict[str, Dict[float, Dict[str, Tuple[Optional[float], float]]]] = {
-    # location: {speed: {"code": (x, y), "teleop": (x, y)}}; None where the table gives no value
+    # location: {speed: {column: (x, y)}}; None where the table gives no value
     "location1": {0.11: {"code": (None, -0.0106694), "teleop": (None, 10.07538)},
                   0.15: {"code": (None, 0.047632), "teleop": (None, 7.013503)},
                   0.25: {"code": (None, 0.1571106), "teleop": (None, 3.650052)}},

@@ -19,7 +19,8 @@ from dynamic_drive.teleop import TELEOP
 
 @dataclass(frozen=True)
 class GoldenRun:
-    """One golden bag: who drives (Teleop or a control2 mode) where, how fast (m/s), how long (s), which seed."""
+    """One golden bag: who drives (Teleop or a control2 mode) where, how fast (m/s), how long (s), which seed,
+    and the track bias (rad/s) that gives the controller a drift to correct (the Husky has none of its own)."""
 
     world: str
     location: str
@@ -27,6 +28,7 @@ class GoldenRun:
     speed: float
     seconds: float
     seed: int
+    yaw_rate_bias: float = 7.8e-4
 
     def control(self) -> Optional[ControlConfig]:
         """control2's configuration of the run (None for Teleop), as the replay tests rebuild it."""
@@ -37,7 +39,7 @@ class GoldenRun:
 
 GOLDEN: Dict[str, GoldenRun] = {
     "flat_thesis": GoldenRun("empty", "location1", "thesis", 0.5, 15.0, 1),
-    "inspection_line": GoldenRun("inspection", "location4", "line", 1.0718, 15.0, 2),
+    "inspection_line": GoldenRun("synthetic_inspection", "location4", "line", 1.0718, 15.0, 2),
     "flat_teleop": GoldenRun("empty", "location1", TELEOP, 0.5, 15.0, 3),
 }
 
@@ -48,9 +50,11 @@ def lockstep_run(run: GoldenRun, imu_rate: float = 50.0, control_rate: float = 5
     Teleop is a constant cmd_vel at ``run.speed``. The IMU is sampled at ``imu_rate``; control2 ticks at
     ``control_rate`` right after the IMU sample of the same instant. Deterministic for a seed.
     """
+    from dynamic_drive.simulation.drive import TrackDisturbance
     from dynamic_drive.simulation.world import SimConfig, Simulation  # pybullet only when generating
 
-    sim = Simulation(SimConfig(world=run.world, location=run.location, seed=run.seed))
+    sim = Simulation(SimConfig(world=run.world, location=run.location, seed=run.seed,
+                               disturbance=TrackDisturbance(yaw_rate_bias=run.yaw_rate_bias)))
     control = run.control()
     if control is not None:
         control = params.replace(control, rate=control_rate)

@@ -22,16 +22,14 @@ def _limit(value: float, previous: float, max_value: float, max_rate: float, dt:
 class TrackDisturbance:
     """What pushes an uncontrolled robot off its line (seeded by the simulation's seed).
 
-    ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset). Table 6's
-    Teleop drift (10.1 m, 7.0 m and 3.7 m after 50 m at 0.11, 0.15 and 0.25 m/s) fits drift = b L^2 / (2 v)
-    with b = 8.8e-4 rad/s of yaw rate; this simulator's contact model turns a little more than that for a
-    given track difference, so the default is calibrated on the flat world to give the same drift
-    (docs/simulator.md). ``traction_asymmetry``: a worn or muddy track, a drift proportional to distance.
+    ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset), added to
+    the robot's own ``track_bias`` (the Turtlebot's is fitted to Table 6, docs/simulator.md); for experiments.
+    ``traction_asymmetry``: a worn or muddy track, a drift proportional to distance.
     """
 
-    yaw_rate_bias: float = param(7.8e-4, "speed-independent track difference, (right - left track speed) / "
-                                         "separation, rad/s (calibrated to the thesis's Table 6 Teleop drift)",
-                                 -1.0, 1.0)
+    yaw_rate_bias: float = param(0.0, "speed-independent track difference, (right - left track speed) / "
+                                      "separation, rad/s, added to the robot's own (the Turtlebot's, fitted to the "
+                                      "thesis's Table 6)", -1.0, 1.0)
     traction_asymmetry: float = param(0.0, "right/left achieved track speed ratio - 1 (the right track runs "
                                            "(1 + a/2) times, the left (1 - a/2) times the command)", -0.5, 0.5)
     traction_noise: float = param(0.002, "1 s correlated extra traction asymmetry, 1 sigma", 0.0, 0.5)
@@ -75,7 +73,7 @@ class DiffDriveController:
         keep = math.exp(-dt / 1.0)
         self._noise = keep * self._noise + math.sqrt(1.0 - keep * keep) * self._rng.gauss(0.0, d.traction_noise)
         asymmetry = d.traction_asymmetry + self._noise
-        bias = d.yaw_rate_bias * separation / 2.0 if moving else 0.0
+        bias = (d.yaw_rate_bias + r.track_bias) * separation / 2.0 if moving else 0.0
         left = (self.linear - self.angular * separation / 2.0 - bias) * (1.0 - asymmetry / 2.0)
         right = (self.linear + self.angular * separation / 2.0 + bias) * (1.0 + asymmetry / 2.0)
         return left / r.wheel_radius, right / r.wheel_radius

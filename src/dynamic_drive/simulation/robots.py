@@ -24,6 +24,10 @@ import os
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Tuple
 
+# rad/s: the Turtlebot's yaw-rate bias, fitted to the thesis's Teleop drift on location 1 (Table 6) by
+# `python -m dynamic_drive.simulation.world --fit-turtlebot3` (docs/simulator.md); no other cell was used.
+TURTLEBOT3_TRACK_BIAS = 7.702e-4
+
 
 @dataclass(frozen=True)
 class RobotSpec:
@@ -45,6 +49,17 @@ class RobotSpec:
     max_linear_accel: float = 3.0              # m/s^2
     max_angular: float = 2.0                   # rad/s
     max_angular_accel: float = 6.0             # rad/s^2
+    chassis_offset_x: float = 0.0              # box centre ahead of base_link, m
+    # The chassis' centre of mass in base_link (m) and its inertia about it (ixx, ixy, ixz, iyy, iyz, izz; kg m^2);
+    # None: the box's.
+    chassis_com: Optional[Tuple[float, float, float]] = None
+    chassis_inertia: Optional[Tuple[float, float, float, float, float, float]] = None
+    casters: Tuple[Tuple[float, float, float, float], ...] = ()   # (x, y, z, radius) sliding contacts, m
+    friction: float = 1.0                      # tyre-ground friction: Gazebo's ODE takes the lower of the two mu
+    cmd_timeout: float = 0.25                  # s without cmd_vel after which the drive stops (inf: never)
+    # rad/s of yaw rate from a speed-independent difference between the tracks; fitted, where a robot drifts
+    # in the thesis without anything in its description to say why (docs/simulator.md)
+    track_bias: float = 0.0
 
     @property
     def total_mass(self) -> float:
@@ -59,18 +74,53 @@ class RobotSpec:
         return out
 
 
+# husky_description's base_link is the middle of the bottom plate, its wheel axles 0.03282 m above it; ours is at
+# the axle height. turtlebot3's base_link is 0.010 m above base_footprint, its axles 0.023 m above that.
+HUSKY_AXLE = 0.03282
+TURTLEBOT3_AXLE = 0.023
+
 ROBOTS: Dict[str, RobotSpec] = {
+    # husky_description (urdf/husky.urdf.xacro, wheel.urdf.xacro) and husky_control/config/control.yaml: inertial
+    # link 46.034 kg at (-0.00065, -0.085, 0.062) with its inertia; wheels 2.637 kg, r 0.1651 m, 0.1143 m wide,
+    # wheelbase 0.512 m, track 0.5708 m; diff_drive_controller: separation multiplier 1.875, 1.0 m/s, 3 m/s^2,
+    # 2 rad/s, 6 rad/s^2, cmd_vel_timeout 0.25 s; wheels mu 1.0 on the worlds' mu 100 / mu2 50: friction 1.0.
     "husky": RobotSpec(
         name="husky", chassis_size=(0.9874, 0.5709, 0.2), chassis_offset_z=0.06, chassis_mass=46.034,
         wheel_radius=0.1651, wheel_width=0.1143, wheel_mass=2.637, wheel_x=(0.256, -0.256),
         wheel_separation=0.5708, wheel_separation_multiplier=1.875, imu_xyz=(0.19, 0.0, 0.149),
-        max_wheel_torque=40.0),
+        max_wheel_torque=40.0, chassis_com=(-0.00065, -0.085, 0.062 - HUSKY_AXLE),
+        chassis_inertia=(0.6022, -0.02364, -0.1197, 1.7386, -0.001544, 2.0296)),
+    # turtlebot3_description (urdf/turtlebot3_waffle_pi.urdf.xacro and .gazebo.xacro): base 1.3729 kg with the
+    # LDS 0.114 kg, box 0.266 x 0.266 x 0.094 m centred 0.064 m behind base_link; wheels 0.0285 kg, r 0.033 m,
+    # 0.018 m wide, 0.287 m apart (gazebo_ros_diff_drive: no multiplier, wheel acceleration 1 m/s^2, torque
+    # 10 N m, no cmd_vel timeout); two casters 0.177 m behind, 0.064 m aside, 1.5 mm clear of the ground; IMU
+    # 0.068 m above base_link; wheels and casters mu 0.1: friction 0.1. Speed limits: turtlebot3_teleop's for the
+    # Waffle (0.26 m/s, 1.82 rad/s). The thesis's Turtlebot drifted on flat ground (section 3; Table 6): its
+    # track_bias is fitted to Table 6 (location 1 only).
+    "turtlebot3": RobotSpec(
+        name="turtlebot3", chassis_size=(0.266, 0.266, 0.094), chassis_offset_z=0.047 - TURTLEBOT3_AXLE,
+        chassis_offset_x=-0.064, chassis_mass=1.3729 + 0.114, wheel_radius=0.033, wheel_width=0.018,
+        wheel_mass=0.0285, wheel_x=(0.0,), wheel_separation=0.287, wheel_separation_multiplier=1.0,
+        imu_xyz=(0.0, 0.0, 0.068 - TURTLEBOT3_AXLE), max_wheel_torque=10.0, max_linear=0.26, max_linear_accel=1.0,
+        max_angular=1.82, max_angular_accel=2.0 * 1.0 / 0.287, chassis_com=(0.0, 0.0, -TURTLEBOT3_AXLE),
+        chassis_inertia=(8.7002718e-03, -4.7576583e-05, 1.1160499e-04, 8.6195418e-03, -3.5422299e-06,
+                         1.4612727e-02),
+        casters=((-0.177, 0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045), (-0.177, -0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045)),
+        friction=0.1, cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
     "tracked": RobotSpec(
         name="tracked", chassis_size=(1.86, 0.95, 0.75), chassis_offset_z=0.30, chassis_mass=763.0,
         wheel_radius=0.15, wheel_width=0.30, wheel_mass=8.0, wheel_x=(0.72, 0.48, 0.24, 0.0, -0.24, -0.48, -0.72),
         wheel_separation=1.27, wheel_separation_multiplier=1.5, imu_xyz=(0.0, 0.0, 0.45),
         max_wheel_torque=350.0, max_linear=1.6, max_angular=1.0),
 }
+
+
+def _inertia(spec: RobotSpec) -> str:
+    if spec.chassis_inertia is not None:
+        ixx, ixy, ixz, iyy, iyz, izz = spec.chassis_inertia
+        return (f'<inertia ixx="{ixx:.6g}" ixy="{ixy:.6g}" ixz="{ixz:.6g}" iyy="{iyy:.6g}" iyz="{iyz:.6g}" '
+                f'izz="{izz:.6g}"/>')
+    return _box_inertia(spec.chassis_mass, *spec.chassis_size)
 
 
 def _box_inertia(mass: float, x: float, y: float, z: float) -> str:
@@ -86,7 +136,7 @@ def chassis_spheres(spec: RobotSpec) -> List[Tuple[float, float, float, float]]:
     """
     sizes = spec.chassis_size
     radius = min(sizes) / 2.0
-    centre = (0.0, 0.0, spec.chassis_offset_z)
+    centre = (spec.chassis_offset_x, 0.0, spec.chassis_offset_z)
     axes = []
     for size, middle in zip(sizes, centre):
         span = size - 2.0 * radius
@@ -101,18 +151,20 @@ def urdf_text(spec: RobotSpec) -> str:
     r, w, m = spec.wheel_radius, spec.wheel_width, spec.wheel_mass
     wheel_ixx = m * (3 * r * r + w * w) / 12.0
     wheel_iyy = m * r * r / 2.0
-    box = f'<origin xyz="0 0 {spec.chassis_offset_z:.4f}"/><geometry><box size="{sx} {sy} {sz}"/></geometry>'
+    box = (f'<origin xyz="{spec.chassis_offset_x:.4f} 0 {spec.chassis_offset_z:.4f}"/>'
+           f'<geometry><box size="{sx} {sy} {sz}"/></geometry>')
+    com = spec.chassis_com or (spec.chassis_offset_x, 0.0, spec.chassis_offset_z)
     lines = [
         '<?xml version="1.0"?>',
         "<!-- Generated by python -m dynamic_drive.simulation.robots; edit RobotSpec, not this file. -->",
         f'<robot name="{spec.name}">',
         '  <link name="base_link">',
-        f'    <inertial><origin xyz="0 0 {spec.chassis_offset_z:.4f}"/><mass value="{spec.chassis_mass:.3f}"/>'
-        f"{_box_inertia(spec.chassis_mass, sx, sy, sz)}</inertial>",
+        f'    <inertial><origin xyz="{com[0]:.5f} {com[1]:.5f} {com[2]:.5f}"/><mass value="{spec.chassis_mass:.4f}"/>'
+        f"{_inertia(spec)}</inertial>",
         f'    <visual>{box}<material name="yellow"><color rgba="0.9 0.75 0.1 1"/></material></visual>',
     ] + [
         f'    <collision><origin xyz="{x:.4f} {y:.4f} {z:.4f}"/><geometry><sphere radius="{radius:.4f}"/></geometry>'
-        "</collision>" for x, y, z, radius in chassis_spheres(spec)
+        "</collision>" for x, y, z, radius in chassis_spheres(spec) + list(spec.casters)
     ] + [
         "  </link>",
         '  <link name="imu_link"><inertial><mass value="0.001"/>'
@@ -125,7 +177,7 @@ def urdf_text(spec: RobotSpec) -> str:
         link = joint.replace("_wheel_", "_wheel_link_")
         lines += [
             f'  <link name="{link}">',
-            f'    <inertial><mass value="{m:.3f}"/><inertia ixx="{wheel_ixx:.6g}" ixy="0" ixz="0" '
+            f'    <inertial><mass value="{m:.4f}"/><inertia ixx="{wheel_ixx:.6g}" ixy="0" ixz="0" '
             f'iyy="{wheel_iyy:.6g}" iyz="0" izz="{wheel_ixx:.6g}"/></inertial>',
             f'    <visual>{cylinder}<material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>',
             # Spheres, not cylinders: one contact point per wheel instead of four (a much faster step) and a

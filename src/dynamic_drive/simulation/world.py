@@ -3,14 +3,17 @@
 Sim time starts at 0 when the robot has settled at its start pose and advances by ``1 / physics_rate`` per
 :meth:`Simulation.step`. Nothing here reads a wall clock; the same config and seed give the same run.
 """
+import argparse
 import contextlib
 import ctypes
+import dataclasses
 import math
 import os
 import sys
 from dataclasses import dataclass
-from typing import Optional, Tuple
+from typing import List, Optional, Tuple
 
+import numpy as np
 import pybullet
 from angles import shortest_angular_distance
 from pybullet_utils import bullet_client
@@ -23,6 +26,9 @@ from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading, rot
 from dynamic_drive.simulation.terrain import Location, Terrain, load_world
 
 SETTLE_TIME = 1.0   # s of physics with the brakes on before t = 0, so the run does not start with a drop
+# m: a surface this far above the lowest one under a start pose is an obstacle over the robot (a roof). The
+# inspection world's two meshes of one terrain lie up to a few decimetres apart, which is not one.
+OBSTACLE_HEIGHT = 1.0
 
 
 @dataclass(frozen=True)
@@ -37,9 +43,11 @@ class SimConfig:
     seed: int = param(0, "seed of every noise and disturbance", 0, 2 ** 31 - 1)
     max_linear: float = param(0.0, "drive controller speed limit, m/s; 0 = the robot's own (Husky 1.0; the thesis "
                                    "drove it at up to 1.57)", 0.0, 5.0)
-    cmd_timeout: float = param(0.25, "the drive stops when cmd_vel is older than this, s", 0.0, 10.0,
-                               min_exclusive=True)
-    friction: float = param(1.0, "tyre-ground friction coefficient (traction and side grip limits)", 0.05, 3.0)
+    cmd_timeout: float = param(0.0, "the drive stops when cmd_vel is older than this, s; 0 = the robot's own "
+                                    "(Husky 0.25; the Turtlebot's never)", 0.0, 10.0)
+    friction: float = param(0.0, "tyre-ground friction coefficient (traction and side grip limits); 0 = the "
+                                 "robot's own (the lower of its wheels' and the ground's mu: Husky 1.0, Turtlebot "
+                                 "0.1)", 0.0, 3.0)
     slip_velocity: float = param(0.05, "slip at which a tyre's force reaches friction x load, m/s", 0.001, 1.0)
     # Bullet's default of 50 iterations costs twice the time for no visible difference here.
     solver_iterations: int = param(10, "Bullet's constraint solver iterations per step", 1, 1000)
@@ -50,7 +58,21 @@ class SimConfig:
                                      0.0, 0.1)
     disturbance: TrackDisturbance = group(TrackDisturbance)
     imu_noise: ImuNoise = group(ImuNoise, prefix="imu_")
-    start: Optional[Tuple[float, float, float]] = None   # (x, y, yaw) instead of the location's; not a parameter
+    start_pose: str = param("", "x,y,yaw (m, m, rad) to start from instead of the location's own pose (its run "
+                                "stays the location's); empty = the location's")
+    start: Optional[Tuple[float, float, float]] = None   # (x, y, yaw) instead of a location; not a parameter
+
+
+def parse_start_pose(text: str) -> Tuple[float, float, float]:
+    """``~start_pose`` "x,y,yaw" as numbers (m, m, rad); ValueError naming the parameter otherwise."""
+    try:
+        x, y, yaw = (float(part) for part in text.split(","))
+    except ValueError:
+        raise ValueError("parameter ~start_pose = {!r}: not x,y,yaw; allowed: three numbers, m, m, rad".format(
+            text)) from None
+    if not all(math.isfinite(v) for v in (x, y, yaw)):
+        raise ValueError("parameter ~start_pose = {!r}: not finite; allowed: three finite numbers".format(text))
+    return x, y, yaw
 
 
 @contextlib.contextmanager
@@ -90,6 +112,9 @@ class Simulation:
                 raise ValueError("world {!r} has no location {!r}; it has: {}".format(
                     self.terrain.name, chosen, ", ".join(self.terrain.locations) or "none"))
             self.location = self.terrain.locations[chosen]
+            if config.start_pose:
+                x, y, yaw = parse_start_pose(config.start_pose)
+                self.location = dataclasses.replace(self.location, x=x, y=y, yaw=yaw)
         with _quiet_stdout():
             self.client = bullet_client.BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
         c = self.client
@@ -100,8 +125,9 @@ class Simulation:
         c.setGravity(0.0, 0.0, -9.80665)
         self._make_terrain()
         self._make_robot()
-        self.drive = DiffDriveController(self.robot, config.cmd_timeout, config.max_linear or None, config.disturbance,
-                                         seed=config.seed)
+        self.friction = config.friction or self.robot.friction
+        self.drive = DiffDriveController(self.robot, config.cmd_timeout or self.robot.cmd_timeout,
+                                         config.max_linear or None, config.disturbance, seed=config.seed)
         self.imu_model = ImuModel(config.imu_noise, seed=config.seed + 1)
         x, y, _ = self.position()
         self.odometry = WheelOdometry(self.robot, x, y, self.location.yaw)
@@ -117,6 +143,14 @@ class Simulation:
             shape = c.createCollisionShape(c.GEOM_PLANE)
             position = [0.0, 0.0, float(t.heights.flat[0])]
             visual = -1   # a plane's own visual is one quad
+        elif t.mesh is not None:
+            # A static concave triangle mesh, exactly the world's collision geometry (Bullet builds a BVH of it).
+            vertices, indices = t.mesh.vertices.tolist(), t.mesh.indices.reshape(-1).tolist()
+            shape = c.createCollisionShape(c.GEOM_MESH, vertices=vertices, indices=indices,
+                                           flags=c.GEOM_FORCE_CONCAVE_TRIMESH)
+            position = [0.0, 0.0, 0.0]
+            visual = (c.createVisualShape(c.GEOM_MESH, vertices=vertices, indices=indices) if self.config.gui
+                      else c.createVisualShape(c.GEOM_SPHERE, radius=0.001, rgbaColor=[0, 0, 0, 0]))
         else:
             nx, ny = t.heights.shape
             # pybullet reads the data row by row along x: index = i + j * nx for x index i and y index j.
@@ -138,11 +172,47 @@ class Simulation:
         if self.config.gui and not self._flat:
             c.changeVisualShape(self.terrain_id, -1, rgbaColor=[0.45, 0.6, 0.3, 1.0])
 
+    def _ground_under_footprint(self) -> Tuple[float, float, float]:
+        """The ground plane under the robot at the start pose, (height under its middle m, roll rad, pitch rad),
+        fitted to vertical rays at nine points of its footprint; ValueError, naming the location, when the pose
+        is off the terrain or inside or on an obstacle: the nine tops are not one plane within half a wheel
+        radius (a wall, a step, a fence under the robot), or there is something more than OBSTACLE_HEIGHT above
+        the lowest surface (a roof over it)."""
+        c, loc, spec = self.client, self.location, self.robot
+        half_x, half_y = spec.chassis_size[0] / 2.0, (spec.wheel_separation + spec.wheel_width) / 2.0
+        cos_yaw, sin_yaw = math.cos(loc.yaw), math.sin(loc.yaw)
+        offsets = [(dx, dy) for dx in (-half_x, 0.0, half_x) for dy in (-half_y, 0.0, half_y)]
+        points = [(loc.x + dx * cos_yaw - dy * sin_yaw, loc.y + dx * sin_yaw + dy * cos_yaw) for dx, dy in offsets]
+        high, low = 1000.0, -1000.0
+        down = c.rayTestBatch([(x, y, high) for x, y in points], [(x, y, low) for x, y in points])
+        up = c.rayTestBatch([(x, y, low) for x, y in points], [(x, y, high) for x, y in points])
+        where = "start pose ({:.2f}, {:.2f}) of location {!r} in world {!r}".format(loc.x, loc.y, loc.name,
+                                                                                 self.terrain.name)
+        if any(hit[0] != self.terrain_id for hit in down):
+            raise ValueError("{}: off the terrain (no ground under the robot)".format(where))
+        tops = np.array([hit[3][2] for hit in down])
+        lowest = np.array([hit[3][2] for hit in up])
+        design = np.array([[1.0, dx, dy] for dx, dy in offsets])
+        plane = np.linalg.lstsq(design, tops, rcond=None)[0]
+        unevenness = float(np.abs(design @ plane - tops).max())
+        overhead = float((tops - lowest).max())
+        if unevenness > spec.wheel_radius / 2.0 or overhead > OBSTACLE_HEIGHT:
+            raise ValueError("{}: inside or on an obstacle (the surface under the robot is {:.2f} m off a plane, "
+                             "and {:.2f} m above the lowest surface)".format(where, unevenness, overhead))
+        along, across = float(plane[1]), float(plane[2])   # dz per m forward, per m to the left
+        return float(plane[0]), math.atan(across), -math.atan(along)
+
     def _make_robot(self) -> None:
         c, loc, spec = self.client, self.location, self.robot
-        ground = self.terrain.height_at(loc.x, loc.y)
-        start_z = ground + spec.wheel_radius + 0.02
-        orientation = c.getQuaternionFromEuler([0.0, 0.0, loc.yaw])
+        if self.terrain.mesh is not None:
+            # Placed parallel to the ground under it: level, on a steep mesh slope the uphill wheels would start
+            # inside the ground and Bullet would push the robot off its start pose.
+            ground, roll, pitch = self._ground_under_footprint()
+            start_z = ground + spec.wheel_radius / (math.cos(roll) * math.cos(pitch)) + 0.02
+        else:
+            roll = pitch = 0.0
+            start_z = self.terrain.height_at(loc.x, loc.y) + spec.wheel_radius + 0.02
+        orientation = c.getQuaternionFromEuler([roll, pitch, loc.yaw])
         # Fixed wheel and IMU joints merge into one rigid body with a compound collision shape.
         with _quiet_stdout():
             self.robot_id = c.loadURDF(urdf_path(spec.name), [loc.x, loc.y, start_z], orientation,
@@ -197,11 +267,11 @@ class Simulation:
         r10, r11, r12 = 2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)
         r20, r21, r22 = 2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)
         fx0, fy0, fz0 = r00, r10, r20                     # the robot's forward axis in the world
-        stiffness = cfg.friction / cfg.slip_velocity       # (N per N of load) per m/s of slip
+        stiffness = self.friction / cfg.slip_velocity      # (N per N of load) per m/s of slip
         max_drive = spec.max_wheel_torque / spec.wheel_radius
         ox, oy, oz = self._com_in_base
         near = (spec.wheel_radius + 0.02) ** 2
-        friction = cfg.friction
+        friction = self.friction
         left_track, right_track = left * spec.wheel_radius, right * spec.wheel_radius
         for contact in pybullet.getContactPoints(self.robot_id, self.terrain_id, physicsClientId=cid):
             load = contact[9]
@@ -320,10 +390,13 @@ def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6
         sim.close()
 
 
-def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "husky") -> float:
+def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "turtlebot3",
+                 yaw_rate_bias: float = 0.0) -> float:
     """Sideways drift (m) of a constant ``speed`` command (m/s, no controller) once the robot is ``distance``
-    (m) along x on the empty world, with the default disturbances: the thesis's Teleop runs (Table 6)."""
-    sim = Simulation(SimConfig(world="empty", robot=robot, seed=seed))
+    (m) along x on the empty world, with the default disturbances plus ``yaw_rate_bias`` (rad/s): the thesis's
+    Teleop runs of Table 6."""
+    config = SimConfig(world="empty", robot=robot, seed=seed, disturbance=TrackDisturbance(yaw_rate_bias=yaw_rate_bias))
+    sim = Simulation(config)
     try:
         while sim.position()[0] < distance:
             sim.set_cmd_vel(speed, 0.0)
@@ -333,21 +406,48 @@ def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "
         sim.close()
 
 
-def main() -> None:
+# The thesis's Teleop drift on location 1 (Table 6: y final after about 50 m, the Turtlebot), m, by speed m/s:
+# the only cells the Turtlebot's track bias is fitted to.
+TABLE6_TELEOP = {0.11: 10.07538, 0.15: 7.013503, 0.25: 3.650052}
+FIT_SEEDS = (0, 1, 2)
+
+
+def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
+    """The extra track bias (rad/s) that puts ``robot``'s Teleop drift, over FIT_SEEDS, closest to Table 6 in least
+    squares: drift is linear in the bias over this range, so two runs per cell (none and ``probe``) give it."""
+    slopes, offsets, targets = [], [], []
+    for speed, thesis in TABLE6_TELEOP.items():
+        plain = sum(teleop_drift(speed, seed, robot=robot) for seed in FIT_SEEDS) / len(FIT_SEEDS)
+        biased = sum(teleop_drift(speed, seed, robot=robot, yaw_rate_bias=probe) for seed in FIT_SEEDS) / len(FIT_SEEDS)
+        slopes.append((biased - plain) / probe)
+        offsets.append(plain)
+        targets.append(thesis)
+    return sum(k * (t - d) for k, t, d in zip(slopes, targets, offsets)) / sum(k * k for k in slopes)
+
+
+def main(argv: Optional[List[str]] = None) -> None:
     """``python -m dynamic_drive.simulation.world``: commanded vs achieved yaw rate on flat ground, and the
-    Teleop drift after 50 m (docs/simulator.md)."""
+    Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track bias."""
+    args = argparse.ArgumentParser(description=main.__doc__).parse_known_args(argv)[1]
+    if "--fit-turtlebot3" in args:
+        extra = fit_track_bias()
+        print("turtlebot3 track_bias: {:.4g} rad/s (robots.TURTLEBOT3_TRACK_BIAS + {:.4g})".format(
+            ROBOTS["turtlebot3"].track_bias + extra, extra))
+        return
     print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
     print("|---|---|---|---|---|")
     for robot in ROBOTS:
         for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
+            linear, angular = min(linear, ROBOTS[robot].max_linear), min(angular, ROBOTS[robot].max_angular)
             achieved = flat_turn_rate(robot, linear, angular)
             print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
-    print("\n| speed m/s | Teleop drift after 50 m, m (seeds 0, 1, 2) | mean | thesis Table 6 |")
+    print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m (seeds {}) | mean | thesis Table 6 |".format(
+        ", ".join(str(seed) for seed in FIT_SEEDS)))
     print("|---|---|---|---|")
-    for speed, thesis in ((0.11, 10.08), (0.15, 7.01), (0.25, 3.65)):
-        drifts = [teleop_drift(speed, seed) for seed in range(3)]
-        print("| {} | {} | {:.2f} | {} |".format(speed, ", ".join("{:.2f}".format(d) for d in drifts),
-                                                sum(drifts) / len(drifts), thesis))
+    for speed, thesis in TABLE6_TELEOP.items():
+        drifts = [teleop_drift(speed, seed) for seed in FIT_SEEDS]
+        print("| {} | {} | {:.2f} | {:.2f} |".format(speed, ", ".join("{:.2f}".format(d) for d in drifts),
+                                                    sum(drifts) / len(drifts), thesis))
 
 
 if __name__ == "__main__":
