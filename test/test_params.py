@@ -16,10 +16,12 @@ from dynamic_drive import params
 from dynamic_drive.params import ParameterError, group, param
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import param_tables  # noqa: E402  (tools/param_tables.py)
+
 NODES = ("euler_angles", "control2", "constant_cmd_vel", "pybullet_sim")
 # Where a node's parameter table is kept: the README for the nodes a robot runs, docs/ for the simulator's.
-TABLE_FILES = {"euler_angles": "README.md", "control2": "README.md", "constant_cmd_vel": "README.md",
-               "pybullet_sim": "docs/simulator.md"}
+TABLE_FILES = {node: path for path, nodes in param_tables.TABLE_FILES.items() for node in nodes}
 # Launch-file defaults that differ from the node's own, on purpose; each must still be inside the range.
 INTENTIONAL = {
     ("sim.launch", "sensor_timeout"): "flat out at 20x real time, 0.2 s of sim time is 10 ms of wall time",
@@ -154,11 +156,8 @@ def test_config_yaml_values_equal_the_declared_defaults(path):
 @pytest.mark.ros
 @pytest.mark.parametrize("node_type", NODES)
 def test_parameter_tables_in_the_docs_are_the_declarations(node_type):
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
-    import param_tables
-
     table = param_tables.table(node_type)
     with open(os.path.join(ROOT, TABLE_FILES[node_type])) as handle:
         text = handle.read()
-    assert table in text, "{}'s table in {} is stale: python tools/param_tables.py {}".format(
-        node_type, TABLE_FILES[node_type], node_type)
+    assert table in text, "{}'s table in {} is stale: python tools/param_tables.py --write".format(
+        node_type, TABLE_FILES[node_type])

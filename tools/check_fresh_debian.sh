@@ -52,6 +52,9 @@ for fs in proc sys dev dev/pts; do
   mounted+=("$root/$fs")
 done
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# debootstrap writes no /etc/hosts (Debian's installer does): without it "localhost" does not resolve on
+# bookworm, and roslaunch cannot start a local machine. Give it the installer's.
+[ -s "$root/etc/hosts" ] || printf '127.0.0.1\tlocalhost\n::1\t\tlocalhost ip6-localhost ip6-loopback\n' > "$root/etc/hosts"
 # Behind a TLS-inspecting proxy pip needs the host's CA bundle (PIP_CERT, or the system's): hand it over.
 host_ca=${PIP_CERT:-/etc/ssl/certs/ca-certificates.crt}
 pip_cert=
