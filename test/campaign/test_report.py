@@ -46,3 +46,12 @@ def test_the_docs_deviation_table_is_the_one_of_the_committed_campaign():
     table = deviation_markdown(load_summary(os.path.join(docs, "campaign")))
     with open(os.path.join(docs, "campaign.md")) as handle:
         assert table in handle.read(), "docs/campaign.md's table is not docs/campaign/summary.csv's"
+
+
+def test_the_docs_validation_tables_are_the_ones_of_the_committed_thesis_campaign():
+    from dynamic_drive.campaign.validation import validation_markdown
+
+    docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
+    tables = validation_markdown(load_summary(os.path.join(docs, "thesis_campaign")))
+    with open(os.path.join(docs, "validation.md")) as handle:
+        assert tables in handle.read(), "docs/validation.md's tables are not docs/thesis_campaign/summary.csv's"

@@ -37,5 +37,7 @@ def test_each_cell_beside_ours_and_the_distance_between_the_finals():
     cells = validation_rows(runs)
     assert [(c.column, c.runs) for c in cells] == [("code", 1), ("teleop", 2)]
     assert cells[1].gap == pytest.approx(0.5) and cells[1].lateral == pytest.approx(-0.6)
-    table = validation_markdown(runs)
-    assert "| location4 | husky | 1.0718 | Teleop |" in table and "median 0.50 m, max 0.50 m (n = 1)" in table
+    table = validation_markdown(runs)   # Code: (16.0, -25.0) against the thesis's (16.7241, -25.2528)
+    assert "| location4 | husky | 1.0718 | Teleop |" in table
+    assert ("| distance, locations 2-4 | median 0.77 m, max 0.77 m (n = 1) | median 0.50 m, max 0.50 m (n = 1) |"
+            in table)

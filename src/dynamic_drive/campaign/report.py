@@ -68,7 +68,7 @@ def tables_markdown(runs: Sequence[RunSummary]) -> str:
         modes = [m for m in COLUMNS if any(r.mode == m for r in at)]
         initial_table, final_table = THESIS_TABLE.get(location, (None, None))
         world = at[0].world
-        robot = ", robot " + at[0].robot if at[0].robot != "husky" else ""
+        robot = ", robot " + at[0].robot
         out.append("### {} ({} world{})\n".format(location, world, robot))
         header = "| | " + " | ".join("{} {} m/s".format(m, s) for s in speeds for m in modes) + " |"
         out.append("Initial positions (thesis Table {}) and final positions (thesis Table {}), means over repeats:\n"
@@ -152,6 +152,12 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
                           label="{} {:.2f} m/s".format(r.mode, abs(r.speed)))
                 axis.plot(*r.final[:2], "o", color=colours.get(r.mode, "k"), ms=4)
                 axis.plot(*r.expected_final["line_equation"], "x", color=colours.get(r.mode, "k"), ms=6)
+            for column, marker in (("code", "s"), (TELEOP, "^")):   # the thesis's own finals (Tables 7-9)
+                finals = [cell[column] for cell in THESIS_FINAL.get(location, {}).values()
+                          if cell[column][0] is not None]
+                if finals:
+                    axis.plot([f[0] for f in finals], [f[1] for f in finals], marker, color="k", mfc="none", ms=7,
+                              label="thesis's {} finals".format("Code" if column == "code" else "Teleop"))
             axis.set_aspect("equal", adjustable="datalim")
             axis.set_xlabel("x [m]")
             axis.set_ylabel("y [m]")
@@ -161,14 +167,14 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
         span = max(0.5, max(max(abs(e[0] - cx), abs(e[1] - cy)) for e in ends) * 1.4)
         zoom.set_xlim(cx - span, cx + span)
         zoom.set_ylim(cy - span, cy + span)
-        zoom.set_title("end of the run (o final, x expected)")
+        zoom.set_title("end of the run (o final, x expected; open: the thesis's)")
         handles, labels = ax.get_legend_handles_labels()
         unique = dict(zip(labels, handles))
         ax.legend(unique.values(), unique.keys(), fontsize=7, loc="best")
         ax.set_title("{}: {} world".format(location, at[0].world))
         if terrain is not None:
             fig.colorbar(contour, ax=zoom, label="height [m]")
-        suffix = "" if robot_name == "husky" else "_" + robot_name
+        suffix = "" if robot_name == THESIS_LOCATIONS.get(location, ("", robot_name))[1] else "_" + robot_name
         path = os.path.join(out_dir, "trajectories_{}{}.png".format(location, suffix))
         fig.tight_layout()
         fig.savefig(path, dpi=110)

@@ -96,28 +96,31 @@ def validation_rows(runs: Sequence[RunSummary]) -> List[Cell]:
     return cells
 
 
-def _summary(cells: Sequence[Cell], column: str, locations: Tuple[str, ...]) -> str:
-    gaps = [c.gap for c in cells if c.column == column and c.location in locations]
-    if not gaps:
+def _summary(cells: Sequence[Cell], column: str, locations: Tuple[str, ...], lateral: bool = False) -> str:
+    values = [abs(c.lateral - c.thesis_lateral) if lateral else c.gap for c in cells
+              if c.column == column and c.location in locations]
+    if not values:
         return "-"
-    return "median {:.2f} m, max {:.2f} m (n = {})".format(statistics.median(gaps), max(gaps), len(gaps))
+    return "median {:.2f} m, max {:.2f} m (n = {})".format(statistics.median(values), max(values), len(values))
 
 
 def validation_markdown(runs: Sequence[RunSummary]) -> str:
     """The tables of docs/validation.md: every cell, a summary, location 1's two readings, our other modes."""
     rows = validation_rows(runs)
     out = ["| location | robot | speed m/s | column | thesis x final | thesis y final | our x final | our y final "
-           "| distance m | thesis lateral m | our lateral m | n |", "|---" * 12 + "|"]
+           "| distance m | thesis lateral m | our lateral m | lateral difference m | n |", "|---" * 13 + "|"]
     for c in rows:
-        out.append("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
+        out.append("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
             c.location, c.robot, c.speed, c.label, _cell(c.thesis_final[0], 4), _cell(c.thesis_final[1], 4),
             _cell(c.final[0], 4), _cell(c.final[1], 4), _cell(c.gap, 2, signed=False), _cell(c.thesis_lateral),
-            _cell(c.lateral), c.runs))
+            _cell(c.lateral), _cell(c.lateral - c.thesis_lateral), c.runs))
     slopes = ("location2", "location3", "location4")
-    out += ["", "| distance between the thesis's finals and ours | Code (listing) | Teleop |", "|---|---|---|",
-            "| location 1 (y only) | {} | {} |".format(_summary(rows, CODE, ("location1",)),
-                                                     _summary(rows, TELEOP_COLUMN, ("location1",))),
-            "| locations 2-4 | {} | {} |".format(_summary(rows, CODE, slopes), _summary(rows, TELEOP_COLUMN, slopes))]
+    out += ["", "| between the thesis's finals and ours | Code (listing) | Teleop |", "|---|---|---|"]
+    for label, lateral in (("distance", False), ("lateral difference", True)):
+        out += ["| {}, location 1 (y only) | {} | {} |".format(label, _summary(rows, CODE, ("location1",), lateral),
+                                                            _summary(rows, TELEOP_COLUMN, ("location1",), lateral)),
+                "| {}, locations 2-4 | {} | {} |".format(label, _summary(rows, CODE, slopes, lateral),
+                                                       _summary(rows, TELEOP_COLUMN, slopes, lateral))]
     out += ["", "Location 1 (Table 6), the thesis's lateral deviation read two ways: its y final minus its own \"y "
             "expected\" (tan of the start yaw in degrees), and minus the line through its start along the start "
             "yaw in radians:", "", "| speed m/s | column | y final | y expected (printed) | lateral, as printed "
