@@ -2,6 +2,7 @@ cmake_minimum_required(VERSION 3.0.2)
 project(dynamic_drive)
 
 find_package(catkin REQUIRED COMPONENTS
+  actionlib_msgs
   diagnostic_msgs
   dynamic_reconfigure
   geometry_msgs
@@ -21,11 +22,15 @@ add_message_files(FILES
   ControllerState.msg
   EulerAngles.msg
 )
-generate_messages(DEPENDENCIES std_msgs)
+add_action_files(DIRECTORY action FILES
+  DriveStraight.action
+)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
 
 generate_dynamic_reconfigure_options(cfg/Control2.cfg)
 
 catkin_package(CATKIN_DEPENDS
+  actionlib_msgs
   diagnostic_msgs
   geometry_msgs
   message_runtime

@@ -19,6 +19,7 @@
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
 
+  <depend>actionlib_msgs</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
@@ -29,20 +30,25 @@
   <depend>tf2_msgs</depend>
 
   <exec_depend>rospy</exec_depend>
+  <exec_depend>actionlib</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>diagnostic_updater</exec_depend>
   <exec_depend>dynamic_reconfigure</exec_depend>
-  <exec_depend>tf</exec_depend>
   <build_depend>angles</build_depend>
   <exec_depend>angles</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-tqdm</exec_depend>
-  <!-- pybullet and rosbags have no rosdep keys on every platform: requirements.txt installs them with pip. -->
+  <exec_depend>roslib</exec_depend>
+  <exec_depend>rospkg</exec_depend>
+  <!-- pip packages by their rosdep keys (rosdep install uses pip for them); requirements.txt lists them too. -->
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-pybullet-pip</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-rosbags-pip</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>tf</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>

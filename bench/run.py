@@ -175,8 +175,8 @@ def bench_euler(rate: float, seconds: float) -> Dict[str, float]:
 
 
 def bench_control(rate: float, seconds: float) -> Dict[str, float]:
-    result, cpu, rss = measure_node(["control2", "_mode:=pid", "_speed:=0.5", "_rate:={}".format(rate), "_kd:=0.0"],
-                                    ["control", str(rate), str(seconds)])
+    result, cpu, rss = measure_node(["control2", "_autostart:=true", "_mode:=pid", "_speed:=0.5",
+                                     "_rate:={}".format(rate), "_kd:=0.0"], ["control", str(rate), str(seconds)])
     reaction = [v * 1000.0 for v in result["reaction_s"]]
     period_ms = result["period_s"] * 1000.0
     jitter = [abs(g * 1000.0 - period_ms) for g in result["gaps_s"]]
@@ -187,7 +187,8 @@ def bench_control(rate: float, seconds: float) -> Dict[str, float]:
 
 def bench_stall(seconds: float) -> Dict[str, float]:
     """control2 (sensor_timeout 0.2 s, 50 Hz): the last euler_angles message -> the first zero Twist."""
-    result, _, _ = measure_node(["control2", "_speed:=0.5", "_sensor_timeout:=0.2"], ["stall", "100", str(seconds)])
+    result, _, _ = measure_node(["control2", "_autostart:=true", "_speed:=0.5", "_sensor_timeout:=0.2"],
+                                ["stall", "100", str(seconds)])
     delays = [v * 1000.0 for v in result["zero_after_s"]]
     return {"p50_ms": percentile(delays, 50), "max_ms": max(delays), "stalls": float(result["cycles"]),
             "stopped": float(len(delays))}
@@ -205,7 +206,7 @@ def bench_core() -> Dict[str, float]:
         clock[0] += 0.001
         core.on_imu(q[0], q[1], q[2], q[3], 0.0, clock[0])
 
-    controller = StraightLineController(ControlConfig(mode="line"))
+    controller = StraightLineController(ControlConfig(autostart=True, mode="line"))
     controller.set_yaw_initial(0.0)
 
     def tick() -> None:
@@ -283,7 +284,7 @@ def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
     from dynamic_drive.replay.compare import replay_events
     from dynamic_drive.replay.events import Event
 
-    control = ControlConfig(mode="pid", rate=rate)
+    control = ControlConfig(autostart=True, mode="pid", rate=rate)
     pipeline = DrivePipeline(control=control)
     events = []
     yaw = x = y = 0.0

@@ -2,7 +2,8 @@
 <!-- What a real robot runs: euler_angles + control2. Every parameter and topic name is an arg. -->
 <launch>
   <arg name="imu_topic" default="imu/data"/>
-  <arg name="cmd_vel_topic" default="cmd_vel"/>
+  <arg name="cmd_vel_topic" default="cmd_vel" doc="where control2 publishes its command"/>
+  <arg name="cmd_vel_watch_topic" default="$(arg cmd_vel_topic)" doc="the command the base receives (twist_mux's output), for euler_angles' stand-still hold"/>
   <arg name="odom_topic" default="odom"/>
   <arg name="e_stop_topic" default="e_stop"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing"/>
@@ -11,7 +12,10 @@
   <arg name="tolerance" default="0.1"/>
   <arg name="deadband" default="1e-5"/>
   <arg name="hold_when_stopped" default="true"/>
-  <arg name="distance" default="0.0" doc="m; 0 = unlimited"/>
+  <arg name="distance" default="0.0" doc="m for ~enable and autostart drives; 0 = unlimited"/>
+  <arg name="autostart" default="false" doc="true: drive from the first IMU message (the thesis's behaviour); false: idle until ~drive or ~enable"/>
+  <arg name="stop_hold" default="0.5" doc="s of zero Twists after every stop, then silence"/>
+  <arg name="expected_imu_rate" default="50.0" doc="Hz, for euler_angles' diagnostics"/>
   <arg name="rate" default="50.0"/>
   <arg name="max_angular" default="1.0"/>
   <arg name="sensor_timeout" default="0.2"/>
@@ -25,8 +29,9 @@
 
   <node pkg="dynamic_drive" type="euler_angles" name="euler_angles" output="screen" launch-prefix="$(arg launch_prefix)">
     <remap from="imu/data" to="$(arg imu_topic)"/>
-    <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
+    <remap from="cmd_vel_watch" to="$(arg cmd_vel_watch_topic)"/>
     <param name="deadband" value="$(arg deadband)"/>
+    <param name="expected_rate" value="$(arg expected_imu_rate)"/>
     <param name="hold_when_stopped" value="$(arg hold_when_stopped)"/>
     <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
   </node>
@@ -42,6 +47,8 @@
     <param name="gain" value="$(arg gain)"/>
     <param name="tolerance" value="$(arg tolerance)"/>
     <param name="distance" value="$(arg distance)"/>
+    <param name="autostart" value="$(arg autostart)"/>
+    <param name="stop_hold" value="$(arg stop_hold)"/>
     <param name="rate" value="$(arg rate)"/>
     <param name="max_angular" value="$(arg max_angular)"/>
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>

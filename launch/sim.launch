@@ -83,6 +83,8 @@
     <arg name="gain" value="$(arg gain)"/>
     <arg name="deadband" value="$(arg deadband)"/>
     <arg name="distance" value="$(arg distance)"/>
+    <arg name="autostart" value="true"/>
+    <arg name="expected_imu_rate" value="$(arg imu_rate)"/>
     <arg name="odom_topic" value="odometry/ground_truth"/>
     <arg name="rate" value="$(arg control_rate)"/>
     <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from dynamic_drive import params
-from dynamic_drive.heading_control import ControlConfig, StraightLineController
+from dynamic_drive.heading_control import AB, HEADING, ControlConfig, DriveRequest, StraightLineController
 from dynamic_drive.params import ParameterError
 
 ANY_FLOAT = st.floats(allow_nan=True, allow_infinity=True, width=64)
@@ -14,7 +14,7 @@ TIME = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False)
 
 
 def active_controller(mode="thesis", **overrides):
-    ctrl = StraightLineController(ControlConfig(mode=mode, speed=0.5, sensor_timeout=0.2, **overrides))
+    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=0.5, sensor_timeout=0.2, **overrides))
     ctrl.set_yaw_initial(0.0)
     ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
     ctrl.on_odom(0.0, 0.0, 0.0)
@@ -22,7 +22,7 @@ def active_controller(mode="thesis", **overrides):
 
 
 def test_zero_twist_without_data_and_when_data_is_stale_then_resumes():
-    ctrl = StraightLineController(ControlConfig(speed=0.5))
+    ctrl = StraightLineController(ControlConfig(autostart=True, speed=0.5))
     assert ctrl.step(0.0).stop_reason == "no_yaw_initial"
     ctrl = active_controller()
     assert ctrl.step(0.1).linear == 0.5
@@ -139,7 +139,7 @@ MAX_ANGULAR = st.floats(min_value=0.01, max_value=10.0)
        st.lists(st.tuples(st.sampled_from(["euler", "odom", "yaw0", "step", "e_stop"]), ANY_FLOAT, ANY_FLOAT,
                           ANY_FLOAT, st.floats(min_value=-0.05, max_value=0.5)), min_size=1, max_size=60))
 def test_control_commands_are_finite_and_bounded(mode, speed, max_angular, inputs):
-    ctrl = StraightLineController(ControlConfig(mode=mode, speed=speed, max_angular=max_angular))
+    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=speed, max_angular=max_angular))
     now = 0.0
     for kind, a, b, c, dt in inputs:
         now += dt           # time mostly forward, sometimes back
@@ -159,7 +159,7 @@ def test_control_commands_are_finite_and_bounded(mode, speed, max_angular, input
 
 
 def listing(**overrides):
-    settings = dict(mode="listing", speed=0.5, gain=0.2, tolerance=0.1, max_angular_accel=1000.0)
+    settings = dict(mode="listing", speed=0.5, gain=0.2, tolerance=0.1, max_angular_accel=1000.0, autostart=True)
     settings.update(overrides)
     ctrl = StraightLineController(ControlConfig(**settings))
     ctrl.set_yaw_initial(0.0)   # where cos(yaw in degrees) is about 1, as on location 1
@@ -221,3 +221,103 @@ def test_listing_takes_the_cosine_of_the_yaw_in_degrees():
     tick(ctrl, 1.5786, 0.0)
     tick(ctrl, 1.5796, 0.3)
     assert ctrl._listing_deviation == pytest.approx(math.cos(1.5796 * 180.0 / math.pi) * 0.5 * 0.3)
+
+
+def idle_controller(**overrides):
+    ctrl = StraightLineController(ControlConfig(**dict(dict(mode="pid", speed=0.5, stop_hold=0.5), **overrides)))
+    ctrl.on_euler(0.0, 0.0, 0.2, 0.0)
+    ctrl.on_odom(1.0, 2.0, 0.0)
+    return ctrl
+
+
+def test_without_autostart_nothing_is_published_until_asked():
+    ctrl = idle_controller()
+    ctrl.set_yaw_initial(0.2)            # euler_angles' latched yaw_initial starts nothing
+    for k in range(10):
+        ctrl.on_euler(0.0, 0.0, 0.2, k * 0.02)
+        out = ctrl.step(k * 0.02)
+        assert not out.publish and (out.linear, out.angular, out.phase) == (0.0, 0.0, "IDLE")
+
+
+def test_a_drive_covers_its_distance_then_holds_zero_for_stop_hold_then_goes_silent():
+    ctrl = idle_controller()
+    assert ctrl.start(DriveRequest(distance=1.0, speed=-0.4), 0.0) == ""
+    out = ctrl.step(0.0)
+    assert out.publish and out.linear == -0.4 and ctrl.state == "DRIVING"
+    ctrl.on_odom(1.0 - 0.98 * math.cos(0.2), 2.0 - 0.98 * math.sin(0.2), 0.02)   # 0.98 m back along 0.2 rad
+    ctrl.on_euler(0.0, 0.0, 0.2, 0.02)
+    assert ctrl.step(0.02).linear == -0.4
+    ctrl.on_odom(1.0 - 1.01 * math.cos(0.2), 2.0 - 1.01 * math.sin(0.2), 0.04)
+    ctrl.on_euler(0.0, 0.0, 0.2, 0.04)
+    out = ctrl.step(0.04)
+    assert (out.linear, out.angular, out.stop_reason, out.publish) == (0.0, 0.0, "distance_reached", True)
+    end = ctrl.take_end()
+    assert end.succeeded and end.distance == pytest.approx(1.01) and ctrl.take_end() is None
+    assert ctrl.step(0.5).publish and ctrl.step(0.5).linear == 0.0      # holding zero until 0.04 + 0.5
+    assert not ctrl.step(0.55).publish and ctrl.state == "IDLE"
+
+
+def test_a_cancel_stops_at_once_and_a_new_request_replaces_the_drive():
+    ctrl = idle_controller()
+    ctrl.start(DriveRequest(distance=10.0), 0.0)
+    assert ctrl.step(0.0).linear == 0.5
+    ctrl.on_euler(0.0, 0.0, 0.3, 0.01)
+    assert ctrl.start(DriveRequest(distance=5.0, line=HEADING, heading=-1.0), 0.01) == ""   # replaces it
+    assert ctrl.step(0.02).yaw_error == pytest.approx(0.3 + 1.0)
+    ctrl.stop("cancelled", 0.03)
+    out = ctrl.step(0.04)
+    assert (out.linear, out.angular, out.stop_reason) == (0.0, 0.0, "cancelled") and out.publish
+    assert ctrl.take_end().stop_reason == "cancelled"
+
+
+@pytest.mark.parametrize("request_, fragment", [
+    (DriveRequest(distance=float("nan")), "NaN"),
+    (DriveRequest(distance=0.0), "distance must be > 0"),
+    (DriveRequest(distance=1.0, speed=6.0), "above the limit"),
+    (DriveRequest(distance=1.0, line=AB, a=(1.0, 1.0), b=(1.0, 1.0)), "needs line mode"),
+    (DriveRequest(distance=1.0, line=7), "is not HEADING_NOW"),
+])
+def test_every_bad_request_is_refused_with_a_reason_and_never_driven(request_, fragment):
+    ctrl = idle_controller()
+    assert fragment in ctrl.start(request_, 0.0)
+    assert not ctrl.step(0.0).publish and ctrl.state == "IDLE"
+    line = idle_controller(mode="line")
+    assert "a != b" in line.start(DriveRequest(distance=1.0, line=AB, a=(1.0, 1.0), b=(1.0, 1.0)), 0.0)
+    ctrl.set_e_stop(True)
+    assert ctrl.start(DriveRequest(distance=1.0), 0.0) == "e_stop is on"
+
+
+def test_line_mode_holds_a_line_in_an_odom_frame_rotated_from_the_imus():
+    """A stock EKF with imu0_differential starts odom yaw at 0: here odom is the world turned by 0.7 rad."""
+    def drive(odom_heading_known):
+        rotation = 0.7
+        ctrl = StraightLineController(ControlConfig(mode="line", speed=0.5))
+        x = y = 0.0
+        yaw = 0.4                        # the IMU's (world) heading
+        cos_r, sin_r = math.cos(rotation), math.sin(rotation)
+        worst = 0.0
+        for k in range(int(60 / 0.02)):
+            t = k * 0.02
+            odom_x, odom_y = cos_r * x - sin_r * y, sin_r * x + cos_r * y
+            ctrl.on_euler(0.0, 0.0, yaw, t)
+            ctrl.on_odom(odom_x, odom_y, t, yaw + rotation if odom_heading_known else None)
+            if k == 0:
+                assert ctrl.start(DriveRequest(distance=25.0), t) == ""
+            out = ctrl.step(t)
+            if ctrl.state != "DRIVING":
+                break
+            yaw += (out.angular + 8.8e-4) * 0.02                     # one track slipping (the kinematic model's)
+            x += out.linear * math.cos(yaw) * 0.02 - 0.01 * math.sin(yaw) * 0.02   # and sliding sideways
+            y += out.linear * math.sin(yaw) * 0.02 + 0.01 * math.cos(yaw) * 0.02
+            worst = max(worst, abs(-x * math.sin(0.4) + y * math.cos(0.4)))
+        assert ctrl.take_end().succeeded
+        return worst
+    assert drive(odom_heading_known=True) < 0.05
+    assert drive(odom_heading_known=False) > 1.0      # taking odom for the IMU's reference: a wrong line
+
+
+def test_an_unlimited_drive_is_for_enable_only():
+    ctrl = idle_controller()
+    assert "NaN or infinite" in ctrl.start(DriveRequest(distance=math.inf), 0.0)
+    assert ctrl.start(DriveRequest(distance=math.inf), 0.0, unlimited=True) == ""
+    assert ctrl.step(0.0).linear == 0.5

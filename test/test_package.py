@@ -98,3 +98,36 @@ def test_the_launch_prefixes_exist_here():
     for tool in ("chrt", "taskset"):
         assert shutil.which(tool), tool
     subprocess.run(["chrt", "--batch", "0", "true"], check=True, timeout=10)
+
+
+def test_control_launch_starts_from_an_install_space(tmp_path):
+    """catkin_make install into a temporary prefix, then control.launch from there: what a robot's
+    `catkin_make install` gives (scripts, launch, config and the generated messages all installed)."""
+    import socket
+
+    workspace = tmp_path / "ws"
+    (workspace / "src").mkdir(parents=True)
+    (workspace / "src" / "dynamic_drive").symlink_to(ROOT)
+    prefix = tmp_path / "install"
+    # Built as on a robot: the system's ROS only, not this clone's devel space.
+    workspace_vars = ("CMAKE_PREFIX_PATH", "ROS_PACKAGE_PATH", "PYTHONPATH", "PKG_CONFIG_PATH", "LD_LIBRARY_PATH")
+    clean = {key: value for key, value in os.environ.items() if key not in workspace_vars}
+    build = subprocess.run(["catkin_make", "-C", str(workspace), "install", "-DCATKIN_ENABLE_TESTING=OFF",
+                            "-DCMAKE_INSTALL_PREFIX=" + str(prefix), "-DPYTHON_EXECUTABLE=" + shutil.which("python")],
+                           cwd=str(workspace), env=clean, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                           timeout=900)
+    assert build.returncode == 0, build.stdout[-4000:]
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    # Only the install space: no devel space, no source tree on the package path.
+    script = (". {prefix}/setup.sh; export ROS_MASTER_URI=http://127.0.0.1:{port}; "
+              "test \"$(rospack find dynamic_drive)\" = {prefix}/share/dynamic_drive || exit 3; "
+              "roslaunch -p {port} dynamic_drive control.launch & launch=$!; "
+              "for i in $(seq 150); do rosservice list 2>/dev/null | grep -q /control2/enable && "
+              "rostopic list 2>/dev/null | grep -q /euler_angles && break; sleep 0.2; done; "
+              "rosservice list; kill -INT $launch; wait $launch").format(prefix=prefix, port=port)
+    env = dict(clean, ROS_HOME=str(tmp_path / "ros_home"), ROS_LOG_DIR=str(tmp_path / "log"))
+    run = subprocess.run(["bash", "-c", script], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         timeout=180)
+    assert "/control2/enable" in run.stdout and "/euler_angles/reset" in run.stdout, run.stdout[-4000:]

@@ -54,7 +54,7 @@ step_done venv
 # 3. catkin workspace ---------------------------------------------------------------------------------------
 mkdir -p "$DD_WS/src"
 ln -sfn "$DD_ROOT" "$DD_WS/src/dynamic_drive"
-build_inputs=$( (cd "$DD_ROOT" && cat CMakeLists.txt package.xml setup.py msg/*.msg cfg/*.cfg; ls scripts) | sha1sum | cut -c1-16)
+build_inputs=$( (cd "$DD_ROOT" && cat CMakeLists.txt package.xml setup.py msg/*.msg action/*.action cfg/*.cfg; ls scripts) | sha1sum | cut -c1-16)
 if [ ! -f "$DD_WS/devel/setup.bash" ] || [ "$(cat "$DD_WS/.build-hash" 2>/dev/null)" != "$build_inputs" ]; then
   log "catkin_make in $DD_WS"
   (

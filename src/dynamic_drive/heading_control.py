@@ -78,6 +78,44 @@ class ControlConfig:
     ki_cross: float = param(0.1, "line mode: integral of the cross-track error, rad/(m s)", 0.0, 100.0)
     k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll)",
                           0.0, 10.0)
+    autostart: bool = param(False, "drive along yaw_initial as soon as it arrives, for ~distance, with no goal "
+                                   "(the thesis's behaviour; sim.launch and the campaign set it); false: idle, "
+                                   "silent, until the ~drive action or the ~enable service asks")
+    stop_hold: float = param(0.5, "after every stop of a drive, publish zero Twists this long (s), then nothing",
+                             0.0, 60.0)
+
+
+# How a drive's line is given (DriveStraight.action's `line`): along the heading the robot has now, from where
+# it is; along a given heading (rad, the IMU's yaw reference), from where it is; the line from a to b (odom
+# frame), line mode only.
+HEADING_NOW, HEADING, AB = 0, 1, 2
+LINE_KINDS = (HEADING_NOW, HEADING, AB)
+IDLE, DRIVING, HOLDING = "IDLE", "DRIVING", "HOLDING"   # a drive's states (autostart: always DRIVING)
+
+
+@dataclass(frozen=True)
+class DriveRequest:
+    """A drive: ``distance`` m along the line (0: until stopped), at ``speed`` m/s (signed; 0: ``~speed``)."""
+
+    distance: float
+    speed: float = 0.0
+    line: int = HEADING_NOW
+    heading: float = 0.0                      # rad, for HEADING
+    a: Tuple[float, float] = (0.0, 0.0)       # m, odom frame, for AB
+    b: Tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class DriveEnd:
+    """How a drive ended: why, how far it got along its line (m) and where it was across it (m, left +)."""
+
+    stop_reason: str
+    distance: float
+    lateral_offset: float
+
+    @property
+    def succeeded(self) -> bool:
+        return self.stop_reason == "distance_reached"
 
 
 # What dynamic_reconfigure may change while running (everything else needs a restart); cfg/Control2.cfg
@@ -106,6 +144,7 @@ class ControlOutput:
     yaw_error: float       # rad, shortest signed yaw - yaw_initial (0 when unknown)
     lateral_offset: float  # m, left of the line positive
     distance: float        # m along the line
+    publish: bool = True   # False while idle: the node publishes nothing
 
 
 class StraightLineController:
@@ -120,14 +159,24 @@ class StraightLineController:
         self._euler: Optional[Tuple[float, float, float]] = None    # (roll, pitch, yaw)
         self._euler_time: Optional[float] = None
         self._odom_xy: Optional[Tuple[float, float]] = None
+        self._odom_yaw: Optional[float] = None
         self._odom_time: Optional[float] = None
+        self.state = DRIVING if self.config.autostart else IDLE
+        self._request: Optional[DriveRequest] = None
+        self._hold_until = 0.0
+        self.last_end: Optional[DriveEnd] = None   # the last drive's end, until the node takes it (take_end)
+        self._origin: Optional[Tuple[float, float]] = None
+        self._line_direction: Optional[float] = None
         self._restart()
 
     # -- inputs ------------------------------------------------------------------------------------------
     def set_yaw_initial(self, yaw_initial: float) -> None:
-        """The heading of the line (rad). A new value starts a new line from the current pose."""
+        """euler_angles' yaw_initial (rad). With ``autostart`` it is the heading of the line, and a new value
+        starts a new line from the current pose; without, a drive's line comes from its request."""
         if not is_finite(yaw_initial):
             self.rejected_inputs += 1
+            return
+        if not self.config.autostart:
             return
         if self._yaw_initial is None or yaw_initial != self._yaw_initial:
             self._yaw_initial = yaw_initial
@@ -141,13 +190,107 @@ class StraightLineController:
         self._euler = (roll, pitch, yaw)
         self._euler_time = now
 
-    def on_odom(self, x: float, y: float, now: float) -> None:
-        """Position (m) in the odom/world frame that shares its yaw reference with the IMU."""
-        if not is_finite(x, y):
+    def on_odom(self, x: float, y: float, now: float, yaw: Optional[float] = None) -> None:
+        """Position (m) and, if known, heading (rad) in the odom frame. A drive's line is kept in the odom frame
+        from the odom heading at its start; without a heading, odom is taken to share the IMU's yaw reference
+        (ground truth, or an EKF fusing that IMU's absolute yaw)."""
+        if not is_finite(x, y) or (yaw is not None and not is_finite(yaw)):
             self.rejected_inputs += 1
             return
         self._odom_xy = (x, y)
+        self._odom_yaw = yaw
         self._odom_time = now
+
+    # -- drives (without autostart) ----------------------------------------------------------------------
+    def check_request(self, request: DriveRequest, unlimited: bool = False) -> str:
+        """Why ``request`` cannot be driven ("" if it can): every bad goal is refused before it moves.
+        ``unlimited``: an infinite distance is allowed (~enable with ~distance 0), not for a goal."""
+        cfg = self.config
+        numbers = [request.speed, request.heading, *request.a, *request.b]
+        if not (unlimited and request.distance == math.inf):
+            numbers.append(request.distance)
+        if not is_finite(*numbers):
+            return "a goal value is NaN or infinite"
+        if request.distance <= 0.0:
+            return "distance must be > 0 m"
+        speed = request.speed or cfg.speed
+        if abs(request.speed) > 5.0:
+            return "|speed| {:g} m/s is above the limit of 5 m/s".format(abs(request.speed))
+        if speed == 0.0:
+            return "speed 0 and ~speed 0: nothing would move"
+        if request.line not in LINE_KINDS:
+            return "line {} is not HEADING_NOW (0), HEADING (1) or AB (2)".format(request.line)
+        if request.line == AB:
+            if cfg.mode != "line":
+                return "an AB line needs line mode (mode is {})".format(cfg.mode)
+            if request.a == request.b:
+                return "an AB line needs a != b"
+        return ""
+
+    def start(self, request: DriveRequest, now: float, unlimited: bool = False) -> str:
+        """Begin driving ``request`` (a running drive is replaced); returns why not ("" when started).
+        ``unlimited`` allows an infinite distance (check_request)."""
+        reason = self.check_request(request, unlimited)
+        if not reason and self.e_stop:
+            reason = "e_stop is on"
+        if not reason and (self._euler is None or not self._fresh(self._euler_time, now)):
+            reason = "no fresh orientation from euler_angles"
+        odom_fresh = self._odom_xy is not None and self._fresh(self._odom_time, now)
+        if not reason and request.line == AB and not odom_fresh:
+            reason = "an AB line needs fresh odometry"
+        if reason:
+            return reason
+        assert self._euler is not None
+        imu_yaw = self._euler[2]
+        # The IMU's and odom's headings may have different references: the line's direction in odom is the odom
+        # heading now, turned as far as the requested heading is from the IMU's heading now.
+        offset = (imu_yaw - self._odom_yaw) if (odom_fresh and self._odom_yaw is not None) else 0.0
+        if request.line == AB:
+            direction = math.atan2(request.b[1] - request.a[1], request.b[0] - request.a[0])
+            heading = direction + offset
+        else:
+            heading = imu_yaw if request.line == HEADING_NOW else request.heading
+            direction = heading - offset
+        self._yaw_initial = heading
+        self._restart()
+        self._request = request
+        self._line_direction = direction
+        if request.line == AB:
+            self._origin = request.a
+        elif odom_fresh:
+            self._origin = self._odom_xy
+        self.state = DRIVING
+        return ""
+
+    def stop(self, reason: str, now: float) -> None:
+        """End the running drive (cancel, disable): zero Twists for ``stop_hold``, then silence."""
+        if self.state == DRIVING and not self.config.autostart:
+            self._end(reason, self._progress(now), now)
+
+    def take_end(self) -> Optional[DriveEnd]:
+        """The end of the last drive, once (the node reports it as the goal's result)."""
+        end, self.last_end = self.last_end, None
+        return end
+
+    def _end(self, reason: str, progress: Tuple[float, float], now: float) -> None:
+        self.last_end = DriveEnd(reason, progress[0], progress[1])
+        self.state = HOLDING
+        self._hold_until = now + self.config.stop_hold
+        self._request = None
+        self._last_linear = self._last_angular = 0.0
+
+    def _progress(self, now: float) -> Tuple[float, float]:
+        """(distance along, lateral offset) of the drive now, m, as step reports them."""
+        frame = self._line_frame() if self._fresh(self._odom_time, now) else None
+        if frame is not None:
+            return abs(frame[0]), frame[1] if self.config.mode == "line" else self._lateral_dr
+        return abs(self._distance_dr), self._lateral_dr
+
+    def _speed(self) -> float:
+        return (self._request.speed if self._request is not None and self._request.speed else self.config.speed)
+
+    def _target_distance(self) -> float:
+        return self._request.distance if self._request is not None else self.config.distance
 
     def set_e_stop(self, stop: bool) -> None:
         """Latched: True stops the robot until False is received."""
@@ -168,13 +311,14 @@ class StraightLineController:
         self.finished = False
         self._lateral_dr = 0.0          # dead-reckoned lateral offset, m
         self._distance_dr = 0.0         # dead-reckoned distance, m
-        self._origin: Optional[Tuple[float, float]] = None   # odom position where this line starts
+        self._origin = None             # odom position where this line starts
         self._integral = 0.0            # pid: integral of yaw error (rad s); line: of cross-track (m s)
         self._prev_yaw_error: Optional[float] = None
         self._yaw_rate_filtered = 0.0
         self._last_linear = 0.0
         self._last_angular = 0.0
         self._last_step: Optional[float] = None
+        self._line_direction = None     # the line's direction in odom (None: yaw_initial's)
         self._listing_reset()
 
     def _listing_reset(self) -> None:
@@ -196,7 +340,8 @@ class StraightLineController:
         if self._odom_xy is None or self._origin is None or self._yaw_initial is None:
             return None
         x, y = self._odom_xy
-        start = (self._origin[0], self._origin[1], self._yaw_initial)
+        direction = self._yaw_initial if self._line_direction is None else self._line_direction
+        start = (self._origin[0], self._origin[1], direction)
         return along_line(x, y, start), lateral_offset(x, y, start)
 
     def _stopped(self, reason: str, yaw_error: float, lateral: float, distance: float) -> ControlOutput:
@@ -207,7 +352,24 @@ class StraightLineController:
 
     # -- one tick ------------------------------------------------------------------------------------------
     def step(self, now: float) -> ControlOutput:
-        """Compute the command for the tick at ``now`` (s). Never NaN; |angular| <= max_angular."""
+        """Compute the command for the tick at ``now`` (s). Never NaN; |angular| <= max_angular. Without
+        ``autostart``: nothing to publish while idle, zero Twists for ``stop_hold`` after a drive's stop."""
+        if self.config.autostart:
+            return self._drive(now)
+        if self.state == HOLDING and now >= self._hold_until:
+            self.state = IDLE
+        if self.state != DRIVING:
+            end = self.last_end
+            reason = end.stop_reason if end is not None else ""
+            return ControlOutput(0.0, 0.0, self.config.mode, "STOPPED" if self.state == HOLDING else IDLE, reason,
+                                 0.0, 0.0, 0.0, publish=self.state == HOLDING)
+        out = self._drive(now)
+        if out.phase == "STOPPED":
+            self._end(out.stop_reason, (out.distance, out.lateral_offset), now)
+        return out
+
+    def _drive(self, now: float) -> ControlOutput:
+        """One tick of a drive: the command, or a zero Twist with the reason to stop."""
         cfg = self.config
         mode = cfg.mode
         if self._last_step is not None and now < self._last_step:
@@ -235,7 +397,8 @@ class StraightLineController:
 
         if self.e_stop:
             return self._stopped("e_stop", yaw_error, lateral, distance)
-        if self.finished or (cfg.distance > 0.0 and distance >= cfg.distance):
+        target = self._target_distance()
+        if self.finished or (target > 0.0 and distance >= target):
             self.finished = True
             return self._stopped("distance_reached", yaw_error, lateral, distance)
         if self._yaw_initial is None:
@@ -244,7 +407,7 @@ class StraightLineController:
             return self._stopped("euler_angles_stale", yaw_error, lateral, distance)
         if mode == "line" and frame is None:
             return self._stopped("odom_stale", yaw_error, lateral, distance)
-        speed = cfg.speed
+        speed = self._speed()
         if speed == 0.0:
             return self._stopped("speed_zero", yaw_error, lateral, distance)
 
@@ -306,7 +469,7 @@ class StraightLineController:
         """
         cfg = self.config
         assert self._euler is not None and self._yaw_initial is not None   # step() checked both
-        yaw, yaw_initial, speed = self._euler[2], self._yaw_initial, cfg.speed
+        yaw, yaw_initial, speed = self._euler[2], self._yaw_initial, self._speed()
         linear, angular = self._listing_command
         if not self._listing_recovering:
             self._listing_deviation = self._listing_recover = 0.0

@@ -112,6 +112,7 @@ class Control2Wiring(unittest.TestCase):
         yaw0 = rospy.Publisher(ns + "/yaw_initial", Float64, queue_size=1, latch=True)
         yaw0.publish(Float64(0.0))
         proc = subprocess.Popen(["rosrun", "dynamic_drive", "control2", "__name:=sig_control2", "__ns:=" + ns,
+                                 "_autostart:=true",
                                  "_speed:=0.3"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 start_new_session=True)
         try:

@@ -28,8 +28,11 @@ class HostileSurvives(unittest.TestCase):
                             for v, w in cmds))
         for node in ("/euler_angles", "/control2"):
             self.assertTrue(rosnode.rosnode_ping(node, max_count=1), node + " died")
-        diag = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=10.0)
-        values = {kv.key: kv.value for s in diag.status for kv in s.values}
+        values = {}
+        deadline = time.monotonic() + 10.0
+        while "dropped" not in values and time.monotonic() < deadline:   # control2 publishes diagnostics too
+            diag = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=10.0)
+            values = {kv.key: kv.value for s in diag.status if "orientation" in s.name for kv in s.values}
         self.assertGreater(int(values["dropped"]), 0)
         self.assertGreater(int(values["accepted"]), 0)
 

@@ -197,3 +197,11 @@ def test_same_seed_same_run_different_seed_different_noise():
 def test_a_start_pose_off_the_terrain_or_in_an_obstacle_is_refused_by_name(start, fragment):
     with pytest.raises(ValueError, match="start pose .* in world 'agriculture': " + fragment):
         Simulation(SimConfig(world="agriculture", start=start, **QUIET))
+
+
+@pytest.mark.parametrize("robot", ["husky", "tracked"])
+@pytest.mark.parametrize("world, location", [("inspection", "location3"), ("inspection", "location4"),
+                                             ("agriculture", "location2")])
+def test_the_skid_steer_robots_start_at_every_location_of_the_thesis_worlds(robot, world, location):
+    sim = Simulation(SimConfig(world=world, location=location, robot=robot, **QUIET))
+    sim.close()

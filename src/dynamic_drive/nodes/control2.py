@@ -1,11 +1,16 @@
 """``control2`` node: straight-line control (thesis Annex B, cleaned up, and better modes).
 
 Subscribes ``euler_angles`` (dynamic_drive/EulerAngles), ``yaw_initial`` (std_msgs/Float64), ``odom``
-(nav_msgs/Odometry, used by line mode and for the distance) and ``e_stop`` (std_msgs/Bool). Publishes
-``cmd_vel`` (geometry_msgs/Twist) and ``~state`` (dynamic_drive/ControllerState) on a rospy.Timer at
-``~rate``. Live changes through dynamic_reconfigure. All the logic is in :mod:`dynamic_drive.heading_control`.
+(nav_msgs/Odometry: line mode's line, the distance) and ``e_stop`` (std_msgs/Bool). Idle and silent until asked
+to drive: action ``~drive`` (dynamic_drive/DriveStraight), service ``~enable`` (std_srvs/SetBool), or
+``~autostart``. While driving it publishes ``cmd_vel`` (geometry_msgs/Twist) and ``~state``
+(dynamic_drive/ControllerState) on a rospy.Timer at ``~rate``; after every stop, zero Twists for
+``~stop_hold``, then nothing. Health on /diagnostics; live changes through dynamic_reconfigure. All the logic is
+in :mod:`dynamic_drive.heading_control`.
 """
+import math
 import threading
+from typing import Dict, Optional
 
 import roslib.launcher
 import rospy
@@ -15,14 +20,33 @@ import rospy
 # machine without `rosdep init`. Marking it loaded skips just that.
 if hasattr(roslib.launcher, "_bootstrapped") and "dynamic_reconfigure" not in roslib.launcher._bootstrapped:
     roslib.launcher._bootstrapped.append("dynamic_reconfigure")
+import actionlib
+import diagnostic_msgs.msg
+import diagnostic_updater
 from dynamic_reconfigure.server import Server as ReconfigureServer  # after the lines above
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool, Float64
+from std_srvs.srv import SetBool, SetBoolRequest, SetBoolResponse
 
 from dynamic_drive.cfg import Control2Config
-from dynamic_drive.heading_control import LIVE_PARAMS, ControlConfig, ControlOutput, StraightLineController
-from dynamic_drive.msg import ControllerState, EulerAngles
+from dynamic_drive.geometry import yaw_from_quaternion
+from dynamic_drive.heading_control import (
+    DRIVING,
+    HOLDING,
+    LIVE_PARAMS,
+    ControlConfig,
+    ControlOutput,
+    DriveRequest,
+    StraightLineController,
+)
+from dynamic_drive.msg import (
+    ControllerState,
+    DriveStraightAction,
+    DriveStraightFeedback,
+    DriveStraightResult,
+    EulerAngles,
+)
 from dynamic_drive.node_support import WARN_PERIOD, PublishConfig, load_config, make_publisher
 from dynamic_drive.params import ParameterError
 
@@ -30,12 +54,15 @@ CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in ta
 
 
 class Control2Node:
-    """rospy wiring around StraightLineController. Callbacks and the timer share the core under one lock."""
+    """rospy wiring around StraightLineController. Callbacks, the action server and the timer share the core
+    under one lock."""
 
     def __init__(self) -> None:
         self.core = StraightLineController(load_config(ControlConfig))
         self.lock = threading.Lock()
         self.last_stop_reason = ""
+        self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
+        self.input_time: Dict[str, Optional[float]] = {"euler_angles": None, "odom": None}
         cfg = self.core.config
         synchronous = load_config(PublishConfig).synchronous_publish
         self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
@@ -45,24 +72,39 @@ class Control2Node:
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("e_stop", Bool, self._on_e_stop, queue_size=1)
         self.reconfigure = ReconfigureServer(Control2Config, self._on_reconfigure)
+        self.updater = diagnostic_updater.Updater()
+        self.updater.setHardwareID("control2")
+        self.updater.add("drive", self._diagnose)
+        rospy.Service("~enable", SetBool, self._on_enable)
+        self.action = actionlib.ActionServer("~drive", DriveStraightAction, self._on_goal, self._on_cancel,
+                                             auto_start=False)
+        self.action.start()
         rospy.on_shutdown(self._on_shutdown)
-        # reset=True: when /clock jumps back (bag loop, sim reset) the timer restarts instead of dying.
+        # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying.
         self.timer = rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True)
-        rospy.loginfo("control2: mode %s, speed %.3f m/s, rate %.0f Hz, distance %s", cfg.mode, cfg.speed,
-                      cfg.rate, cfg.distance or "unlimited")
+        self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.force_update(), reset=True)
+        rospy.loginfo("control2: mode %s, speed %.3f m/s, rate %.0f Hz, %s", cfg.mode, cfg.speed, cfg.rate,
+                      "driving from the start (autostart), distance {}".format(cfg.distance or "unlimited")
+                      if cfg.autostart else "idle until ~drive or ~enable")
 
+    # -- inputs ------------------------------------------------------------------------------------------
     def _on_yaw_initial(self, msg: Float64) -> None:
         with self.lock:
             self.core.set_yaw_initial(msg.data)
 
     def _on_euler(self, msg: EulerAngles) -> None:
+        now = rospy.get_time()
         with self.lock:
-            self.core.on_euler(msg.roll, msg.pitch, msg.yaw, rospy.get_time())
+            self.core.on_euler(msg.roll, msg.pitch, msg.yaw, now)
+            self.input_time["euler_angles"] = now
 
     def _on_odom(self, msg: Odometry) -> None:
-        p = msg.pose.pose.position
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        now = rospy.get_time()
+        yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w) if (q.x, q.y, q.z, q.w) != (0.0, 0.0, 0.0, 0.0) else None
         with self.lock:
-            self.core.on_odom(p.x, p.y, rospy.get_time())
+            self.core.on_odom(p.x, p.y, now, yaw)
+            self.input_time["odom"] = now
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:
@@ -83,14 +125,71 @@ class Control2Node:
             config[name] = getattr(applied, name)
         return config
 
+    # -- asked to drive ------------------------------------------------------------------------------------
+    def _on_goal(self, goal_handle: actionlib.ServerGoalHandle) -> None:
+        goal = goal_handle.get_goal()
+        request = DriveRequest(goal.distance, goal.speed, goal.line, goal.heading, (goal.a.x, goal.a.y),
+                               (goal.b.x, goal.b.y))
+        with self.lock:
+            reason = self.core.start(request, rospy.get_time())
+            if reason:
+                goal_handle.set_rejected(DriveStraightResult(stop_reason=reason), reason)
+                rospy.logwarn("control2: goal rejected: %s", reason)
+                return
+            previous, self.goal = self.goal, goal_handle
+            self.core.take_end()   # a drive it replaced ended, but that is reported as preempted below
+        if previous is not None:
+            previous.set_canceled(DriveStraightResult(stop_reason="preempted"), "preempted by a new goal")
+        goal_handle.set_accepted()
+        rospy.loginfo("control2: driving %.2f m (goal)", goal.distance)
+
+    def _on_cancel(self, goal_handle: actionlib.ServerGoalHandle) -> None:
+        with self.lock:
+            if self.goal is None or goal_handle.get_goal_id().id != self.goal.get_goal_id().id:
+                return
+            self.core.stop("cancelled", rospy.get_time())
+
+    def _on_enable(self, request: SetBoolRequest) -> SetBoolResponse:
+        with self.lock:
+            cfg = self.core.config
+            if request.data:
+                reason = self.core.start(DriveRequest(cfg.distance or math.inf), rospy.get_time(), unlimited=True)
+                if reason:
+                    return SetBoolResponse(success=False, message=reason)
+                previous, self.goal = self.goal, None
+                self.core.take_end()
+            else:
+                previous = None
+                self.core.stop("disabled", rospy.get_time())
+        if previous is not None:
+            previous.set_canceled(DriveStraightResult(stop_reason="preempted"), "preempted by ~enable")
+        return SetBoolResponse(success=True, message="driving" if request.data else "stopped")
+
+    # -- each tick -----------------------------------------------------------------------------------------
     def _on_timer(self, _event: rospy.timer.TimerEvent) -> None:
         with self.lock:
             out = self.core.step(rospy.get_time())
             rejected = self.core.rejected_inputs
-        self._publish(out)
+            end = self.core.take_end()
+            goal, self.goal = self.goal, (None if end is not None else self.goal)
+        if out.publish:
+            self._publish(out)
+        if goal is not None:
+            if end is None:
+                goal.publish_feedback(DriveStraightFeedback(distance=out.distance, lateral_offset=out.lateral_offset,
+                                                            yaw_error=out.yaw_error, phase=out.phase))
+            else:
+                result = DriveStraightResult(distance=end.distance, lateral_offset=end.lateral_offset,
+                                             stop_reason=end.stop_reason)
+                if end.succeeded:
+                    goal.set_succeeded(result)
+                elif end.stop_reason == "cancelled":
+                    goal.set_canceled(result)
+                else:
+                    goal.set_aborted(result, end.stop_reason)
         if out.stop_reason and out.stop_reason != self.last_stop_reason:
             rospy.loginfo("control2: zero Twist (%s)", out.stop_reason)
-        elif out.stop_reason:
+        elif out.stop_reason and out.publish:
             rospy.logwarn_throttle(WARN_PERIOD, "control2: zero Twist (%s)", out.stop_reason)
         self.last_stop_reason = out.stop_reason
         if rejected:
@@ -107,9 +206,42 @@ class Control2Node:
         state.linear, state.angular = out.linear, out.angular
         self.state_pub.publish(state)
 
+    def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
+        now = rospy.get_time()
+        with self.lock:
+            core, cfg, goal = self.core, self.core.config, self.goal
+            ages: Dict[str, Optional[float]] = {name: (None if t is None else now - t)
+                                                for name, t in self.input_time.items()}
+            state, reason = core.state, self.last_stop_reason
+        needed = ["euler_angles"] + (["odom"] if cfg.mode == "line" else [])
+        stale = [name for name in needed if not _fresh(ages[name], cfg.sensor_timeout)]
+        level = diagnostic_msgs.msg.DiagnosticStatus
+        if state == DRIVING and stale:
+            stat.summary(level.ERROR, "driving on stale input: " + ", ".join(stale))
+        elif state == DRIVING:
+            stat.summary(level.OK, "driving")
+        else:
+            stat.summary(level.OK, "holding after a stop" if state == HOLDING else "idle")
+        stat.add("state", state)
+        stat.add("phase", core.phase)
+        stat.add("stop reason", reason or "none")
+        stat.add("goal", "none" if goal is None else goal.get_goal_id().id)
+        stat.add("mode", cfg.mode)
+        for name, age in ages.items():
+            stat.add("{} age (s)".format(name), "never" if age is None else "{:.3f}".format(age))
+        stat.add("sensor_timeout (s)", str(cfg.sensor_timeout))
+        return stat
+
     def _on_shutdown(self) -> None:
         self.timer.shutdown()
-        self.cmd_pub.publish(Twist())   # the last word to the motors is "stop"
+        with self.lock:
+            moving = self.core.state != "IDLE" or self.core.config.autostart
+        if moving:
+            self.cmd_pub.publish(Twist())   # the last word to the motors is "stop"; an idle node says nothing
+
+
+def _fresh(age: Optional[float], timeout: float) -> bool:
+    return age is not None and 0.0 <= age <= timeout
 
 
 def main() -> None:

@@ -1,6 +1,7 @@
 """``euler_angles`` node: IMU quaternion -> roll, pitch, yaw (thesis Annex A, cleaned up).
 
-Subscribes ``imu/data`` (sensor_msgs/Imu) and ``cmd_vel`` (geometry_msgs/Twist); publishes ``euler_angles``
+Subscribes ``imu/data`` (sensor_msgs/Imu) and ``cmd_vel_watch`` (geometry_msgs/Twist: the command the base
+actually receives, e.g. twist_mux's output; ``cmd_vel`` unless remapped); publishes ``euler_angles``
 (dynamic_drive/EulerAngles, one per valid IMU message, same stamp and frame_id) and ``yaw_initial``
 (std_msgs/Float64, latched). Service ``~reset`` (std_srvs/Trigger) re-captures yaw_initial. Health on
 /diagnostics. All the logic is in :mod:`dynamic_drive.orientation`.
@@ -26,9 +27,18 @@ class ImuInputConfig:
     """How euler_angles subscribes to the IMU."""
 
     queue_size: int = param(100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", 1, 100000)
+    expected_rate: float = param(50.0, "the IMU's rate, Hz: /diagnostics warns outside expected_rate x (1 +- "
+                                       "rate_tolerance)", 0.0, 10000.0, min_exclusive=True)
+    rate_tolerance: float = param(0.5, "accepted relative deviation of the IMU's rate", 0.0, 1.0, min_exclusive=True)
 
 
 CONFIGS = (OrientationConfig, ImuInputConfig, PublishConfig)   # every ~parameter of the node, in table order
+
+
+def watched_command_topic() -> str:
+    """``cmd_vel_watch`` where it is remapped (to what the base receives), else ``cmd_vel``."""
+    remapped = rospy.names.get_resolved_mappings()
+    return "cmd_vel_watch" if rospy.names.resolve_name("cmd_vel_watch") in remapped else "cmd_vel"
 
 
 class EulerAnglesNode:
@@ -44,12 +54,14 @@ class EulerAnglesNode:
         self.yaw_initial_pub = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("imu")
+        low = imu_input.expected_rate * (1.0 - imu_input.rate_tolerance)
+        high = imu_input.expected_rate * (1.0 + imu_input.rate_tolerance)
         self.rate_diag = diagnostic_updater.FrequencyStatus(
-            diagnostic_updater.FrequencyStatusParam({"min": 1.0, "max": 10000.0}, 0.1, 10))
+            diagnostic_updater.FrequencyStatusParam({"min": low, "max": high}, 0.0, 10))
         self.updater.add(self.rate_diag)
         self.updater.add("orientation", self._diagnose)
         rospy.Service("~reset", Trigger, self._on_reset)
-        rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=10)
+        rospy.Subscriber(watched_command_topic(), Twist, self._on_cmd_vel, queue_size=10)
         rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=imu_input.queue_size, tcp_nodelay=True)
         # reset=True: a rospy.Timer dies when /clock jumps back (bag loop) unless it may restart. force_update:
         # Updater.update() compares with its last publish time and stays silent after the clock jumps back.

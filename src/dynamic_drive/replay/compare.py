@@ -39,7 +39,7 @@ class ReplayReport:
 def replay_events(events: Sequence[Event], control: Optional[ControlConfig] = None,
                   orientation: Optional[OrientationConfig] = None) -> ReplayReport:
     """Re-run the cores on the recorded inputs and compare with the recorded outputs."""
-    pipeline = DrivePipeline(orientation, control or ControlConfig())
+    pipeline = DrivePipeline(orientation, control or ControlConfig(autostart=True))
     report = ReplayReport()
     produced: Dict[float, Tuple[float, float, float]] = {}
     recorded_euler: Dict[float, Tuple[float, ...]] = {}

@@ -34,7 +34,7 @@ class GoldenRun:
         """control2's configuration of the run (None for Teleop), as the replay tests rebuild it."""
         if self.driver == TELEOP:
             return None
-        return params.load(ControlConfig, {"mode": self.driver, "speed": self.speed})
+        return params.load(ControlConfig, {"mode": self.driver, "speed": self.speed, "autostart": True})
 
 
 GOLDEN: Dict[str, GoldenRun] = {

@@ -63,7 +63,8 @@ def simulate(
     dist = disturbance or KinematicDisturbance()
     rng = random.Random(seed)
     teleop = driver == TELEOP
-    control = None if teleop else params.load(ControlConfig, dict(overrides, speed=speed, mode=driver, rate=rate))
+    control = None if teleop else params.load(ControlConfig, dict(overrides, speed=speed, mode=driver, rate=rate,
+                                                                  autostart=True))
     pipeline = DrivePipeline(control=control)
     x = y = yaw = 0.0
     v = w = 0.0

@@ -175,8 +175,8 @@ class Simulation:
     def _ground_under_footprint(self) -> Tuple[float, float, float]:
         """The ground plane under the robot at the start pose, (height under its middle m, roll rad, pitch rad),
         fitted to vertical rays at nine points of its footprint; ValueError, naming the location, when the pose
-        is off the terrain or inside or on an obstacle: the nine tops are not one plane within half a wheel
-        radius (a wall, a step, a fence under the robot), or there is something more than OBSTACLE_HEIGHT above
+        is off the terrain or inside or on an obstacle: the nine tops are not one plane within a wheel radius
+        (a wall, a step, a fence under the robot), or there is something more than OBSTACLE_HEIGHT above
         the lowest surface (a roof over it)."""
         c, loc, spec = self.client, self.location, self.robot
         half_x, half_y = spec.chassis_size[0] / 2.0, (spec.wheel_separation + spec.wheel_width) / 2.0
@@ -196,7 +196,7 @@ class Simulation:
         plane = np.linalg.lstsq(design, tops, rcond=None)[0]
         unevenness = float(np.abs(design @ plane - tops).max())
         overhead = float((tops - lowest).max())
-        if unevenness > spec.wheel_radius / 2.0 or overhead > OBSTACLE_HEIGHT:
+        if unevenness > spec.wheel_radius or overhead > OBSTACLE_HEIGHT:
             raise ValueError("{}: inside or on an obstacle (the surface under the robot is {:.2f} m off a plane, "
                              "and {:.2f} m above the lowest surface)".format(where, unevenness, overhead))
         along, across = float(plane[1]), float(plane[2])   # dz per m forward, per m to the left
