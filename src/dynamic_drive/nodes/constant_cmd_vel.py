@@ -10,7 +10,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 
 from dynamic_drive.geometry import yaw_from_quaternion
-from dynamic_drive.node_support import load_config
+from dynamic_drive.nodes.common import load_config
 from dynamic_drive.teleop import ConstantCommand, TeleopConfig
 
 CONFIGS = (TeleopConfig,)   # every ~parameter of the node

@@ -47,7 +47,7 @@ from dynamic_drive.msg import (
     DriveStraightResult,
     EulerAngles,
 )
-from dynamic_drive.node_support import WARN_PERIOD, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
 from dynamic_drive.params import ParameterError
 
 CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in table order

@@ -17,7 +17,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
 
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.node_support import WARN_PERIOD, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
 from dynamic_drive.orientation import OrientationConfig, OrientationFilter
 from dynamic_drive.params import param
 

@@ -26,7 +26,7 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
 from dynamic_drive.geometry import along_line
-from dynamic_drive.node_support import WARN_PERIOD, fail_startup, load_config, make_publisher
+from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
 from dynamic_drive.simulation.sensors import navsat_from_xyz, quat_conjugate, rotate

@@ -1,4 +1,5 @@
-"""rospy helpers shared by the nodes: validated private parameters, clean start-up failures, publishers."""
+"""rospy helpers shared by the nodes (not a node itself): validated private parameters, clean start-up failures,
+publishers."""
 import sys
 import warnings
 from dataclasses import dataclass
