@@ -1,8 +1,9 @@
-"""Angles and the straight line: shared by the orientation and control cores, the simulator and the campaign.
-ROS-free (ROS's pure-Python ``angles`` module does the wrapping).
+"""Angles, rotations and the straight line: shared by the orientation and control cores, the simulator and the
+campaign. ROS-free (ROS's pure-Python ``angles`` module does the wrapping).
 
-World or odom frame (x, y) in m, yaw in rad, REP-103. A line is ``(x0, y0, yaw0)``: it passes through
-(x0, y0) along yaw0; positions off it are positive to its left, looking along yaw0.
+World or odom frame (x, y) in m, yaw in rad, REP-103; quaternions (x, y, z, w) as in ROS messages. A line is
+``(x0, y0, yaw0)``: it passes through (x0, y0) along yaw0; positions off it are positive to its left, looking
+along yaw0.
 """
 import math
 from typing import Tuple
@@ -10,6 +11,31 @@ from typing import Tuple
 from angles import normalize_angle, shortest_angular_distance
 
 Line = Tuple[float, float, float]
+
+
+Quat = Tuple[float, float, float, float]   # x, y, z, w
+Vec = Tuple[float, float, float]
+
+
+def quat_multiply(a: Quat, b: Quat) -> Quat:
+    """The rotation ``a`` after ``b`` (Hamilton product a b)."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz)
+
+
+def quat_conjugate(q: Quat) -> Quat:
+    """The inverse rotation of a unit quaternion."""
+    return (-q[0], -q[1], -q[2], q[3])
+
+
+def rotate(q: Quat, v: Vec) -> Vec:
+    """Rotate vector ``v`` by unit quaternion ``q``."""
+    x, y, z = quat_multiply(quat_multiply(q, (v[0], v[1], v[2], 0.0)), quat_conjugate(q))[:3]
+    return x, y, z
 
 
 def angle_diff(a: float, b: float) -> float:

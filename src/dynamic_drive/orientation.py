@@ -25,7 +25,8 @@ NON_FINITE = "non_finite"          # NaN or inf in the quaternion
 ZERO_NORM = "zero_norm"            # all (near) zero: many drivers send this before the filter converges
 NORM_OFF = "norm_off"              # |norm - 1| > norm_tolerance: not a rotation, normalising would be a guess
 NO_ORIENTATION = "no_orientation"  # orientation_covariance[0] == -1 (REP-145: the IMU gives no orientation)
-REJECTION_REASONS = (NON_FINITE, ZERO_NORM, NORM_OFF, NO_ORIENTATION)
+NO_TRANSFORM = "no_transform"      # the IMU's frame has no static transform to the robot's (counted by the node)
+REJECTION_REASONS = (NON_FINITE, ZERO_NORM, NORM_OFF, NO_ORIENTATION, NO_TRANSFORM)
 
 
 def euler_from_quaternion(x: float, y: float, z: float, w: float) -> Tuple[float, float, float]:

@@ -7,11 +7,12 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import TransformStamped, Twist
 from sensor_msgs.msg import Imu
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
-from tf.transformations import quaternion_from_euler
+from tf.transformations import quaternion_from_euler, quaternion_multiply
+from tf2_msgs.msg import TFMessage
 
 from dynamic_drive.msg import EulerAngles
 
@@ -25,8 +26,27 @@ def imu(roll, pitch, yaw, stamp, frame="imu_link", cov0=0.0):
     return msg
 
 
+# The IMU mounts the checker publishes on /tf_static: base_link -> frame (roll, pitch, yaw of the mount).
+MOUNTS = {"imu_link": (0.0, 0.0, 0.0), "imu_b": (0.0, 0.0, 0.0), "imu_c": (0.0, 0.0, 0.0),
+          "imu_flipped": (math.pi, 0.0, math.pi / 2.0)}   # upside down and yawed 90 degrees
+
+
+def publish_mounts():
+    transforms = []
+    for frame, rpy in MOUNTS.items():
+        mount = TransformStamped()
+        mount.header.frame_id, mount.child_frame_id = "base_link", frame
+        r = mount.transform.rotation
+        r.x, r.y, r.z, r.w = quaternion_from_euler(*rpy)
+        transforms.append(mount)
+    publisher = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
+    publisher.publish(TFMessage(transforms))
+    return publisher
+
+
 class EulerAnglesWiring(unittest.TestCase):
     def setUp(self):
+        self.mounts = publish_mounts()
         self.received = []
         self.cond = threading.Condition()
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler)
@@ -70,7 +90,7 @@ class EulerAnglesWiring(unittest.TestCase):
 
         stamp = rospy.Time(1234, 5678)
         out = self.send(imu(0.1, -0.2, 0.5, stamp))
-        self.assertEqual((out.header.stamp, out.header.frame_id), (stamp, "imu_link"))
+        self.assertEqual((out.header.stamp, out.header.frame_id), (stamp, "base_link"))   # turned into base_link
         self.assertAlmostEqual(out.roll, 0.1, places=9)
         self.assertAlmostEqual(out.pitch, -0.2, places=9)
         self.assertAlmostEqual(out.yaw, 0.5, places=9)
@@ -78,11 +98,21 @@ class EulerAnglesWiring(unittest.TestCase):
         self.assertAlmostEqual(self.latched_yaw_initial(), 0.5, places=9)
 
         self.assertEqual(self.send(imu(0, 0, 0.5 + 5e-4, now)).yaw, out.yaw)    # inside the 1e-3 deadband
-        # A frame_id that changes, and stamps of zero, far in the future and going back: passed through.
+        # A frame_id that changes, and stamps of zero, far in the future and going back: stamps passed through.
         for stamp, frame in ((rospy.Time(0), "imu_b"), (rospy.Time(4e9), "imu_link"), (rospy.Time(10), "imu_c")):
             moved = self.send(imu(0, 0, 0.6, stamp, frame=frame))
-            self.assertEqual((moved.header.stamp, moved.header.frame_id), (stamp, frame))
+            self.assertEqual((moved.header.stamp, moved.header.frame_id), (stamp, "base_link"))
             self.assertAlmostEqual(moved.yaw, 0.6, places=9)
+        # An IMU mounted upside down and yawed 90 degrees reports its own frame: base_link's attitude comes out.
+        mount = quaternion_from_euler(*MOUNTS["imu_flipped"])
+        flipped = imu(0, 0, 0, now, frame="imu_flipped")
+        o = flipped.orientation
+        o.x, o.y, o.z, o.w = quaternion_multiply(quaternion_from_euler(0.05, -0.1, 0.7), mount)
+        base = self.send(flipped)
+        for got, want in zip((base.roll, base.pitch, base.yaw), (0.05, -0.1, 0.7)):
+            self.assertAlmostEqual(got, want, delta=1e-6)
+        # A frame with no transform: dropped (counted), never published unrotated.
+        self.send(imu(0, 0, 0.6, now, frame="camera_link"), expect_output=False)
         self.assertAlmostEqual(self.send(imu(0, 0, 0.8, now)).yaw, 0.8, places=9)
 
         self.cmd_pub.publish(Twist())                                          # commanded to stand still
@@ -105,7 +135,8 @@ class EulerAnglesWiring(unittest.TestCase):
         status = {s.name: {kv.key: kv.value for kv in s.values} for s in diag.status}
         orientation = [v for k, v in status.items() if "orientation" in k]
         self.assertTrue(orientation, f"no orientation diagnostics: {list(status)}")
-        self.assertEqual(orientation[0]["dropped"], "3")
+        self.assertEqual(orientation[0]["dropped"], "4")
+        self.assertEqual(orientation[0]["dropped no_transform"], "1")
         self.assertTrue(all(math.isfinite(m.yaw) for m in self.received))
 
 

@@ -3,7 +3,8 @@ import math
 
 import pytest
 
-from dynamic_drive.simulation.sensors import DATUM, EARTH_RADIUS, GRAVITY, ImuModel, ImuNoise, navsat_from_xyz, rotate
+from dynamic_drive.geometry import rotate
+from dynamic_drive.simulation.sensors import DATUM, EARTH_RADIUS, GRAVITY, ImuModel, ImuNoise, navsat_from_xyz
 
 SILENT = ImuNoise(0, 0, 0, 0, 0, 0, 0)
 

@@ -6,6 +6,8 @@ actually receives, e.g. twist_mux's output; ``cmd_vel`` unless remapped); publis
 (std_msgs/Float64, latched). Service ``~reset`` (std_srvs/Trigger) re-captures yaw_initial. Health on
 /diagnostics. All the logic is in :mod:`dynamic_drive.orientation`.
 """
+import math
+import threading
 from dataclasses import dataclass
 
 import diagnostic_msgs.msg
@@ -15,10 +17,12 @@ from geometry_msgs.msg import Twist
 from sensor_msgs.msg import Imu
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
+from tf2_msgs.msg import TFMessage
 
+from dynamic_drive.frames import StaticFrames, imu_to_base
 from dynamic_drive.msg import EulerAngles
 from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
-from dynamic_drive.orientation import OrientationConfig, OrientationFilter
+from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig, OrientationFilter
 from dynamic_drive.params import param
 
 
@@ -27,6 +31,8 @@ class ImuInputConfig:
     """How euler_angles subscribes to the IMU."""
 
     queue_size: int = param(100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", 1, 100000)
+    base_frame: str = param("base_link", "the robot's frame: an IMU message in another frame is turned into it by "
+                                         "the static transform on /tf_static, and dropped without one")
     expected_rate: float = param(50.0, "the IMU's rate, Hz: /diagnostics warns outside expected_rate x (1 +- "
                                        "rate_tolerance)", 0.0, 10000.0, min_exclusive=True)
     rate_tolerance: float = param(0.5, "accepted relative deviation of the IMU's rate", 0.0, 1.0, min_exclusive=True)
@@ -48,6 +54,10 @@ class EulerAnglesNode:
         config = load_config(OrientationConfig)
         imu_input = load_config(ImuInputConfig)
         self.core = OrientationFilter(config)
+        self.base_frame = imu_input.base_frame.lstrip("/")
+        self.frames = StaticFrames()
+        self.frames_lock = threading.Lock()
+        self.warned_empty_frame = False
         self.last_yaw = float("nan")
         synchronous = load_config(PublishConfig).synchronous_publish
         self.euler_pub = make_publisher("euler_angles", EulerAngles, 100, synchronous)
@@ -62,6 +72,8 @@ class EulerAnglesNode:
         self.updater.add("orientation", self._diagnose)
         rospy.Service("~reset", Trigger, self._on_reset)
         rospy.Subscriber(watched_command_topic(), Twist, self._on_cmd_vel, queue_size=10)
+        # Static transforms only (a sensor's mount): /tf's stream is not needed, and not worth its traffic.
+        rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
         rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=imu_input.queue_size, tcp_nodelay=True)
         # reset=True: a rospy.Timer dies when /clock jumps back (bag loop) unless it may restart. force_update:
         # Updater.update() compares with its last publish time and stays silent after the clock jumps back.
@@ -79,9 +91,32 @@ class EulerAnglesNode:
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: ignored cmd_vel with NaN/inf (%d so far)",
                                    self.core.cmd_rejected)
 
+    def _on_tf_static(self, msg: TFMessage) -> None:
+        with self.frames_lock:
+            for transform in msg.transforms:
+                r = transform.transform.rotation
+                self.frames.add(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w))
+
     def _on_imu(self, msg: Imu) -> None:
         q = msg.orientation
-        result = self.core.on_imu(q.x, q.y, q.z, q.w, msg.orientation_covariance[0], rospy.get_time())
+        orientation = (q.x, q.y, q.z, q.w)
+        frame = msg.header.frame_id.lstrip("/")
+        if not frame:
+            if not self.warned_empty_frame:
+                rospy.logwarn("euler_angles: IMU messages without a frame_id: taken to be in %s", self.base_frame)
+                self.warned_empty_frame = True
+        elif frame != self.base_frame:
+            with self.frames_lock:
+                mount = self.frames.rotation(self.base_frame, frame)
+            if mount is None:
+                self.core.rejected[NO_TRANSFORM] += 1
+                rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: no static transform %s -> %s on /tf_static: IMU "
+                                       "messages dropped (%d so far)", self.base_frame, frame,
+                                       self.core.rejected[NO_TRANSFORM])
+                return
+            if all(math.isfinite(c) for c in orientation):   # bad input is the core's to count
+                orientation = imu_to_base(orientation, mount)
+        result = self.core.on_imu(*orientation, msg.orientation_covariance[0], rospy.get_time())
         if result is None:
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: dropped IMU messages %s",
                                    dict(self.core.rejected))
@@ -91,7 +126,7 @@ class EulerAnglesNode:
             self.yaw_initial_pub.publish(Float64(result.yaw_initial))
             rospy.loginfo("euler_angles: yaw_initial = %.6f rad", result.yaw_initial)
         out = EulerAngles()
-        out.header = msg.header
+        out.header.stamp, out.header.frame_id = msg.header.stamp, self.base_frame
         out.roll, out.pitch, out.yaw = result.roll, result.pitch, result.yaw
         self.euler_pub.publish(out)
         self.last_yaw = result.yaw

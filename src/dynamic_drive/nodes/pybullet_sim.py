@@ -2,7 +2,8 @@
 
 Publishes (relative names, as the real Husky's): ``imu/data`` (sensor_msgs/Imu), ``odometry/ground_truth``
 and ``husky_velocity_controller/odom`` (nav_msgs/Odometry), ``navsat/fix`` (sensor_msgs/NavSatFix), ``/tf``
-(odom -> base_link from wheel odometry), ``/clock``; ``~start_pose`` (geometry_msgs/PoseStamped, latched).
+(odom -> base_link from wheel odometry), ``/tf_static`` (base_link -> imu_link, latched), ``/clock``;
+``~start_pose`` (geometry_msgs/PoseStamped, latched).
 Subscribes ``cmd_vel`` (geometry_msgs/Twist). All physics is in :mod:`dynamic_drive.simulation.world`.
 If the robot drives off the edge of a heightfield world, the node logs an error and exits with status 1.
 
@@ -25,11 +26,11 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
-from dynamic_drive.geometry import along_line
+from dynamic_drive.geometry import along_line, quat_conjugate, rotate
 from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
-from dynamic_drive.simulation.sensors import navsat_from_xyz, quat_conjugate, rotate
+from dynamic_drive.simulation.sensors import navsat_from_xyz
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
@@ -112,6 +113,8 @@ class PybulletSimNode:
         self.wheel_odom_pub = self.publishers["husky_velocity_controller/odom"]
         self.navsat_pub, self.tf_pub = self.publishers["navsat/fix"], self.publishers["/tf"]
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
+        self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
+        self._publish_mounts()
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
         self.sync_topics = [t.strip() for t in pacing.sync_topics.split(",") if t.strip()]
         for topic in self.sync_topics:
@@ -207,6 +210,17 @@ class PybulletSimNode:
 
     def _on_shutdown(self) -> None:
         self.stopping = True
+
+    def _publish_mounts(self) -> None:
+        """/tf_static (latched): the IMU's mount on the robot, fixed and unrotated (what euler_angles needs to
+        turn an imu_link orientation into base_link's)."""
+        mount = TransformStamped()
+        mount.header.stamp = rospy.Time(0)
+        mount.header.frame_id, mount.child_frame_id = self.outputs.base_frame, self.outputs.imu_frame
+        t = mount.transform.translation
+        t.x, t.y, t.z = self.sim.robot.imu_xyz
+        mount.transform.rotation.w = 1.0
+        self.tf_static_pub.publish(TFMessage([mount]))
 
     def _publish_start_pose(self) -> None:
         pose = PoseStamped()

@@ -9,32 +9,10 @@ import random
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
+from dynamic_drive.geometry import Quat, Vec, quat_conjugate, quat_multiply, rotate
 from dynamic_drive.params import param
 
 GRAVITY = 9.80665
-Quat = Tuple[float, float, float, float]   # x, y, z, w
-Vec = Tuple[float, float, float]
-
-
-def quat_multiply(a: Quat, b: Quat) -> Quat:
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return (aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-            aw * bw - ax * bx - ay * by - az * bz)
-
-
-def quat_conjugate(q: Quat) -> Quat:
-    return (-q[0], -q[1], -q[2], q[3])
-
-
-def rotate(q: Quat, v: Vec) -> Vec:
-    """Rotate vector ``v`` by unit quaternion ``q``."""
-    x, y, z = quat_multiply(quat_multiply(q, (v[0], v[1], v[2], 0.0)), quat_conjugate(q))[:3]
-    return x, y, z
-
-
 def quat_from_rotation_vector(rx: float, ry: float, rz: float) -> Quat:
     angle = math.sqrt(rx * rx + ry * ry + rz * rz)
     if angle < 1e-12:

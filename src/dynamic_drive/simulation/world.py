@@ -18,11 +18,11 @@ import pybullet
 from angles import shortest_angular_distance
 from pybullet_utils import bullet_client
 
-from dynamic_drive.geometry import yaw_from_quaternion
+from dynamic_drive.geometry import rotate, yaw_from_quaternion
 from dynamic_drive.params import group, param
 from dynamic_drive.simulation.drive import DiffDriveController, TrackDisturbance, WheelOdometry
 from dynamic_drive.simulation.robots import ROBOTS, urdf_path
-from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading, rotate
+from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading
 from dynamic_drive.simulation.terrain import Location, Terrain, load_world
 
 SETTLE_TIME = 1.0   # s of physics with the brakes on before t = 0, so the run does not start with a drop

@@ -1,0 +1,31 @@
+"""Static frames and an IMU's orientation turned into the robot's (frames)."""
+import pytest
+from tf.transformations import euler_from_quaternion, quaternion_from_euler, quaternion_multiply
+
+from dynamic_drive.frames import StaticFrames, imu_to_base
+
+
+def test_an_imu_mounted_upside_down_and_yawed_gives_the_bases_attitude():
+    mount = tuple(quaternion_from_euler(3.14159265358979, 0.0, 1.5707963267948966))   # upside down, 90 deg
+    base = tuple(quaternion_from_euler(0.1, -0.2, 0.3))
+    imu = tuple(quaternion_multiply(base, mount))   # what the IMU reports: its own frame in the world
+    frames = StaticFrames()
+    assert frames.add("base_link", "imu_link", mount)
+    got = euler_from_quaternion(imu_to_base(imu, frames.rotation("base_link", "imu_link")))
+    assert got == pytest.approx((0.1, -0.2, 0.3), abs=1e-9)
+
+
+def test_chains_compose_and_unknown_frames_have_no_rotation():
+    frames = StaticFrames()
+    half = tuple(quaternion_from_euler(0.0, 0.0, 0.25))
+    frames.add("base_link", "mast", half)
+    frames.add("/mast", "/imu", half)          # tf's leading slashes are ignored
+    got = frames.rotation("base_link", "imu")
+    assert euler_from_quaternion(got)[2] == pytest.approx(0.5)
+    assert frames.rotation("base_link", "base_link") == (0.0, 0.0, 0.0, 1.0)
+    assert frames.rotation("base_link", "camera") is None
+    assert not frames.add("base_link", "bad", (0.0, 0.0, 0.0, 0.0))
+    assert not frames.add("base_link", "nan", (float("nan"), 0.0, 0.0, 1.0))
+    frames.add("a", "b", half)
+    frames.add("b", "a", half)                 # a loop is no path to the base
+    assert frames.rotation("base_link", "a") is None
