@@ -285,6 +285,7 @@ def test_every_bad_request_is_refused_with_a_reason_and_never_driven(request_, f
     assert "a != b" in line.start(DriveRequest(distance=1.0, line=AB, a=(1.0, 1.0), b=(1.0, 1.0)), 0.0)
     ctrl.set_e_stop(True)
     assert ctrl.start(DriveRequest(distance=1.0), 0.0) == "e_stop is on"
+    assert "autostart" in idle_controller(autostart=True).start(DriveRequest(distance=1.0), 0.0)
 
 
 def test_line_mode_holds_a_line_in_an_odom_frame_rotated_from_the_imus():

@@ -231,6 +231,8 @@ class StraightLineController:
         """Begin driving ``request`` (a running drive is replaced); returns why not ("" when started).
         ``unlimited`` allows an infinite distance (check_request)."""
         reason = self.check_request(request, unlimited)
+        if not reason and self.config.autostart:
+            reason = "~autostart is on (it drives along yaw_initial); goals and ~enable need it off"
         if not reason and self.e_stop:
             reason = "e_stop is on"
         if not reason and (self._euler is None or not self._fresh(self._euler_time, now)):
