@@ -95,7 +95,8 @@ IDLE, DRIVING, HOLDING = "IDLE", "DRIVING", "HOLDING"   # a drive's states (auto
 
 @dataclass(frozen=True)
 class DriveRequest:
-    """A drive: ``distance`` m along the line (0: until stopped), at ``speed`` m/s (signed; 0: ``~speed``)."""
+    """A drive: ``distance`` m along the line (> 0; infinite only for ~enable), at ``speed`` m/s (signed; 0:
+    ``~speed``)."""
 
     distance: float
     speed: float = 0.0
@@ -267,7 +268,8 @@ class StraightLineController:
     def stop(self, reason: str, now: float) -> None:
         """End the running drive (cancel, disable): zero Twists for ``stop_hold``, then silence."""
         if self.state == DRIVING and not self.config.autostart:
-            self._end(reason, self._progress(now), now)
+            _, distance, lateral = self._progress(now)
+            self._end(reason, (distance, lateral), now)
 
     def take_end(self) -> Optional[DriveEnd]:
         """The end of the last drive, once (the node reports it as the goal's result)."""
@@ -281,12 +283,13 @@ class StraightLineController:
         self._request = None
         self._last_linear = self._last_angular = 0.0
 
-    def _progress(self, now: float) -> Tuple[float, float]:
-        """(distance along, lateral offset) of the drive now, m, as step reports them."""
+    def _progress(self, now: float) -> Tuple[Optional[Tuple[float, float]], float, float]:
+        """(the odom line frame, or None without fresh odom; distance along, m; lateral offset, m) of the drive
+        now: from odometry where it is fresh (the lateral offset only in line mode), else dead-reckoned."""
         frame = self._line_frame() if self._fresh(self._odom_time, now) else None
-        if frame is not None:
-            return abs(frame[0]), frame[1] if self.config.mode == "line" else self._lateral_dr
-        return abs(self._distance_dr), self._lateral_dr
+        distance = abs(frame[0]) if frame is not None else abs(self._distance_dr)
+        lateral = frame[1] if (frame is not None and self.config.mode == "line") else self._lateral_dr
+        return frame, distance, lateral
 
     def _speed(self) -> float:
         return (self._request.speed if self._request is not None and self._request.speed else self.config.speed)
@@ -393,9 +396,7 @@ class StraightLineController:
             self._distance_dr += self._last_linear * math.cos(yaw_error) * dt
         if self._origin is None and self._odom_xy is not None and self._yaw_initial is not None:
             self._origin = self._odom_xy
-        frame = self._line_frame() if self._fresh(self._odom_time, now) else None
-        distance = abs(frame[0]) if frame is not None else abs(self._distance_dr)
-        lateral = frame[1] if (frame is not None and mode == "line") else self._lateral_dr
+        frame, distance, lateral = self._progress(now)
 
         if self.e_stop:
             return self._stopped("e_stop", yaw_error, lateral, distance)

@@ -162,17 +162,6 @@ def replace(config: Config, **changes: Any) -> Config:
     return dataclasses.replace(config, **checked)  # type: ignore[type-var]
 
 
-def as_dict(config: Any, prefix: str = "") -> Dict[str, Any]:
-    """{parameter name: value} of a config (groups flattened with their prefixes), e.g. for a results file."""
-    values: Dict[str, Any] = {}
-    for f, _ in _fields(type(config)):
-        if _GROUP in f.metadata:
-            values.update(as_dict(getattr(config, f.name), prefix + f.metadata[_GROUP]))
-        elif _PARAM in f.metadata:
-            values[prefix + f.name] = getattr(config, f.name)
-    return values
-
-
 def markdown_table(parameters: Sequence[ParamSpec]) -> str:
     """The parameters as a markdown table (name, default, allowed, meaning), for the README."""
     rows = ["| parameter | default | allowed | meaning |", "|---|---|---|---|"]

@@ -7,7 +7,7 @@ import os
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.campaign.grid import rates_text
-from dynamic_drive.campaign.results import RunSummary, atomic_write, load_summary
+from dynamic_drive.campaign.results import RunSummary, atomic_write, finite_mean, load_summary
 from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS_TABLE
 from dynamic_drive.campaign.validation import validation_markdown, validation_rows
 from dynamic_drive.heading_control import CONTROL_MODES
@@ -21,11 +21,6 @@ def _fmt(value: Optional[float], digits: int = 3) -> str:
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return "-"
     return "{:.{}f}".format(value, digits)
-
-
-def _mean(values: List[float]) -> Optional[float]:
-    values = [v for v in values if not math.isnan(v)]
-    return sum(values) / len(values) if values else None
 
 
 def deviation_markdown(runs: Sequence[RunSummary]) -> str:
@@ -83,19 +78,19 @@ def tables_markdown(runs: Sequence[RunSummary]) -> str:
             for m in modes:
                 group = [r for r in at if abs(r.speed) == s and r.mode == m]
                 thesis = THESIS_FINAL.get(location, {}).get(s, {}).get(TELEOP if m == TELEOP else "code")
-                rows["x initial"].append(_fmt(_mean([r.start[0] for r in group]), 4))
-                rows["y initial"].append(_fmt(_mean([r.start[1] for r in group]), 4))
-                rows["yaw initial"].append(_fmt(_mean([r.start[2] for r in group]), 6))
-                rows["x final"].append(_fmt(_mean([r.final[0] for r in group]), 4))
-                rows["y final"].append(_fmt(_mean([r.final[1] for r in group]), 4))
+                rows["x initial"].append(_fmt(finite_mean([r.start[0] for r in group]), 4))
+                rows["y initial"].append(_fmt(finite_mean([r.start[1] for r in group]), 4))
+                rows["yaw initial"].append(_fmt(finite_mean([r.start[2] for r in group]), 6))
+                rows["x final"].append(_fmt(finite_mean([r.final[0] for r in group]), 4))
+                rows["y final"].append(_fmt(finite_mean([r.final[1] for r in group]), 4))
                 for axis, label in ((0, "x expected (line eq.)"), (1, "y expected (line eq.)")):
                     expected = [r.expected_final["line_equation"][axis] for r in group]
-                    rows[label].append(_fmt(_mean(expected), 4))
+                    rows[label].append(_fmt(finite_mean(expected), 4))
                 rows["thesis x final"].append(_fmt(thesis[0] if thesis and m in ("thesis", TELEOP) else None, 4))
                 rows["thesis y final"].append(_fmt(thesis[1] if thesis and m in ("thesis", TELEOP) else None, 4))
-                rows["final lateral m"].append(_fmt(_mean([r.final_lateral_m for r in group])))
-                rows["RMS lateral m"].append(_fmt(_mean([r.rms_lateral_m for r in group])))
-                rows["distance m"].append(_fmt(_mean([r.distance_m for r in group]), 1))
+                rows["final lateral m"].append(_fmt(finite_mean([r.final_lateral_m for r in group])))
+                rows["RMS lateral m"].append(_fmt(finite_mean([r.rms_lateral_m for r in group])))
+                rows["distance m"].append(_fmt(finite_mean([r.distance_m for r in group]), 1))
         for name, cells in rows.items():
             out.append("| {} | {} |".format(name, " | ".join(cells)))
         out.append("")
@@ -209,7 +204,7 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
         modes = [m for m in (TELEOP,) + CONTROL_MODES if any(k[1] == m for k in keys)]   # Teleop first
         width = 0.8 / max(1, len(modes))
         for i, mode in enumerate(modes):
-            values = [_mean([abs(r.final_lateral_m) for r in ok if r.location == loc and r.mode == mode]) or 0.0
+            values = [finite_mean([abs(r.final_lateral_m) for r in ok if r.location == loc and r.mode == mode]) or 0.0
                       for loc in locations]
             ax.bar([j + i * width for j in range(len(locations))], values, width, label=mode, color=colours[mode])
         ax.set_xticks([j + width * (len(modes) - 1) / 2 for j in range(len(locations))])

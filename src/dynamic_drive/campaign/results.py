@@ -12,7 +12,7 @@ import os
 import tempfile
 import typing
 from dataclasses import asdict, dataclass, field
-from typing import Any, Dict, Iterator, List, Sequence, TextIO, Tuple
+from typing import Any, Dict, Iterator, List, Optional, Sequence, TextIO, Tuple
 
 from dynamic_drive.campaign.thesis import expected_by_dead_reckoning, expected_by_line_equation
 from dynamic_drive.geometry import Line, along_line, lateral_offset
@@ -75,6 +75,12 @@ def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, floa
 CSV_KEYS = ("world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m", "final_lateral_m",
             "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error",
             "sweep", "sweep_value")
+
+
+def finite_mean(values: Sequence[float]) -> Optional[float]:
+    """The mean of the values that are not NaN (a failed run's figures), None if there are none."""
+    kept = [v for v in values if not math.isnan(v)]
+    return sum(kept) / len(kept) if kept else None
 
 
 @contextlib.contextmanager

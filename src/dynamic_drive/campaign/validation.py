@@ -10,7 +10,7 @@ import statistics
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
-from dynamic_drive.campaign.results import RunSummary
+from dynamic_drive.campaign.results import RunSummary, finite_mean
 from dynamic_drive.campaign.thesis import (
     CODE,
     LOCATION1_RUN,
@@ -26,11 +26,6 @@ from dynamic_drive.teleop import TELEOP
 
 THESIS_CODE_MODE = "listing"   # what the thesis's Code column ran
 OTHER_MODES = ("thesis", "pid", "line")
-
-
-def _mean(values: Sequence[float]) -> Optional[float]:
-    values = [v for v in values if not math.isnan(v)]
-    return sum(values) / len(values) if values else None
 
 
 def _cell(value: Optional[float], digits: int = 3, signed: bool = True) -> str:
@@ -85,8 +80,8 @@ def validation_rows(runs: Sequence[RunSummary]) -> List[Cell]:
         for speed in speeds:
             for column, mode in ((CODE, THESIS_CODE_MODE), (TELEOP_COLUMN, TELEOP)):
                 ours = _ours(runs, location, speed, mode)
-                x, y = _mean([r.final[0] for r in ours]), _mean([r.final[1] for r in ours])
-                lateral = _mean([r.final_lateral_m for r in ours])
+                x, y = finite_mean([r.final[0] for r in ours]), finite_mean([r.final[1] for r in ours])
+                lateral = finite_mean([r.final_lateral_m for r in ours])
                 if x is None or y is None or lateral is None:
                     continue
                 thesis_x, thesis_y = THESIS_FINAL[location][speed][column]
@@ -138,7 +133,7 @@ def validation_markdown(runs: Sequence[RunSummary]) -> str:
                 "| location | speed m/s | listing | " + " | ".join(OTHER_MODES) + " | Teleop |",
                 "|---" * (4 + len(OTHER_MODES)) + "|"]
         for location, speed in others:
-            cells = [_cell(_mean([r.final_lateral_m for r in _ours(runs, location, speed, mode)]))
+            cells = [_cell(finite_mean([r.final_lateral_m for r in _ours(runs, location, speed, mode)]))
                      for mode in (THESIS_CODE_MODE,) + OTHER_MODES + (TELEOP,)]
             out.append("| {} | {:g} | {} |".format(location, speed, " | ".join(cells)))
     return "\n".join(out)

@@ -136,10 +136,8 @@ class Control2Node:
                 goal_handle.set_rejected(DriveStraightResult(stop_reason=reason), reason)
                 rospy.logwarn("control2: goal rejected: %s", reason)
                 return
-            previous, self.goal = self.goal, goal_handle
-            self.core.take_end()   # a drive it replaced ended, but that is reported as preempted below
-        if previous is not None:
-            previous.set_canceled(DriveStraightResult(stop_reason="preempted"), "preempted by a new goal")
+            previous = self._take_over(goal_handle)
+        self._preempt(previous, "preempted by a new goal")
         goal_handle.set_accepted()
         rospy.loginfo("control2: driving %.2f m (goal)", goal.distance)
 
@@ -156,14 +154,24 @@ class Control2Node:
                 reason = self.core.start(DriveRequest(cfg.distance or math.inf), rospy.get_time(), unlimited=True)
                 if reason:
                     return SetBoolResponse(success=False, message=reason)
-                previous, self.goal = self.goal, None
-                self.core.take_end()
+                previous = self._take_over(None)
             else:
                 previous = None
                 self.core.stop("disabled", rospy.get_time())
-        if previous is not None:
-            previous.set_canceled(DriveStraightResult(stop_reason="preempted"), "preempted by ~enable")
+        self._preempt(previous, "preempted by ~enable")
         return SetBoolResponse(success=True, message="driving" if request.data else "stopped")
+
+    def _take_over(self, goal_handle: Optional[actionlib.ServerGoalHandle]) -> Optional[actionlib.ServerGoalHandle]:
+        """A new drive has replaced the running one (under the lock): its goal, if any, is returned to be
+        preempted, and the replaced drive's end is not reported as the new one's."""
+        previous, self.goal = self.goal, goal_handle
+        self.core.take_end()
+        return previous
+
+    @staticmethod
+    def _preempt(goal_handle: Optional[actionlib.ServerGoalHandle], why: str) -> None:
+        if goal_handle is not None:
+            goal_handle.set_canceled(DriveStraightResult(stop_reason="preempted"), why)
 
     # -- each tick -----------------------------------------------------------------------------------------
     def _on_timer(self, _event: rospy.timer.TimerEvent) -> None:
