@@ -49,6 +49,7 @@ catkin_install_python(PROGRAMS
   scripts/pybullet_sim
   scripts/experiments
   scripts/record_golden
+  scripts/replay_bag
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

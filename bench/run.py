@@ -56,7 +56,10 @@ KEYS = {
     "sim_rtf_inspection_campaign_rates": "as `sim_rtf_inspection`, at the campaign's 25 Hz rates",
     "graph_cpu_s_per_sim_s": "CPU seconds of every process of that launch (simulator, nodes, master, rosout) per "
                              "simulated second of its 40 s run, start-up included, at both rate sets",
-    "replay_offline_x_realtime": "a 400 s, 30 Hz recording read with rosbags and replayed through the cores",
+    "replay_offline_x_realtime": "`replay_bag` on a 400 s recording with 12 000 IMU messages (30 Hz) and as many "
+                                 "commands, pid mode at 30 Hz: bag seconds per second of the replay itself "
+                                 "(reading, the cores, outputs.bag, summary.json; no plot)",
+    "replay_bag_wall_s": "the same `rosrun dynamic_drive replay_bag` from start to exit, plot included",
     "memory_mb": "peak resident memory of each node",
     "campaign_full_wall_s": "one `experiments --full` from start to exit (once: it takes minutes), with the count "
                             "of runs and failed runs",
@@ -276,40 +279,45 @@ def bench_sim_with_nodes(seconds: float, rates: Dict[str, float], extra: Tuple[s
     return {"rtf": sim_seconds / float(match.group(2)), "rss_mb": rss, "cpu_s_per_sim_s": cpu / sim_seconds}
 
 
-def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> float:
-    """A 400 s, 30 Hz run (kinematic robot through the real cores) written as a bag, then read and replayed."""
-    from dynamic_drive.heading_control import ControlConfig
-    from dynamic_drive.pipeline import DrivePipeline
-    from dynamic_drive.replay.bagio import read_events, write_events
-    from dynamic_drive.replay.compare import replay_events
+def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> Dict[str, float]:
+    """A 400 s recording with a 30 Hz IMU (12 000 messages) and its 30 Hz commands, replayed by replay_bag with
+    control2 in pid mode at 30 Hz: bag seconds per wall second of the replay itself (reading the bag, the cores,
+    outputs.bag and summary.json; ``--no-plot``), and the wall time of the whole command (Python's start, the
+    plot)."""
+    import io
+
+    from dynamic_drive.replay import cli
+    from dynamic_drive.replay.bagio import write_events
     from dynamic_drive.replay.events import Event
 
-    control = ControlConfig(autostart=True, mode="pid", rate=rate)
-    pipeline = DrivePipeline(control=control)
+    folder = tempfile.mkdtemp(prefix="dd_bench_")
+    path = os.path.join(folder, "recording.bag")
     events = []
-    yaw = x = y = 0.0
+    yaw = 0.0
     for k in range(int(seconds * rate)):
-        t = k / rate
-        q = (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
-        events.append(Event(t, "imu", (*q, 2.6e-7)))
-        out = pipeline.on_imu(*q, 2.6e-7, t)
-        events.append(Event(t, "euler", (out.roll, out.pitch, out.yaw)))
-        state = pipeline.tick(t)
-        events.append(Event(t, "state", (state.linear, state.angular, state.yaw_error, state.lateral_offset,
-                                         state.distance), state.phase))
-        events.append(Event(t, "cmd_vel", (state.linear, state.angular)))
-        pipeline.on_cmd_vel(state.linear, state.angular, t)
-        yaw += (state.angular + 0.001) / rate
-        x += 0.5 * math.cos(yaw) / rate
-        y += 0.5 * math.sin(yaw) / rate
-    path = os.path.join(tempfile.mkdtemp(prefix="dd_bench_"), "replay.bag")
+        t = 1.0 + k / rate
+        events.append(Event(t, "imu", (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2), 2.6e-7), frame="base_link"))
+        events.append(Event(t, "cmd_vel", (0.5, 0.01 * math.sin(t))))
+        yaw += (0.01 * math.sin(t) + 0.001) / rate
     write_events(path, events)
+    flags = [path, "--mode", "pid", "--param", "rate={}".format(rate), "--no-progress"]
+    args = cli.parser().parse_args(flags + ["--no-plot"])
+    out = os.path.join(folder, "out")
+    os.makedirs(out)
     start = time.perf_counter()
-    report = replay_events(read_events(path), control)
+    if cli.run(args, out, io.StringIO()) != 0:
+        raise RuntimeError("the replay benchmark's replay failed")
     elapsed = time.perf_counter() - start
-    if not report.within():
-        raise RuntimeError("replay benchmark run did not reproduce itself: {}".format(report))
-    return seconds / elapsed
+    with open(os.path.join(out, "summary.json")) as handle:
+        done = json.load(handle)
+    if done["messages"]["imu"]["used"] != int(seconds * rate) or done["outputs"]["state"] < int(seconds * rate) - 1:
+        raise RuntimeError("the replay benchmark did not replay every message: {}".format(done["messages"]))
+    start = time.perf_counter()
+    subprocess.run(["rosrun", "dynamic_drive", "replay_bag", *flags, "--out", os.path.join(folder, "command")],
+                   check=True, stdout=subprocess.DEVNULL)
+    command = time.perf_counter() - start
+    shutil.rmtree(folder, ignore_errors=True)
+    return {"x_realtime": seconds / elapsed, "command_wall_s": command}
 
 
 def bench_campaign_full(out: str = "") -> Dict[str, float]:
@@ -375,7 +383,9 @@ def main() -> None:
     campaign_rates = repeat(lambda: bench_sim_with_nodes(40.0, CAMPAIGN_RATES), args.repeats)
     steal = {"simulator": steal_percent(ticks_sim, cpu_ticks())}
     print("offline replay ...", flush=True)
-    replay_speed = summary([bench_replay() for _ in range(args.repeats)])
+    replays = [bench_replay() for _ in range(args.repeats)]
+    replay_speed = summary([r["x_realtime"] for r in replays])
+    replay_command = summary([r["command_wall_s"] for r in replays])
     results.update({
         "euler_core_us_per_msg": core["euler_core_us"], "control_core_us_per_tick": core["control_core_us"],
         "euler_latency_ms_p50": {"100hz": e100["p50_ms"], "1khz": e1k["p50_ms"]},
@@ -394,7 +404,7 @@ def main() -> None:
         "sim_rtf_inspection_campaign_rates": campaign_rates["rtf"],
         "graph_cpu_s_per_sim_s": {"node_rates": with_nodes["cpu_s_per_sim_s"],
                                   "campaign_rates": campaign_rates["cpu_s_per_sim_s"]},
-        "replay_offline_x_realtime": replay_speed,
+        "replay_offline_x_realtime": replay_speed, "replay_bag_wall_s": replay_command,
         "memory_mb": {"euler_angles": e1k["rss_mb"], "control2": c50["rss_mb"], "pybullet_sim": with_nodes["rss_mb"]},
     })
     if args.no_campaign:

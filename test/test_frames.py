@@ -2,7 +2,7 @@
 import pytest
 from tf.transformations import euler_from_quaternion, quaternion_from_euler, quaternion_multiply
 
-from dynamic_drive.frames import StaticFrames, imu_to_base
+from dynamic_drive.frames import ImuMount, MountConfig, StaticFrames, imu_to_base
 
 
 def test_an_imu_mounted_upside_down_and_yawed_gives_the_bases_attitude():
@@ -29,3 +29,14 @@ def test_chains_compose_and_unknown_frames_have_no_rotation():
     frames.add("a", "b", half)
     frames.add("b", "a", half)                 # a loop is no path to the base
     assert frames.rotation("base_link", "a") is None
+
+
+def test_the_mount_turns_other_frames_and_passes_the_base_and_bad_input_on():
+    mount = ImuMount(MountConfig(base_frame="/base_link"))
+    nan = (float("nan"), 0.0, 0.0, 1.0)
+    quarter = tuple(quaternion_from_euler(0.0, 0.0, 0.25))
+    assert mount.to_base("base_link", quarter) == quarter and mount.to_base("", quarter) == quarter
+    assert mount.to_base("imu_link", quarter) is None            # no transform yet: dropped by the caller
+    mount.frames.add("base_link", "imu_link", quarter)
+    assert euler_from_quaternion(mount.to_base("/imu_link", quarter))[2] == pytest.approx(0.0, abs=1e-12)
+    assert mount.to_base("imu_link", nan) is nan                # the orientation core counts it

@@ -38,9 +38,19 @@ def test_reconfigure_ranges_match_the_validated_specs():
         assert (param["min"], param["max"]) == (spec.minimum, spec.maximum), name
 
 
+def required_args(launch_file):
+    """The args a user must give (no default, no value): replay.launch's bag."""
+    from xml.etree import ElementTree
+
+    root = ElementTree.parse(launch_file).getroot()
+    return [a.get("name") for a in root.findall("arg") if a.get("default") is None and a.get("value") is None]
+
+
 @pytest.mark.parametrize("launch_file", LAUNCH_FILES, ids=[os.path.basename(f) for f in LAUNCH_FILES])
 def test_launch_file_passes_roslaunch_check(launch_file):
-    proc = subprocess.run([ROSLAUNCH_CHECK, launch_file], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+    # roslaunch-check takes no arg values: a required arg is left unset, and only that is ignored (-i).
+    flags = ["-i"] if required_args(launch_file) else []
+    proc = subprocess.run([ROSLAUNCH_CHECK, *flags, launch_file], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           text=True, timeout=120)
     assert proc.returncode == 0 and "FAILURE" not in proc.stdout, proc.stdout
 
@@ -58,6 +68,7 @@ def test_launch_files_give_their_nodes_one_openblas_thread(launch_file, monkeypa
     import roslaunch.config
 
     monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    monkeypatch.setattr("sys.argv", ["roslaunch"] + [name + ":=given" for name in required_args(launch_file)])
     config = roslaunch.config.load_config_default([launch_file], None)
     ours = [node for node in config.nodes if node.package == "dynamic_drive"]
     assert ours

@@ -154,7 +154,7 @@ def test_config_yaml_values_equal_the_declared_defaults(path):
 
 
 @pytest.mark.ros
-@pytest.mark.parametrize("node_type", NODES)
+@pytest.mark.parametrize("node_type", list(NODES) + list(param_tables.OTHER_TABLES))
 def test_parameter_tables_in_the_docs_are_the_declarations(node_type):
     table = param_tables.table(node_type)
     with open(os.path.join(ROOT, TABLE_FILES[node_type])) as handle:

@@ -15,14 +15,22 @@ from dynamic_drive import params
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Where each node's table is kept, in the order the tables stand in that file.
-TABLE_FILES = {"README.md": ("euler_angles", "control2", "constant_cmd_vel"), "docs/simulator.md": ("pybullet_sim",)}
+TABLE_FILES = {"README.md": ("euler_angles", "control2"), "docs/simulator.md": ("pybullet_sim", "constant_cmd_vel"),
+               "docs/replay.md": ("replay_bag_tolerances",)}
+# Tables of what is not a node: name -> (module, its config classes).
+OTHER_TABLES = {"replay_bag_tolerances": ("dynamic_drive.replay.compare", ("Tolerances",))}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
 
 def table(node_type: str) -> str:
     """The markdown table of every ~parameter of ``node_type`` (dynamic_drive.nodes.NODE_TYPE.CONFIGS)."""
-    module = importlib.import_module("dynamic_drive.nodes." + node_type)
-    return params.markdown_table([spec for config in module.CONFIGS for spec in params.specs(config)])
+    if node_type in OTHER_TABLES:
+        name, classes = OTHER_TABLES[node_type]
+        module = importlib.import_module(name)
+        configs = [getattr(module, c) for c in classes]
+    else:
+        configs = list(importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS)
+    return params.markdown_table([spec for config in configs for spec in params.specs(config)])
 
 
 def write() -> None:

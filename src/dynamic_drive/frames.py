@@ -5,9 +5,11 @@ A transform parent -> child is the child frame's rotation in the parent (quatern
 geometry_msgs/TransformStamped gives it; translations do not matter to an orientation.
 """
 import math
+from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
 from dynamic_drive.geometry import Quat, quat_conjugate, quat_multiply
+from dynamic_drive.params import param
 
 MAX_DEPTH = 32   # frames between a sensor and the base; a longer chain is taken for a loop
 
@@ -47,3 +49,35 @@ def imu_to_base(imu_in_world: Quat, imu_in_base: Quat) -> Quat:
     frame's rotation in the base: q_world_base = q_world_imu q_base_imu^-1 (REP-145: what an IMU reports is
     its own frame's orientation)."""
     return quat_multiply(imu_in_world, quat_conjugate(imu_in_base))
+
+
+@dataclass(frozen=True)
+class MountConfig:
+    """Which frame the robot's attitude is given in."""
+
+    base_frame: str = param("base_link", "the robot's frame: an IMU message in another frame is turned into it by "
+                                         "the static transform on /tf_static, and dropped without one")
+
+
+class ImuMount:
+    """An IMU's orientation in the robot's frame, by the static tree (euler_angles and the bag replay)."""
+
+    def __init__(self, config: Optional[MountConfig] = None) -> None:
+        self.base_frame = (config or MountConfig()).base_frame.lstrip("/")
+        self.frames = StaticFrames()
+
+    def to_base(self, frame: str, orientation: Quat) -> Optional[Quat]:
+        """The base's orientation from an IMU message's (``frame``: its header.frame_id; empty is taken to be
+        the base); None when ``frame`` has no static transform to the base. A non-finite orientation is
+        passed on as it is, for the orientation core to count."""
+        if frame == self.base_frame or not frame:
+            return orientation
+        frame = frame.lstrip("/")
+        if not frame or frame == self.base_frame:
+            return orientation
+        mount = self.frames.rotation(self.base_frame, frame)
+        if mount is None:
+            return None
+        if not all(math.isfinite(c) for c in orientation):
+            return orientation
+        return imu_to_base(orientation, mount)

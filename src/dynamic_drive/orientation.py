@@ -114,6 +114,7 @@ class OrientationFilter:
         self.config = config or OrientationConfig()
         self.yaw_initial: Optional[float] = None
         self.rejected: Counter = Counter()
+        self.last_rejected = ""           # the reason of the last drop
         self.accepted = 0
         self.cmd_rejected = 0
         self.time_jumps_back = 0
@@ -152,6 +153,7 @@ class OrientationFilter:
         quaternion, reason = check_quaternion(x, y, z, w, covariance0, self.config.norm_tolerance)
         if quaternion is None:
             self.rejected[reason] += 1
+            self.last_rejected = reason or ""
             return None
         if self._last_imu_time is not None and now < self._last_imu_time:
             self.time_jumps_back += 1

@@ -162,6 +162,27 @@ def replace(config: Config, **changes: Any) -> Config:
     return dataclasses.replace(config, **checked)  # type: ignore[type-var]
 
 
+def assign(configs: Sequence[Config], assignments: Sequence[str]) -> List[Config]:
+    """``configs`` with ``NAME=VALUE`` texts applied (a command line's ``--param``), each to the config that
+    declares NAME (booleans as true/false). Raises ParameterError naming a bad text, name or value."""
+    result = list(configs)
+    owner = {spec.name: index for index, config in enumerate(configs) for spec in specs(type(config))}
+    kinds = {spec.name: spec.kind for config in configs for spec in specs(type(config))}
+    for text in assignments:
+        name, equals, value = text.partition("=")
+        name = name.strip().lstrip("~")
+        if not equals or not name:
+            raise ParameterError(f"{text!r}: expected NAME=VALUE")
+        if name not in owner:
+            raise ParameterError(f"unknown parameter ~{name}; known: " + ", ".join(sorted(owner)))
+        converted: Any = value.strip()
+        if kinds[name] is bool and converted.lower() in ("true", "false", "1", "0"):
+            converted = converted.lower() in ("true", "1")
+        index = owner[name]
+        result[index] = replace(result[index], **{name: converted})
+    return result
+
+
 def markdown_table(parameters: Sequence[ParamSpec]) -> str:
     """The parameters as a markdown table (name, default, allowed, meaning), for the README."""
     rows = ["| parameter | default | allowed | meaning |", "|---|---|---|---|"]

@@ -20,9 +20,10 @@ class DrivePipeline:
         self.orientation = OrientationFilter(orientation)
         self.controller = None if control is None else StraightLineController(control)
 
-    def on_cmd_vel(self, linear: float, angular: float, now: float) -> None:
-        """The command the base receives (m/s, rad/s) at ``now``: euler_angles' stand-still hold watches it."""
-        self.orientation.on_cmd_vel(linear, angular, now)
+    def on_cmd_vel(self, linear: float, angular: float, now: float) -> bool:
+        """The command the base receives (m/s, rad/s) at ``now``: euler_angles' stand-still hold watches it.
+        False when it is dropped (NaN or inf)."""
+        return self.orientation.on_cmd_vel(linear, angular, now)
 
     def on_imu(self, x: float, y: float, z: float, w: float, covariance0: float, now: float
                ) -> Optional[EulerResult]:
@@ -34,10 +35,15 @@ class DrivePipeline:
             self.controller.on_euler(result.roll, result.pitch, result.yaw, now)
         return result
 
-    def on_odom(self, x: float, y: float, now: float) -> None:
-        """A position (m) in the odom frame."""
+    def on_odom(self, x: float, y: float, now: float, yaw: Optional[float] = None) -> None:
+        """A position (m) and, if known, heading (rad) in the odom frame."""
         if self.controller is not None:
-            self.controller.on_odom(x, y, now)
+            self.controller.on_odom(x, y, now, yaw)
+
+    def on_e_stop(self, stop: bool) -> None:
+        """control2's e_stop (latched until released)."""
+        if self.controller is not None:
+            self.controller.set_e_stop(stop)
 
     def tick(self, now: float) -> ControlOutput:
         """One control2 timer tick."""

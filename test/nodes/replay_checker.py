@@ -36,7 +36,7 @@ class ReplayCompare(unittest.TestCase):
             yaw_initial["recorded"] = next(m.data for _, m, _ in bag.read_messages(["/yaw_initial"]))
         rospy.Subscriber("cmd_vel", Twist, lambda m: cmds.append((rospy.get_time(), m.linear.x, m.angular.z)))
         deadline = time.monotonic() + 90.0
-        while time.monotonic() < deadline and len(recorded) < 700:   # the bag has 751 IMU messages
+        while time.monotonic() < deadline and len(recorded) < 680:   # the bag has 721 IMU messages
             time.sleep(0.2)
         time.sleep(2.0)
         with lock:

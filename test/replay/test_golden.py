@@ -1,5 +1,6 @@
-"""The golden bags (replay.golden), replayed offline through the cores (replay.compare, replay.bagio; no
-master): the cores must reproduce what the golden bags recorded."""
+"""The golden bags (replay.golden) replayed offline the way ``replay_bag`` replays a user's bag (bagread ->
+offline -> compare; no master): the cores must reproduce what the bags recorded, and each branch a bag
+exercises must notice a 5 % change of the parameters it depends on."""
 import math
 import os
 import subprocess
@@ -9,43 +10,85 @@ import pytest
 from dynamic_drive import params
 from dynamic_drive.orientation import OrientationConfig, OrientationFilter
 from dynamic_drive.replay.bagio import read_events, write_events
-from dynamic_drive.replay.compare import replay_events
+from dynamic_drive.replay.bagread import open_inputs
+from dynamic_drive.replay.cli import OUTPUT_KINDS, replay_inputs
+from dynamic_drive.replay.compare import Tolerances, compare_outputs
 from dynamic_drive.replay.events import hostile_events
-from dynamic_drive.replay.golden import GOLDEN, lockstep_run
+from dynamic_drive.replay.golden import BRANCHES, GOLDEN, lockstep_run
+from dynamic_drive.replay.offline import ReplayConfig
 
 BAGS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags")
 CONTROLLED = [name for name, run in GOLDEN.items() if run.control() is not None]
 
 
+def bag(name):
+    return os.path.join(BAGS, name + ".bag")
+
+
+def replay(name, config):
+    """(the recorded outputs, the replay's outputs, the replay) of golden bag ``name``."""
+    outputs = []
+    inputs = open_inputs([bag(name)])
+    try:
+        done = replay_inputs(inputs, config, outputs.append)
+    finally:
+        inputs.close()
+    return read_events(bag(name), OUTPUT_KINDS), outputs, done
+
+
+def config_of(name, **changes):
+    control = GOLDEN[name].control()
+    return ReplayConfig(control=params.replace(control, **changes) if changes else control)
+
+
+def test_every_mode_has_a_golden_bag_and_every_branch_its_parameters():
+    modes = {GOLDEN[name].driver for name in CONTROLLED}
+    assert modes == {"thesis", "pid", "line", "listing"}
+    assert set(BRANCHES) == set(CONTROLLED)
+
+
 @pytest.mark.parametrize("name", CONTROLLED)
 def test_replay_reproduces_the_recording(name):
-    report = replay_events(read_events(os.path.join(BAGS, name + ".bag")), GOLDEN[name].control())
-    assert report.euler_compared > 500 and report.state_compared > 500
-    # Stated tolerances: euler_angles is a pure function of its inputs (1e-9 rad); control2 reruns the same
-    # arithmetic on the same inputs in the same order (1e-6 rad/s, 1e-6 m), phases identical.
-    assert report.within(euler_tol=1e-9, angular_tol=1e-6, linear_tol=1e-9, lateral_tol=1e-6), report
+    recorded, replayed, _ = replay(name, config_of(name))
+    differences = compare_outputs(recorded, replayed)
+    assert differences.compared["euler"] > 500 and differences.compared["state"] > 500
+    # Stated tolerances (Tolerances' defaults): euler_angles is a pure function of its inputs, control2 reruns
+    # the same arithmetic on the same inputs in the same order; phases and stop reasons identical.
+    assert not differences.beyond(Tolerances()), differences.report(Tolerances())
 
 
-def test_teleop_bag_replays_euler_angles_exactly():
-    report = replay_events(read_events(os.path.join(BAGS, "flat_teleop.bag")))
-    assert report.euler_compared > 500 and report.euler_missing == 0 and report.euler_max_error <= 1e-9
+def test_the_branches_happen_where_the_bags_say():
+    phases = {name: {e.text + (" " + e.reason if e.reason else "") for e in read_events(bag(name), ["state"])}
+              for name in CONTROLLED}
+    assert {"DEVIATION", "RECOVERING", "REALIGNING"} <= phases["slope_thesis"]
+    assert {"RECOVERING", "REALIGNING"} <= phases["reverse_thesis"]
+    assert "STOPPED e_stop" in phases["e_stop"] and "RECOVERING" in phases["e_stop"]
+    assert "STOPPED euler_angles_stale" in phases["stale_imu"] and "TRACKING" in phases["stale_imu"]
+    assert {"DEVIATION", "RECOVERING"} <= phases["flat_listing"]
+    speeds = {e.values[0] for e in read_events(bag("reverse_thesis"), ["state"]) if e.text != "STOPPED"}
+    assert speeds == {-0.5}
 
 
-@pytest.mark.parametrize("name, change", [
-    ("flat_thesis", {"speed": 0.45}),
-    ("inspection_line", {"k_cross": 2.0}),
-    ("inspection_line", {"ki_cross": 0.0}),
-])
-def test_a_changed_controller_parameter_is_reported(name, change):
-    """The comparison can fail: one changed gain makes the replay differ from the recording."""
-    changed = params.replace(GOLDEN[name].control(), **change)
-    assert not replay_events(read_events(os.path.join(BAGS, name + ".bag")), changed).within()
+@pytest.mark.parametrize("name, parameter", [(name, p) for name in CONTROLLED for p in BRANCHES[name][1]])
+@pytest.mark.parametrize("factor", [1.05, 0.95])
+def test_a_five_percent_change_of_a_branchs_parameter_fails_the_replay(name, parameter, factor):
+    value = getattr(GOLDEN[name].control(), parameter) * factor
+    recorded, replayed, _ = replay(name, config_of(name, **{parameter: value}))
+    differences = compare_outputs(recorded, replayed)
+    assert differences.beyond(Tolerances()), "{} x{} went unnoticed".format(parameter, factor)
 
 
 def test_a_changed_deadband_is_reported():
-    report = replay_events(read_events(os.path.join(BAGS, "flat_thesis.bag")), GOLDEN["flat_thesis"].control(),
-                           OrientationConfig(deadband=1e-3))
-    assert report.euler_max_error > 1e-6
+    recorded, replayed, _ = replay("flat_thesis", ReplayConfig(GOLDEN["flat_thesis"].control(),
+                                                               OrientationConfig(deadband=1e-3)))
+    assert compare_outputs(recorded, replayed).max_error["euler"] > 1e-6
+
+
+def test_the_teleop_bag_replays_euler_angles_exactly():
+    recorded, replayed, _ = replay("flat_teleop", ReplayConfig())
+    differences = compare_outputs(recorded, replayed)
+    assert differences.compared["euler"] > 500 and differences.only_in == {"state": "B"}
+    assert not differences.beyond(Tolerances())
 
 
 def test_golden_bags_are_regenerated_identically(tmp_path):
@@ -53,7 +96,7 @@ def test_golden_bags_are_regenerated_identically(tmp_path):
     path = str(tmp_path / "again.bag")
     write_events(path, fresh)
     again = read_events(path)
-    golden = read_events(os.path.join(BAGS, "flat_thesis.bag"))
+    golden = read_events(bag("flat_thesis"))
     assert [(e.kind, e.time) for e in again] == [(e.kind, e.time) for e in golden]
     # Bitwise equal on the machine that made them; another CPU or pybullet build may differ in the last bits.
     worst = max(abs(a - b) for x, y in zip(again, golden) for a, b in zip(x.values, y.values))
@@ -61,7 +104,7 @@ def test_golden_bags_are_regenerated_identically(tmp_path):
 
 
 def test_hostile_bag_never_produces_nan_and_counts_every_drop():
-    events = read_events(os.path.join(BAGS, "hostile.bag"))
+    events = read_events(bag("hostile"))
     core = OrientationFilter()
     for e in events:
         if e.kind == "cmd_vel":
@@ -82,7 +125,7 @@ def test_hostile_bag_never_produces_nan_and_counts_every_drop():
 @pytest.mark.ros
 @pytest.mark.parametrize("name", sorted(list(GOLDEN) + ["hostile"]))
 def test_ros_tools_read_the_bags(name):
-    path = os.path.join(BAGS, name + ".bag")
+    path = bag(name)
     info = subprocess.run(["rosbag", "info", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert info.returncode == 0 and "/imu/data" in info.stdout, info.stdout
     check = subprocess.run(["rosbag", "check", path], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -38,10 +38,8 @@ class PublishConfig:
     """How a node hands its messages to rospy (euler_angles, control2)."""
 
     synchronous_publish: bool = param(
-        False, "write each message to the subscribers' sockets from the publishing thread (rospy queue_size=None) "
-        "instead of through a queue and a thread per subscriber: less CPU when the simulator runs flat out "
-        "(sim.launch sets it); a subscriber whose socket buffer fills then blocks the node, so leave it off on a "
-        "robot")
+        False, "publish from the calling thread (rospy queue_size=None): less CPU flat out (sim.launch sets it), "
+        "but a subscriber with a full socket blocks the node: off on a robot")
 
 
 def make_publisher(topic: str, msg_class: type, queue_size: Optional[int], synchronous: bool = False,

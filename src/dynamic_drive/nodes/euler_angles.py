@@ -6,7 +6,6 @@ actually receives, e.g. twist_mux's output; ``cmd_vel`` unless remapped); publis
 (std_msgs/Float64, latched). Service ``~reset`` (std_srvs/Trigger) re-captures yaw_initial. Health on
 /diagnostics. All the logic is in :mod:`dynamic_drive.orientation`.
 """
-import math
 import threading
 from dataclasses import dataclass
 
@@ -19,7 +18,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
 from tf2_msgs.msg import TFMessage
 
-from dynamic_drive.frames import StaticFrames, imu_to_base
+from dynamic_drive.frames import ImuMount, MountConfig
 from dynamic_drive.msg import EulerAngles
 from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig, OrientationFilter
@@ -31,14 +30,13 @@ class ImuInputConfig:
     """How euler_angles subscribes to the IMU."""
 
     queue_size: int = param(100, "imu/data subscriber queue; 100 = 0.1 s at 1 kHz", 1, 100000)
-    base_frame: str = param("base_link", "the robot's frame: an IMU message in another frame is turned into it by "
-                                         "the static transform on /tf_static, and dropped without one")
     expected_rate: float = param(50.0, "the IMU's rate, Hz: /diagnostics warns outside expected_rate x (1 +- "
                                        "rate_tolerance)", 0.0, 10000.0, min_exclusive=True)
     rate_tolerance: float = param(0.5, "accepted relative deviation of the IMU's rate", 0.0, 1.0, min_exclusive=True)
 
 
-CONFIGS = (OrientationConfig, ImuInputConfig, PublishConfig)   # every ~parameter of the node, in table order
+# every ~parameter of the node, in table order
+CONFIGS = (OrientationConfig, MountConfig, ImuInputConfig, PublishConfig)
 
 
 def watched_command_topic() -> str:
@@ -54,8 +52,8 @@ class EulerAnglesNode:
         config = load_config(OrientationConfig)
         imu_input = load_config(ImuInputConfig)
         self.core = OrientationFilter(config)
-        self.base_frame = imu_input.base_frame.lstrip("/")
-        self.frames = StaticFrames()
+        self.mount = ImuMount(load_config(MountConfig))
+        self.base_frame = self.mount.base_frame
         self.frames_lock = threading.Lock()
         self.warned_empty_frame = False
         self.last_yaw = float("nan")
@@ -95,27 +93,22 @@ class EulerAnglesNode:
         with self.frames_lock:
             for transform in msg.transforms:
                 r = transform.transform.rotation
-                self.frames.add(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w))
+                self.mount.frames.add(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w))
 
     def _on_imu(self, msg: Imu) -> None:
         q = msg.orientation
-        orientation = (q.x, q.y, q.z, q.w)
-        frame = msg.header.frame_id.lstrip("/")
-        if not frame:
-            if not self.warned_empty_frame:
-                rospy.logwarn("euler_angles: IMU messages without a frame_id: taken to be in %s", self.base_frame)
-                self.warned_empty_frame = True
-        elif frame != self.base_frame:
-            with self.frames_lock:
-                mount = self.frames.rotation(self.base_frame, frame)
-            if mount is None:
-                self.core.rejected[NO_TRANSFORM] += 1
-                rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: no static transform %s -> %s on /tf_static: IMU "
-                                       "messages dropped (%d so far)", self.base_frame, frame,
-                                       self.core.rejected[NO_TRANSFORM])
-                return
-            if all(math.isfinite(c) for c in orientation):   # bad input is the core's to count
-                orientation = imu_to_base(orientation, mount)
+        frame = msg.header.frame_id
+        if not frame and not self.warned_empty_frame:
+            rospy.logwarn("euler_angles: IMU messages without a frame_id: taken to be in %s", self.base_frame)
+            self.warned_empty_frame = True
+        with self.frames_lock:
+            orientation = self.mount.to_base(frame, (q.x, q.y, q.z, q.w))
+        if orientation is None:
+            self.core.rejected[NO_TRANSFORM] += 1
+            rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: no static transform %s -> %s on /tf_static: IMU "
+                                   "messages dropped (%d so far)", self.base_frame, frame,
+                                   self.core.rejected[NO_TRANSFORM])
+            return
         result = self.core.on_imu(*orientation, msg.orientation_covariance[0], rospy.get_time())
         if result is None:
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: dropped IMU messages %s",

@@ -6,7 +6,8 @@ A run is a time-ordered list of :class:`Event` s:
 * ``cmd_vel``: ``(linear_x, angular_z)``
 * ``euler``: ``(roll, pitch, yaw)`` published by euler_angles for the IMU message of the same stamp
 * ``state``: one control2 tick ``(linear, angular, yaw_error, lateral_offset, distance)`` and phase
-* ``yaw_initial``: ``(yaw_initial,)``; ``odom``: ``(x, y)`` (ground truth)
+* ``yaw_initial``: ``(yaw_initial,)``; ``odom``: ``(x, y)`` (ground truth); ``e_stop``: ``(1.0,)`` or ``(0.0,)``
+* ``tf_static``: one static transform ``text`` -> ``frame``, ``(x, y, z, qx, qy, qz, qw)``
 """
 import math
 from dataclasses import dataclass
@@ -21,8 +22,12 @@ class Event:
     time: float
     kind: str
     values: Tuple[float, ...]
-    text: str = ""                  # phase of a state event
+    text: str = ""                  # phase of a state event; parent frame of a tf_static event
     stamp: Optional[float] = None
+    reason: str = ""                # stop_reason of a state event
+    frame: str = ""                 # header.frame_id (imu, euler, odom), child frame (tf_static); "" = default
+    time_ns: Optional[int] = None   # exact receive time (ns) when known: epoch times do not fit a float's ns
+    stamp_ns: Optional[int] = None  # exact header stamp (ns) when known
 
 
 def hostile_events(seconds: float = 20.0, rate: float = 50.0) -> List[Event]:

@@ -1,0 +1,431 @@
+"""A robot's own recording read as the nodes' inputs: ROS 1 bags and ROS 2 bags (sqlite3 and mcap), with rosbags.
+No master, no rospy.
+
+:func:`open_inputs` finds the input topics (by message type when there is one of each, else by the name given)
+and :meth:`InputBag.messages` yields them in time order as :class:`InputMessage` s, decoded by hand from
+the serialised bytes: only the fields the nodes read, in ROS 1's and in CDR's layout, an order of magnitude
+faster than a full deserialisation (the tests check both against rosbags' own). A message that does not
+decode is counted, never passed on; a bag that cannot be read raises :class:`BagError` naming it.
+"""
+import heapq
+import math
+import os
+import struct
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Dict, Iterator, List, NamedTuple, Optional, Sequence, Tuple
+
+from rosbags.highlevel import AnyReader
+
+from dynamic_drive.replay.bag1 import MAGIC, Bag1Error, Bag1Reader
+
+IMU, ODOM, CMD, E_STOP = "imu", "odom", "cmd", "e_stop"
+INPUTS = (IMU, ODOM, CMD, E_STOP)
+# The message types of each input; the first is the one a ROS 1 robot records.
+TYPES: Dict[str, Tuple[str, ...]] = {
+    IMU: ("sensor_msgs/msg/Imu",),
+    ODOM: ("nav_msgs/msg/Odometry",),
+    CMD: ("geometry_msgs/msg/Twist", "geometry_msgs/msg/TwistStamped"),
+    E_STOP: ("std_msgs/msg/Bool",),
+}
+REQUIRED = (IMU,)
+FLAGS = {IMU: "--imu", ODOM: "--odom", CMD: "--cmd", E_STOP: "--e-stop"}
+TF_STATIC = "/tf_static"
+# Within one instant the nodes see an e-stop, then odometry, then the IMU, then the command (what the base was
+# told at that instant follows from the IMU sample before it).
+ORDER = {E_STOP: 0, ODOM: 1, IMU: 2, CMD: 3}
+UNDECODABLE = "undecodable"
+
+
+class BagError(Exception):
+    """A bag that cannot be replayed: unreadable, truncated, a topic missing, ambiguous or empty."""
+
+
+class InputMessage(NamedTuple):
+    """One input, received at ``time`` (s, the bag's record time; ``time_ns`` exactly); ``stamp_ns`` its header
+    stamp where it has one (a tuple: a replay makes tens of thousands).
+
+    ``values``: imu (x, y, z, w, orientation_covariance[0]); odom (x, y, qx, qy, qz, qw) of the pose;
+    cmd (linear.x, angular.z); e_stop (1.0 or 0.0)."""
+
+    kind: str
+    time: float
+    values: Tuple[float, ...]
+    time_ns: int = 0
+    stamp_ns: Optional[int] = None
+    frame: str = ""
+
+    @property
+    def stamp(self) -> Optional[float]:
+        return None if self.stamp_ns is None else self.stamp_ns / 1e9
+
+
+class Channel(NamedTuple):
+    """One connection of an opened bag: a key for reading it, its topic, type (pkg/msg/Name) and message count."""
+
+    key: Any
+    topic: str
+    msgtype: str
+    msgcount: int
+
+
+class _Ros1Bags:
+    """ROS 1 bags read by :mod:`dynamic_drive.replay.bag1` (several merged by receive time)."""
+
+    ros2 = False
+
+    def __init__(self, paths: Sequence[str]) -> None:
+        self.readers = []
+        try:
+            for path in paths:
+                self.readers.append(Bag1Reader(path))
+        except BaseException:
+            self.close()
+            raise
+        self.channels = [Channel((index, c.id), c.topic, _ros2_name(c.msgtype), c.msgcount)
+                         for index, reader in enumerate(self.readers) for c in reader.connections]
+        self.start_ns = min(r.start for r in self.readers)
+        self.end_ns = max(r.end for r in self.readers)
+
+    def messages(self, keys: Sequence[Any], start: Optional[int], stop: Optional[int]
+                 ) -> Iterator[Tuple[Any, int, bytes]]:
+        streams = []
+        for index, reader in enumerate(self.readers):
+            ids = [cid for bag, cid in keys if bag == index]
+            if ids:
+                streams.append(((index, cid), time, raw) for cid, time, raw in reader.messages(ids, start, stop))
+        if len(streams) == 1:
+            return streams[0]
+        return heapq.merge(*streams, key=lambda item: item[1])
+
+    def close(self) -> None:
+        for reader in self.readers:
+            reader.close()
+
+
+class _AnyBags:
+    """ROS 2 bags (and what bag1 does not read, e.g. lz4 chunks) read by rosbags."""
+
+    def __init__(self, paths: Sequence[str]) -> None:
+        self.reader = _any_reader([_bag_path(p) for p in paths])
+        self.reader.open()
+        self.ros2 = bool(self.reader.is2)
+        self.connections = {id(c): c for c in self.reader.connections}   # rosbags' connections are unhashable
+        self.channels = [Channel(key, c.topic, c.msgtype, c.msgcount) for key, c in self.connections.items()]
+        self.start_ns, self.end_ns = self.reader.start_time, self.reader.end_time
+
+    def messages(self, keys: Sequence[Any], start: Optional[int], stop: Optional[int]
+                 ) -> Iterator[Tuple[Any, int, bytes]]:
+        connections = [self.connections[key] for key in keys]
+        for connection, time, raw in self.reader.messages(connections=connections, start=start, stop=stop):
+            yield id(connection), time, raw
+
+    def close(self) -> None:
+        self.reader.close()
+
+
+def _ros2_name(msgtype: str) -> str:
+    package, _, name = msgtype.partition("/")
+    return package + "/msg/" + name
+
+
+@dataclass
+class InputBag:
+    """The bags opened for replay, their chosen topics, and what reading them found."""
+
+    paths: List[str]
+    topics: Dict[str, str]             # input kind -> topic
+    start_ns: int                      # the first record time of the bags
+    end_ns: int                        # the last
+    ros2: bool
+    frames: List[Tuple[str, str, Tuple[float, float, float, float]]] = field(default_factory=list)
+    undecodable: Dict[str, int] = field(default_factory=dict)   # input kind -> messages that did not decode
+    _source: Any = None
+    _decoders: Dict[str, "Decoder"] = field(default_factory=dict)
+    _kinds: Dict[Any, str] = field(default_factory=dict)        # channel key -> input kind
+    _counts: Dict[str, int] = field(default_factory=dict)
+
+    @property
+    def start(self) -> float:
+        return self.start_ns / 1e9
+
+    @property
+    def end(self) -> float:
+        return self.end_ns / 1e9
+
+    def count(self, kind: str) -> int:
+        """Messages of ``kind``'s topic in the bags."""
+        return self._counts.get(kind, 0)
+
+    def messages(self, start: float = 0.0, duration: float = math.inf) -> Iterator[InputMessage]:
+        """The inputs from ``start`` s after the bags' start for ``duration`` s, in record-time order (within
+        one instant: ORDER). Raises BagError when the bag turns out truncated or corrupt while reading."""
+        begin = self.start_ns + max(0, int(round(start * 1e9)))
+        stop = begin + int(round(duration * 1e9)) + 1 if math.isfinite(duration) else None
+        kinds, decoders = self._kinds, self._decoders
+        pending: List[InputMessage] = []
+        try:
+            for key, timestamp, raw in self._source.messages(list(kinds), begin, stop):
+                kind = kinds[key]
+                try:
+                    values, stamp_ns, frame = decoders[kind](raw)
+                except (struct.error, UnicodeDecodeError, IndexError, ValueError):
+                    self.undecodable[kind] = self.undecodable.get(kind, 0) + 1
+                    continue
+                message = InputMessage(kind, timestamp / 1e9, values, timestamp, stamp_ns, frame)
+                if pending and timestamp != pending[0].time_ns:
+                    if len(pending) == 1:
+                        yield pending[0]
+                    else:
+                        yield from sorted(pending, key=_order)
+                    pending = []
+                pending.append(message)
+        except BagError:
+            raise
+        except Exception as error:   # rosbags' and bag1's errors, and struct/bz2 errors on corrupt data
+            raise BagError("{}: cannot read past {:.3f} s: {}".format(
+                ", ".join(self.paths), (pending[-1].time_ns - self.start_ns) / 1e9 if pending else 0.0,
+                error)) from error
+        yield from sorted(pending, key=_order)
+
+    def close(self) -> None:
+        if self._source is not None:
+            self._source.close()
+            self._source = None
+
+
+def _order(message: InputMessage) -> int:
+    return ORDER[message.kind]
+
+
+def open_inputs(paths: Sequence[str], chosen: Optional[Dict[str, str]] = None) -> InputBag:
+    """Open ``paths`` (ROS 1 .bag files, or ROS 2 bag folders / .db3 / .mcap files) and choose the input
+    topics: ``chosen`` {kind: topic} where given, else the one topic of the kind's message type. Raises
+    BagError naming the bag and the problem (and, for an ambiguous kind, the candidates and the flag)."""
+    chosen = {k: v for k, v in (chosen or {}).items() if v}
+    for path in paths:
+        if not os.path.exists(path):
+            raise BagError("{}: no such bag".format(path))
+    source: Any = None
+    if all(_is_ros1(p) for p in paths):
+        try:
+            source = _Ros1Bags(paths)
+        except Bag1Error:
+            source = None   # e.g. lz4 chunks: rosbags reads those (an unreadable bag fails there too)
+        except (OSError, struct.error, ValueError) as error:
+            raise BagError("{}: not a readable ROS 1 bag: {}".format(", ".join(paths), error)) from error
+    if source is None:
+        try:
+            source = _AnyBags(paths)
+        except Exception as error:
+            raise BagError("{}: not a readable ROS 1 or ROS 2 bag: {}".format(", ".join(paths), error)) from error
+    try:
+        return _choose(source, list(paths), chosen)
+    except BaseException:
+        source.close()
+        raise
+
+
+def _is_ros1(path: str) -> bool:
+    if not os.path.isfile(path):
+        return False
+    with open(path, "rb") as handle:
+        return handle.read(len(MAGIC)) == MAGIC
+
+
+def _any_reader(paths: List[Path]) -> Any:
+    """rosbags' reader of ROS 1 and ROS 2 bags, with ROS 2's standard types for bags that do not carry their
+    message definitions (rosbags < 0.10, for Python 3.8, has them built in)."""
+    try:
+        from rosbags.typesys import Stores, get_typestore
+    except ImportError:
+        return AnyReader(paths)
+    return AnyReader(paths, default_typestore=get_typestore(Stores.ROS2_FOXY))
+
+
+def _bag_path(path: str) -> Path:
+    """rosbags opens a ROS 2 bag by its folder; a user may name the .db3 or .mcap file inside it."""
+    p = Path(path)
+    if p.is_file() and p.suffix in (".db3", ".mcap") and (p.parent / "metadata.yaml").exists():
+        return p.parent
+    return p
+
+
+def _choose(source: Any, paths: List[str], chosen: Dict[str, str]) -> InputBag:
+    name = ", ".join(paths)
+    by_topic: Dict[str, List[Channel]] = {}
+    for channel in source.channels:
+        by_topic.setdefault(channel.topic, []).append(channel)
+    types = {topic: channels[0].msgtype for topic, channels in by_topic.items()}
+    counts = {topic: sum(c.msgcount for c in channels) for topic, channels in by_topic.items()}
+    topics: Dict[str, str] = {}
+    for kind in INPUTS:
+        candidates = sorted(t for t, msgtype in types.items() if msgtype in TYPES[kind])
+        if kind in chosen:
+            topic = chosen[kind]
+            if topic not in types:
+                raise BagError("{}: no topic {} ({} {}); its topics: {}".format(
+                    name, topic, FLAGS[kind], topic, _listing(types)))
+            if types[topic] not in TYPES[kind]:
+                raise BagError("{}: {} is {}, not {}".format(name, topic, types[topic], " or ".join(TYPES[kind])))
+        elif len(candidates) == 1:
+            topic = candidates[0]
+        elif not candidates:
+            if kind in REQUIRED:
+                raise BagError("{}: no {} topic; its topics: {}".format(name, TYPES[kind][0], _listing(types)))
+            continue
+        else:
+            raise BagError("{}: {} topics of type {}: {}; choose one with {} TOPIC".format(
+                name, len(candidates), " or ".join(TYPES[kind]), ", ".join(candidates), FLAGS[kind]))
+        if counts[topic] == 0:
+            raise BagError("{}: topic {} has no messages".format(name, topic))
+        topics[kind] = topic
+    bag = InputBag(paths, topics, source.start_ns, source.end_ns, source.ros2, _source=source)
+    for kind, topic in topics.items():
+        bag._decoders[kind] = _decoder(kind, types[topic], source.ros2)
+        bag._counts[kind] = counts[topic]
+        for channel in by_topic[topic]:
+            bag._kinds[channel.key] = kind
+    if TF_STATIC in by_topic:
+        bag.frames = _static_frames(source, by_topic[TF_STATIC], name)
+    return bag
+
+
+def _listing(types: Dict[str, str]) -> str:
+    return ", ".join("{} ({})".format(t, m) for t, m in sorted(types.items())) or "none"
+
+
+def _static_frames(source: Any, channels: List[Channel], name: str
+                   ) -> List[Tuple[str, str, Tuple[float, float, float, float]]]:
+    """The static transforms in the bags: (parent, child, rotation)."""
+    found = []
+    try:
+        for _, _, raw in source.messages([c.key for c in channels], None, None):
+            cursor = _Cursor(raw, source.ros2)
+            (count,) = cursor.uint32s(1)
+            for _ in range(count):
+                _, parent = cursor.header()
+                child = cursor.string()
+                cursor.doubles(3)   # translation: an orientation does not need it
+                qx, qy, qz, qw = cursor.doubles(4)
+                found.append((parent, child, (qx, qy, qz, qw)))
+    except Exception as error:
+        raise BagError("{}: cannot read {}: {}".format(name, TF_STATIC, error)) from error
+    return found
+
+
+# -- decoding by hand ------------------------------------------------------------------------------------------
+# ROS 1: little-endian, packed. Header = uint32 seq, uint32 secs, uint32 nsecs, string frame_id (uint32 length,
+# bytes). CDR (ROS 2): a 4-byte encapsulation header (byte 1: 1 little-endian, 0 big-endian), then every
+# primitive aligned to its size counted from after that header; Header = int32 sec, uint32 nanosec, string
+# (uint32 length including a terminating NUL, bytes).
+
+class _Cursor:
+    """Reads primitives from one serialised message."""
+
+    def __init__(self, raw: bytes, cdr: bool) -> None:
+        self.raw = memoryview(raw)
+        self.cdr = cdr
+        self.little = True
+        self.pos = 0
+        if cdr:
+            if len(raw) < 4:
+                raise ValueError("shorter than a CDR header")
+            self.little = raw[1] == 1
+            self.pos = 4
+
+    def _align(self, size: int) -> None:
+        if self.cdr:
+            self.pos += (-(self.pos - 4)) % size
+
+    def doubles(self, count: int) -> Tuple[float, ...]:
+        self._align(8)
+        values = struct.unpack_from(("<" if self.little else ">") + "d" * count, self.raw, self.pos)
+        self.pos += 8 * count
+        return values
+
+    def uint32s(self, count: int) -> Tuple[int, ...]:
+        self._align(4)
+        values = struct.unpack_from(("<" if self.little else ">") + "I" * count, self.raw, self.pos)
+        self.pos += 4 * count
+        return values
+
+    def string(self) -> str:
+        (length,) = self.uint32s(1)
+        if length > len(self.raw) - self.pos:
+            raise ValueError("string runs past the message")
+        text = bytes(self.raw[self.pos:self.pos + length])
+        self.pos += length
+        return (text[:-1] if self.cdr and text.endswith(b"\0") else text).decode("utf-8")
+
+    def header(self) -> Tuple[int, str]:
+        """(stamp ns, frame_id)."""
+        if self.cdr:
+            self._align(4)
+            sec, nanosec = struct.unpack_from("<iI" if self.little else ">iI", self.raw, self.pos)
+            self.pos += 8
+        else:
+            _seq, sec, nanosec = self.uint32s(3)
+        return sec * 1000000000 + nanosec, self.string()
+
+    def boolean(self) -> float:
+        value = self.raw[self.pos]
+        self.pos += 1
+        return 1.0 if value else 0.0
+
+
+Decoder = Callable[[bytes], Tuple[Tuple[float, ...], Optional[int], str]]
+
+
+def _decoder(kind: str, msgtype: str, cdr: bool) -> Decoder:
+    """A function raw bytes -> (values, stamp ns or None, frame) for ``kind`` of ``msgtype``."""
+    if kind == IMU and not cdr:
+        return _imu_ros1
+    if kind == CMD and not cdr and msgtype == "geometry_msgs/msg/Twist":
+        return _twist_ros1
+    if kind == IMU:
+        def imu(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+            c = _Cursor(raw, cdr)
+            stamp, frame = c.header()
+            values = c.doubles(5)   # orientation x y z w, then orientation_covariance[0]
+            return values, stamp, frame
+        return imu
+    if kind == ODOM:
+        def odom(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+            c = _Cursor(raw, cdr)
+            stamp, frame = c.header()
+            c.string()              # child_frame_id
+            x, y, _z, qx, qy, qz, qw = c.doubles(7)
+            return (x, y, qx, qy, qz, qw), stamp, frame
+        return odom
+    if kind == CMD:
+        stamped = msgtype.endswith("TwistStamped")
+
+        def cmd(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+            c = _Cursor(raw, cdr)
+            stamp, frame = c.header() if stamped else (None, "")
+            linear_x, _, _, _, _, angular_z = c.doubles(6)
+            return (linear_x, angular_z), stamp, frame
+        return cmd
+
+    def e_stop(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+        return (_Cursor(raw, cdr).boolean(),), None, ""
+    return e_stop
+
+
+# The two ROS 1 messages a replay reads most, unpacked in one go (the general path above gives the same).
+_ROS1_HEADER = struct.Struct("<IIII")   # seq, secs, nsecs, frame_id length
+_FIVE = struct.Struct("<5d")
+_TWIST = struct.Struct("<6d")
+
+
+def _imu_ros1(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+    _, secs, nsecs, length = _ROS1_HEADER.unpack_from(raw)
+    if 16 + length > len(raw):
+        raise ValueError("frame_id runs past the message")
+    return _FIVE.unpack_from(raw, 16 + length), secs * 1000000000 + nsecs, raw[16:16 + length].decode("utf-8")
+
+
+def _twist_ros1(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+    linear_x, _, _, _, _, angular_z = _TWIST.unpack(raw)
+    return (linear_x, angular_z), None, ""

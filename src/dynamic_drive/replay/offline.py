@@ -1,0 +1,238 @@
+"""A recording run through the nodes' cores, offline: what euler_angles and control2 would have published.
+ROS-free (no rospy, no rosbags): the inputs come as :class:`~dynamic_drive.replay.bagread.InputMessage` s in
+record-time order, the outputs go out as :class:`~dynamic_drive.replay.events.Event` s.
+
+As ``rosbag play --clock`` would run the nodes: the clock is the bag's record time; euler_angles handles each
+IMU message when it is received (its output stamped with the IMU's header stamp, in ``base_frame``) and watches
+the recorded command for its stand-still hold; control2 ticks every 1/``rate`` s from the first input on, after
+the inputs received before that instant. control2 drives as with ``~autostart``: along yaw_initial from the
+first valid IMU message. The loop is open: the recorded robot moved as it did, not as control2 commanded, so
+thesis mode's lateral estimate (dead-reckoned from its own commands) says what control2 believed.
+"""
+import dataclasses
+import math
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
+
+from dynamic_drive import params
+from dynamic_drive.frames import ImuMount, MountConfig
+from dynamic_drive.geometry import is_finite, yaw_from_quaternion
+from dynamic_drive.heading_control import ControlConfig
+from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
+from dynamic_drive.pipeline import DrivePipeline
+from dynamic_drive.replay.events import Event
+
+NON_FINITE = "non_finite"
+MAX_SEGMENTS = 200   # phase segments listed in the summary; the totals count them all
+
+
+@dataclass(frozen=True)
+class ReplayConfig:
+    """The nodes' configuration for a replay: control2's (autostart on: nothing would move otherwise),
+    euler_angles' and its mount."""
+
+    control: ControlConfig = field(default_factory=lambda: ControlConfig(autostart=True))
+    orientation: OrientationConfig = field(default_factory=OrientationConfig)
+    mount: MountConfig = field(default_factory=MountConfig)
+
+    def with_params(self, assignments: Iterable[str]) -> "ReplayConfig":
+        """This config with ``NAME=VALUE`` texts applied (ParameterError naming a bad one)."""
+        control, orientation, mount = params.assign([self.control, self.orientation, self.mount], list(assignments))
+        return ReplayConfig(control, orientation, mount)  # type: ignore[arg-type]   # assign keeps each type
+
+    def as_dict(self) -> Dict[str, Dict[str, Any]]:
+        """{node: {parameter: value}} as the summary reports them."""
+        euler = dict(dataclasses.asdict(self.orientation), **dataclasses.asdict(self.mount))
+        return {"euler_angles": euler, "control2": dataclasses.asdict(self.control)}
+
+
+@dataclass
+class Series:
+    """What the replay plot shows, over record time (s since the first input)."""
+
+    euler_time: List[float] = field(default_factory=list)
+    yaw: List[float] = field(default_factory=list)
+    yaw_initial: List[float] = field(default_factory=list)
+    tick_time: List[float] = field(default_factory=list)
+    angular: List[float] = field(default_factory=list)
+    lateral: List[float] = field(default_factory=list)
+    phase: List[str] = field(default_factory=list)
+
+
+class BagReplay:
+    """Feed it the inputs in order (:meth:`feed`), then :meth:`finish`; every output goes to ``emit``."""
+
+    def __init__(self, config: ReplayConfig, emit: Callable[[Event], None],
+                 static_frames: Iterable[Tuple[str, str, Tuple[float, float, float, float]]] = ()) -> None:
+        self.config = config
+        self.emit = emit
+        self.pipeline = DrivePipeline(config.orientation, config.control)
+        self.mount = ImuMount(config.mount)
+        for parent, child, rotation in static_frames:
+            self.mount.frames.add(parent, child, rotation)
+        self.read: Counter = Counter()
+        self.dropped: Dict[str, Counter] = {}
+        self.outputs: Dict[str, int] = {}
+        self.series = Series()
+        self.stamps_back = 0
+        self.yaw_wraps = 0
+        self.first_ns: Optional[int] = None
+        self.last_ns: Optional[int] = None
+        self._ticks = 0
+        self._next_tick_ns: Optional[int] = None
+        self._last_imu_stamp: Optional[int] = None
+        self._last_yaw: Optional[float] = None
+        self._segments: List[Dict[str, Any]] = []
+        self._segment_count = 0
+        self._phase_ticks: Counter = Counter()
+        self._max_angular = 0.0
+        self._max_lateral = 0.0
+        self._last_state: Optional[Tuple[float, float]] = None   # (lateral m, distance m)
+        self._handlers = {"imu": self._on_imu, "cmd": self._on_cmd, "odom": self._on_odom, "e_stop": self._on_e_stop}
+
+    # -- inputs ------------------------------------------------------------------------------------------
+    def feed(self, message: Any) -> None:
+        """One input (an InputMessage): the control ticks due before it, then the message itself."""
+        if self.first_ns is None:
+            self.first_ns = message.time_ns
+        self._tick_until(message.time_ns, inclusive=False)
+        self.last_ns = message.time_ns
+        self.read[message.kind] += 1
+        self._handlers[message.kind](message)
+
+    def count_dropped(self, kind: str, reason: str, count: int = 1, fed: bool = True) -> None:
+        """Messages of ``kind`` dropped for ``reason``; ``fed`` False: dropped by the reader before
+        :meth:`feed` (undecodable), and read all the same."""
+        if count:
+            self.dropped.setdefault(kind, Counter())[reason] += count
+            if not fed:
+                self.read[kind] += count
+
+    def _on_imu(self, message: Any) -> None:
+        values = message.values
+        now = message.time
+        stamp = message.stamp_ns if message.stamp_ns is not None else message.time_ns
+        if self._last_imu_stamp is not None and stamp < self._last_imu_stamp:
+            self.stamps_back += 1
+        self._last_imu_stamp = stamp
+        orientation = self.mount.to_base(message.frame, values[:4])
+        if orientation is None:
+            self.count_dropped("imu", NO_TRANSFORM)
+            return
+        result = self.pipeline.on_imu(*orientation, values[4], now)
+        if result is None:
+            self.count_dropped("imu", self.pipeline.orientation.last_rejected)
+            return
+        if result.yaw_initial_captured:
+            self._publish(Event(now, "yaw_initial", (result.yaw_initial,), time_ns=message.time_ns))
+        yaw = result.yaw
+        self._publish(Event(now, "euler", (result.roll, result.pitch, yaw), frame=self.mount.base_frame,
+                            time_ns=message.time_ns, stamp_ns=stamp))
+        if self._last_yaw is not None and abs(yaw - self._last_yaw) > math.pi:
+            self.yaw_wraps += 1
+        self._last_yaw = yaw
+        s = self.series
+        s.euler_time.append((message.time_ns - self.first_ns) / 1e9)
+        s.yaw.append(yaw)
+        s.yaw_initial.append(result.yaw_initial)
+
+    def _on_cmd(self, message: Any) -> None:
+        if not self.pipeline.on_cmd_vel(message.values[0], message.values[1], message.time):
+            self.count_dropped("cmd", NON_FINITE)
+
+    def _on_odom(self, message: Any) -> None:
+        x, y, qx, qy, qz, qw = message.values
+        if not is_finite(*message.values):
+            self.count_dropped("odom", NON_FINITE)
+            return
+        yaw = yaw_from_quaternion(qx, qy, qz, qw) if (qx, qy, qz, qw) != (0.0, 0.0, 0.0, 0.0) else None
+        self.pipeline.on_odom(x, y, message.time, yaw)
+
+    def _on_e_stop(self, message: Any) -> None:
+        self.pipeline.on_e_stop(bool(message.values[0]))
+
+    # -- control2's timer --------------------------------------------------------------------------------
+    def _tick_time_ns(self, index: int) -> int:
+        assert self.first_ns is not None
+        return self.first_ns + int(round(index * 1e9 / self.config.control.rate))
+
+    def _tick_until(self, time_ns: int, inclusive: bool) -> None:
+        while True:
+            tick_ns = self._next_tick_ns
+            if tick_ns is None:
+                tick_ns = self._next_tick_ns = self._tick_time_ns(self._ticks)
+            if tick_ns > time_ns or (tick_ns == time_ns and not inclusive):
+                return
+            self._ticks += 1
+            self._next_tick_ns = None
+            self._tick(tick_ns)
+
+    def _tick(self, tick_ns: int) -> None:
+        now = tick_ns / 1e9
+        out = self.pipeline.tick(now)
+        if not out.publish:
+            return
+        self._publish(Event(now, "state", (out.linear, out.angular, out.yaw_error, out.lateral_offset, out.distance),
+                            out.phase, reason=out.stop_reason, time_ns=tick_ns))
+        self._publish(Event(now, "cmd_vel", (out.linear, out.angular), time_ns=tick_ns))
+        phase = out.phase if not out.stop_reason else out.phase + " (" + out.stop_reason + ")"
+        since = (tick_ns - self.first_ns) / 1e9   # type: ignore[operator]   # set by the first feed
+        self._phase_ticks[phase] += 1
+        if self._segments and self._segments[-1]["phase"] == phase:
+            self._segments[-1]["ticks"] += 1
+        else:
+            self._segment_count += 1
+            if len(self._segments) < MAX_SEGMENTS:
+                self._segments.append({"phase": phase, "start": since, "ticks": 1})
+        self._max_angular = max(self._max_angular, abs(out.angular))
+        self._max_lateral = max(self._max_lateral, abs(out.lateral_offset))
+        self._last_state = (out.lateral_offset, out.distance)
+        s = self.series
+        s.tick_time.append(since)
+        s.angular.append(out.angular)
+        s.lateral.append(out.lateral_offset)
+        s.phase.append(out.phase)
+
+    def _publish(self, event: Event) -> None:
+        outputs = self.outputs
+        outputs[event.kind] = outputs.get(event.kind, 0) + 1
+        self.emit(event)
+
+    def _since_start(self, time_ns: int) -> float:
+        assert self.first_ns is not None
+        return (time_ns - self.first_ns) / 1e9
+
+    # -- the end -----------------------------------------------------------------------------------------
+    def finish(self) -> None:
+        """The ticks up to the last input's instant."""
+        if self.last_ns is not None:
+            self._tick_until(self.last_ns, inclusive=True)
+
+    def summary(self) -> Dict[str, Any]:
+        """What the replay did, as summary.json holds it (times in s, angles in rad, distances in m)."""
+        period = 1.0 / self.config.control.rate
+        messages = {}
+        for kind in sorted(set(self.read) | set(self.dropped)):
+            dropped = self.dropped.get(kind, Counter())
+            messages[kind] = {"read": self.read[kind], "used": self.read[kind] - sum(dropped.values()),
+                              "dropped": dict(sorted(dropped.items()))}
+        yaw = self.series.yaw
+        lateral, distance = self._last_state if self._last_state is not None else (0.0, 0.0)
+        duration = 0.0 if self.first_ns is None or self.last_ns is None else (self.last_ns - self.first_ns) / 1e9
+        return {
+            "duration": duration,
+            "messages": messages,
+            "imu_stamps_back": self.stamps_back,
+            "yaw": {"min": min(yaw) if yaw else None, "max": max(yaw) if yaw else None, "wraps": self.yaw_wraps,
+                    "initial": self.series.yaw_initial[0] if yaw else None},
+            "phases": {phase: round(ticks * period, 9) for phase, ticks in sorted(self._phase_ticks.items())},
+            "phase_segments": [{"phase": s["phase"], "start": s["start"], "duration": round(s["ticks"] * period, 9)}
+                               for s in self._segments],
+            "phase_segments_total": self._segment_count,
+            "max_abs_angular": self._max_angular,
+            "lateral_offset": {"final": lateral, "max_abs": self._max_lateral},
+            "distance": distance,
+            "outputs": dict(sorted(self.outputs.items())),
+            "parameters": self.config.as_dict(),
+        }
