@@ -28,6 +28,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_msgs</depend>
+  <exec_depend>visualization_msgs</exec_depend>
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>actionlib</exec_depend>
@@ -35,6 +36,8 @@
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>diagnostic_updater</exec_depend>
   <exec_depend>dynamic_reconfigure</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <build_depend>angles</build_depend>
   <exec_depend>angles</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-numpy</exec_depend>
@@ -50,6 +53,8 @@
   <test_depend>rostest</test_depend>
   <test_depend>tf</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>xvfb</test_depend>
+  <test_depend>scrot</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>
 

@@ -21,6 +21,8 @@
   <arg name="sensor_timeout" default="0.2"/>
   <arg name="synchronous_publish" default="false" doc="true only where no subscriber can block (README)"/>
   <arg name="config" default="$(find dynamic_drive)/config/control2.yaml" doc="YAML with the remaining gains"/>
+  <arg name="rviz" default="false" doc="true: rviz with rviz/dynamic_drive.rviz (the robot's own bringup loads robot_description)"/>
+  <arg name="rviz_fixed_frame" default="odom" doc="rviz's fixed frame: where control2's line and path live (odometry's frame)"/>
   <arg name="launch_prefix" default="" doc="prefix of both nodes' command lines (sim.launch: chrt --batch 0 when flat out)"/>
 
   <!-- numpy (imported by every rospy node through genpy) starts an OpenBLAS thread per core that these
@@ -54,4 +56,7 @@
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
   </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" required="false"
+        args="-d $(find dynamic_drive)/rviz/dynamic_drive.rviz -f $(arg rviz_fixed_frame)"/>
 </launch>

@@ -23,6 +23,7 @@
   <arg name="cmd_vel_topic" default="/cmd_vel" doc="twist_mux's external input"/>
   <arg name="cmd_vel_watch_topic" default="/husky_velocity_controller/cmd_vel" doc="twist_mux's output"/>
   <arg name="e_stop_topic" default="/e_stop" doc="twist_mux's lock"/>
+  <arg name="rviz" default="false" doc="true: rviz with the robot (husky_description's robot_description), the line and the path"/>
 
   <include file="$(find dynamic_drive)/launch/control.launch">
     <arg name="mode" value="$(arg mode)"/>
@@ -39,5 +40,6 @@
     <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>
     <arg name="cmd_vel_watch_topic" value="$(arg cmd_vel_watch_topic)"/>
     <arg name="e_stop_topic" value="$(arg e_stop_topic)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
   </include>
 </launch>

@@ -7,7 +7,8 @@
   <arg name="location" default="" doc="start location of the world (empty: its first)"/>
   <arg name="start_pose" default="" doc="x,y,yaw to start from instead of the location's pose (its run stays)"/>
   <arg name="robot" default="husky" doc="husky | turtlebot3 | tracked"/>
-  <arg name="gui" default="false"/>
+  <arg name="gui" default="false" doc="the pybullet window"/>
+  <arg name="rviz" default="false" doc="rviz: the robot model, TF, the terrain, control2's line and path, the IMU's frame"/>
   <arg name="real_time_factor" default="1.0" doc="1 = real time, 0 = as fast as possible"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing: euler_angles + control2 (Code); teleop: a constant cmd_vel"/>
@@ -106,6 +107,14 @@
       <param name="deadband" value="$(arg deadband)"/>
       <param name="synchronous_publish" value="true"/>
     </node>
+  </group>
+
+  <!-- rviz: the robot's model (the simulator's own URDF) through robot_state_publisher; the simulator owns
+       world -> odom -> base_link and the sensors' mounts. -->
+  <group if="$(arg rviz)">
+    <param name="robot_description" textfile="$(find dynamic_drive)/urdf/$(arg robot).urdf"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+    <node pkg="rviz" type="rviz" name="rviz" required="false" args="-d $(find dynamic_drive)/rviz/dynamic_drive.rviz"/>
   </group>
 
   <node if="$(eval arg('record') != '')" pkg="rosbag" type="record" name="record" output="log"

@@ -40,3 +40,17 @@ def test_the_mount_turns_other_frames_and_passes_the_base_and_bad_input_on():
     mount.frames.add("base_link", "imu_link", quarter)
     assert euler_from_quaternion(mount.to_base("/imu_link", quarter))[2] == pytest.approx(0.0, abs=1e-12)
     assert mount.to_base("imu_link", nan) is nan                # the orientation core counts it
+
+
+def test_world_to_odom_makes_world_odom_base_the_true_pose():
+    from dynamic_drive.frames import odom_in_world
+    from dynamic_drive.geometry import quat_multiply, rotate
+
+    truth_xyz, truth_q = (12.0, -3.0, 0.4), tuple(quaternion_from_euler(0.05, -0.1, 1.2))
+    odom_x, odom_y, odom_yaw = 11.5, -2.0, 1.1           # wheel odometry has drifted
+    translation, rotation = odom_in_world(truth_xyz, truth_q, odom_x, odom_y, odom_yaw)
+    odom_q = tuple(quaternion_from_euler(0.0, 0.0, odom_yaw))
+    composed_q = quat_multiply(rotation, odom_q)
+    composed_xyz = [t + r for t, r in zip(translation, rotate(rotation, (odom_x, odom_y, 0.0)))]
+    assert composed_xyz == pytest.approx(truth_xyz, abs=1e-12)
+    assert euler_from_quaternion(composed_q) == pytest.approx(euler_from_quaternion(truth_q), abs=1e-12)

@@ -322,3 +322,17 @@ def test_an_unlimited_drive_is_for_enable_only():
     assert "NaN or infinite" in ctrl.start(DriveRequest(distance=math.inf), 0.0)
     assert ctrl.start(DriveRequest(distance=math.inf), 0.0, unlimited=True) == ""
     assert ctrl.step(0.0).linear == 0.5
+
+
+def test_the_drawn_line_is_the_drives_from_its_start_and_none_when_idle():
+    from dynamic_drive.heading_control import DriveRequest, StraightLineController
+
+    core = StraightLineController()
+    assert core.line() is None
+    core.on_euler(0.0, 0.0, 0.3, 0.0)
+    core.on_odom(5.0, 6.0, 0.0, 0.3)
+    assert core.start(DriveRequest(12.0, speed=-0.4), 0.0) == ""
+    (origin, direction, length) = core.line()
+    assert origin == (5.0, 6.0) and direction == pytest.approx(0.3) and length == -12.0
+    core.stop("cancelled", 0.1)
+    assert core.line() is None

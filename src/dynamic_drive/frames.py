@@ -8,7 +8,7 @@ import math
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
-from dynamic_drive.geometry import Quat, quat_conjugate, quat_multiply
+from dynamic_drive.geometry import Quat, quat_conjugate, quat_multiply, rotate
 from dynamic_drive.params import param
 
 MAX_DEPTH = 32   # frames between a sensor and the base; a longer chain is taken for a loop
@@ -81,3 +81,13 @@ class ImuMount:
         if not all(math.isfinite(c) for c in orientation):
             return orientation
         return imu_to_base(orientation, mount)
+
+
+def odom_in_world(base_xyz: Tuple[float, float, float], base_in_world: Quat, odom_x: float, odom_y: float,
+                  odom_yaw: float) -> Tuple[Tuple[float, float, float], Quat]:
+    """world -> odom (translation m, rotation) such that world -> odom -> base_link is the base's true pose,
+    given its pose in odom (planar wheel odometry): what a localisation publishes, as REP-105 has it."""
+    odom_rotation = (0.0, 0.0, math.sin(odom_yaw / 2.0), math.cos(odom_yaw / 2.0))
+    rotation = quat_multiply(base_in_world, quat_conjugate(odom_rotation))
+    offset = rotate(rotation, (odom_x, odom_y, 0.0))
+    return (base_xyz[0] - offset[0], base_xyz[1] - offset[1], base_xyz[2] - offset[2]), rotation

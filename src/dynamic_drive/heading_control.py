@@ -271,6 +271,16 @@ class StraightLineController:
             _, distance, lateral = self._progress(now)
             self._end(reason, (distance, lateral), now)
 
+    def line(self) -> Optional[Tuple[Tuple[float, float], float, float]]:
+        """The line being driven, for drawing: (its start (m, odom frame), its direction (rad, odom frame), the
+        distance to drive along it (m; negative in reverse; 0 unlimited)), or None when not driving or before
+        odometry gave its start (and once its distance is reached)."""
+        if self.state != DRIVING or self.finished or self._origin is None or self._yaw_initial is None:
+            return None
+        direction = self._yaw_initial if self._line_direction is None else self._line_direction
+        target = self._target_distance()
+        return self._origin, direction, (target if math.isfinite(target) else 0.0) * _sign(self._speed())
+
     def take_end(self) -> Optional[DriveEnd]:
         """The end of the last drive, once (the node reports it as the goal's result)."""
         end, self.last_end = self.last_end, None

@@ -9,7 +9,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 from dynamic_drive.campaign.grid import rates_text
 from dynamic_drive.campaign.results import RunSummary, atomic_write, finite_mean, load_summary
 from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS_TABLE
-from dynamic_drive.campaign.validation import validation_markdown, validation_rows
+from dynamic_drive.campaign.validation import plot_validation, validation_markdown, validation_rows
 from dynamic_drive.heading_control import CONTROL_MODES
 from dynamic_drive.teleop import TELEOP
 
@@ -238,8 +238,10 @@ def write_report(out_dir: str, runs: Optional[List[RunSummary]] = None) -> str:
     tables = tables_markdown(runs)
     with atomic_write(os.path.join(out_dir, "tables.md")) as handle:
         handle.write("# {}\n\n{}".format(header, tables))
-    if validation_rows(runs):
+    cells = validation_rows(runs)
+    if cells:
         with atomic_write(os.path.join(out_dir, "validation.md")) as handle:
             handle.write("# Against the thesis's Tables 6-9: {}\n\n{}\n".format(header, validation_markdown(runs)))
+        plot_validation(cells, os.path.join(out_dir, "validation.png"))
     plot_runs(runs, out_dir, load_world)
     return tables

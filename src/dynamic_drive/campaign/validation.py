@@ -6,6 +6,7 @@ y only (the runs are "approximately 50 meters" along x), so its distance between
 expected" was computed as ``tan(yaw)`` with the yaw taken in degrees, which both readings below show.
 """
 import math
+import os
 import statistics
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
@@ -137,3 +138,36 @@ def validation_markdown(runs: Sequence[RunSummary]) -> str:
                      for mode in (THESIS_CODE_MODE,) + OTHER_MODES + (TELEOP,)]
             out.append("| {} | {:g} | {} |".format(location, speed, " | ".join(cells)))
     return "\n".join(out)
+
+
+def plot_validation(cells: Sequence[Cell], path: str) -> None:
+    """validation.png: our final lateral deviation against the thesis's, one point per cell (Code and Teleop
+    columns, a colour per location), with the line where they would be equal."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axis = plt.subplots(figsize=(6.5, 6.0))
+    colours = dict(zip(THESIS_LOCATIONS, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
+    for cell in cells:
+        axis.scatter(cell.thesis_lateral, cell.lateral, color=colours.get(cell.location, "gray"),
+                     marker="o" if cell.column == CODE else "^", s=45)
+    values = [v for c in cells for v in (c.thesis_lateral, c.lateral)] or [0.0, 1.0]
+    low, high = min(values) - 0.5, max(values) + 0.5
+    axis.plot([low, high], [low, high], color="black", lw=0.8, ls="--", label="ours = thesis")
+    for location, colour in colours.items():
+        axis.scatter([], [], color=colour, label=location)
+    axis.scatter([], [], color="gray", marker="o", label="Code (listing)")
+    axis.scatter([], [], color="gray", marker="^", label="Teleop")
+    axis.set_xlim(low, high)
+    axis.set_ylim(low, high)
+    axis.set_aspect("equal")
+    axis.set_xlabel("thesis: final lateral deviation, m")
+    axis.set_ylabel("ours: final lateral deviation (mean), m")
+    axis.grid(alpha=0.3)
+    axis.legend(fontsize=8, loc="upper left")
+    figure.tight_layout()
+    partial = path + ".partial.png"
+    figure.savefig(partial, dpi=90)
+    plt.close(figure)
+    os.replace(partial, path)

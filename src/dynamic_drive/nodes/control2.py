@@ -5,7 +5,9 @@ Subscribes ``euler_angles`` (dynamic_drive/EulerAngles), ``yaw_initial`` (std_ms
 to drive: action ``~drive`` (dynamic_drive/DriveStraight), service ``~enable`` (std_srvs/SetBool), or
 ``~autostart``. While driving it publishes ``cmd_vel`` (geometry_msgs/Twist) and ``~state``
 (dynamic_drive/ControllerState) on a rospy.Timer at ``~rate``; after every stop, zero Twists for
-``~stop_hold``, then nothing. Health on /diagnostics; live changes through dynamic_reconfigure. All the logic is
+``~stop_hold``, then nothing. For rviz, in odometry's frame: ``~line`` (visualization_msgs/Marker, latched: the
+line being driven, deleted when the drive ends) and ``~path`` (nav_msgs/Path: the positions driven along it,
+10 per metre at most). Health on /diagnostics; live changes through dynamic_reconfigure. All the logic is
 in :mod:`dynamic_drive.heading_control`.
 """
 import math
@@ -24,10 +26,11 @@ import actionlib
 import diagnostic_msgs.msg
 import diagnostic_updater
 from dynamic_reconfigure.server import Server as ReconfigureServer  # after the lines above
-from geometry_msgs.msg import Twist
-from nav_msgs.msg import Odometry
+from geometry_msgs.msg import Point, PoseStamped, Twist
+from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Bool, Float64
 from std_srvs.srv import SetBool, SetBoolRequest, SetBoolResponse
+from visualization_msgs.msg import Marker
 
 from dynamic_drive.cfg import Control2Config
 from dynamic_drive.geometry import yaw_from_quaternion
@@ -40,6 +43,7 @@ from dynamic_drive.heading_control import (
     DriveRequest,
     StraightLineController,
 )
+from dynamic_drive.markers import PathDecimator, line_points
 from dynamic_drive.msg import (
     ControllerState,
     DriveStraightAction,
@@ -51,6 +55,7 @@ from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, 
 from dynamic_drive.params import ParameterError
 
 CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in table order
+LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
 class Control2Node:
@@ -67,6 +72,14 @@ class Control2Node:
         synchronous = load_config(PublishConfig).synchronous_publish
         self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
         self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
+        self.line_pub = rospy.Publisher("~line", Marker, queue_size=1, latch=True)
+        self.path_pub = rospy.Publisher("~path", Path, queue_size=1)
+        self.drawn_line: Optional[tuple] = None
+        self.path = PathDecimator()
+        self.path_changed = False
+        self.path_published = -math.inf
+        self.odom_frame = "odom"
+        self.odom_z = 0.0   # m: the line is drawn at the height odometry had when it was drawn
         rospy.Subscriber("yaw_initial", Float64, self._on_yaw_initial, queue_size=1)
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
@@ -105,6 +118,10 @@ class Control2Node:
         with self.lock:
             self.core.on_odom(p.x, p.y, now, yaw)
             self.input_time["odom"] = now
+            self.odom_frame = msg.header.frame_id or self.odom_frame
+            self.odom_z = p.z if math.isfinite(p.z) else 0.0
+            if self.drawn_line is not None and self.path.add(p.x, p.y, p.z):
+                self.path_changed = True
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:
@@ -180,8 +197,10 @@ class Control2Node:
             rejected = self.core.rejected_inputs
             end = self.core.take_end()
             goal, self.goal = self.goal, (None if end is not None else self.goal)
+            line = self.core.line()
         if out.publish:
             self._publish(out)
+        self._draw(line)
         if goal is not None:
             if end is None:
                 goal.publish_feedback(DriveStraightFeedback(distance=out.distance, lateral_offset=out.lateral_offset,
@@ -213,6 +232,43 @@ class Control2Node:
         state.yaw_error, state.lateral_offset, state.distance = out.yaw_error, out.lateral_offset, out.distance
         state.linear, state.angular = out.linear, out.angular
         self.state_pub.publish(state)
+
+    def _draw(self, line: Optional[tuple]) -> None:
+        """~line when the line changes (a new drive, its start from odometry, its end); ~path at most twice a
+        second while it grows."""
+        now = rospy.get_time()
+        if line != self.drawn_line:
+            marker = Marker()
+            marker.header.stamp, marker.header.frame_id = rospy.Time.now(), self.odom_frame
+            marker.ns, marker.id, marker.type = "control2_line", 0, Marker.LINE_STRIP
+            if line is None:
+                marker.action = Marker.DELETE
+            else:
+                origin, direction, length = line
+                for x, y, z in line_points(origin, direction, length, self.odom_z):
+                    marker.points.append(Point(x, y, z))
+                marker.action, marker.scale.x = Marker.ADD, 0.05
+                marker.color.r, marker.color.g, marker.color.b, marker.color.a = LINE_COLOUR
+                marker.pose.orientation.w = 1.0
+            self.line_pub.publish(marker)
+            with self.lock:
+                self.drawn_line = line
+                if line is not None:
+                    self.path.clear()
+        if self.path_changed and (now - self.path_published >= 0.5 or now < self.path_published):
+            path = Path()
+            path.header.stamp, path.header.frame_id = rospy.Time.now(), self.odom_frame
+            with self.lock:
+                points = list(self.path.points)
+                self.path_changed = False
+            for x, y, z in points:
+                pose = PoseStamped()
+                pose.header = path.header
+                pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = x, y, z
+                pose.pose.orientation.w = 1.0
+                path.poses.append(pose)
+            self.path_pub.publish(path)
+            self.path_published = now
 
     def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
         now = rospy.get_time()

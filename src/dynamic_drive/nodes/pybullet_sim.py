@@ -2,7 +2,10 @@
 
 Publishes (relative names, as the real Husky's): ``imu/data`` (sensor_msgs/Imu), ``odometry/ground_truth``
 and ``husky_velocity_controller/odom`` (nav_msgs/Odometry), ``navsat/fix`` (sensor_msgs/NavSatFix), ``/tf``
-(odom -> base_link from wheel odometry), ``/tf_static`` (base_link -> imu_link, latched), ``/clock``;
+(world -> odom, so that world -> base_link is the true pose, and odom -> base_link from wheel odometry),
+``/tf_static`` (base_link -> imu_link and navsat_link, latched), ``/clock``; for rviz, ``~terrain``
+(visualization_msgs/Marker, latched, frame world: the ground the robot collides with, built when first
+subscribed);
 ``~start_pose`` (geometry_msgs/PoseStamped, latched).
 Subscribes ``cmd_vel`` (geometry_msgs/Twist). All physics is in :mod:`dynamic_drive.simulation.world`.
 If the robot drives off the edge of a heightfield world, the node logs an error and exits with status 1.
@@ -17,16 +20,19 @@ import sys
 import threading
 import time
 from dataclasses import dataclass
-from typing import Dict, Optional, Tuple
+from typing import Callable, Dict, Optional, Tuple
 
 import rospy
-from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker
 
+from dynamic_drive.frames import odom_in_world
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate
+from dynamic_drive.markers import terrain_triangles
 from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
@@ -52,6 +58,20 @@ CONFIGS = (SimConfig, PacingConfig, SimOutputConfig)   # every ~parameter of the
 
 
 # Every topic the simulator publishes at its sensors' rates, and its type (~wait_for_subscribers names these).
+TERRAIN_COLOUR = (0.45, 0.55, 0.35, 1.0)   # ~terrain's RGBA: grass
+
+
+class _OnSubscribe(rospy.SubscribeListener):
+    """Calls ``action`` when a subscriber connects (each time; the action decides whether to act)."""
+
+    def __init__(self, action: Callable[[], None]) -> None:
+        super().__init__()
+        self.action = action
+
+    def peer_subscribe(self, topic_name: str, topic_publish: Callable, peer_publish: Callable) -> None:
+        self.action()
+
+
 PUBLISHED_TOPICS = {"/clock": Clock, "imu/data": Imu, "odometry/ground_truth": Odometry,
                     "husky_velocity_controller/odom": Odometry, "navsat/fix": NavSatFix, "/tf": TFMessage}
 
@@ -115,6 +135,9 @@ class PybulletSimNode:
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
         self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
         self._publish_mounts()
+        self.terrain_published = False
+        self.terrain_pub = rospy.Publisher("~terrain", Marker, queue_size=1, latch=True,
+                                           subscriber_listener=_OnSubscribe(self._publish_terrain))
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
         self.sync_topics = [t.strip() for t in pacing.sync_topics.split(",") if t.strip()]
         for topic in self.sync_topics:
@@ -213,14 +236,37 @@ class PybulletSimNode:
 
     def _publish_mounts(self) -> None:
         """/tf_static (latched): the IMU's mount on the robot, fixed and unrotated (what euler_angles needs to
-        turn an imu_link orientation into base_link's)."""
-        mount = TransformStamped()
-        mount.header.stamp = rospy.Time(0)
-        mount.header.frame_id, mount.child_frame_id = self.outputs.base_frame, self.outputs.imu_frame
-        t = mount.transform.translation
-        t.x, t.y, t.z = self.sim.robot.imu_xyz
-        mount.transform.rotation.w = 1.0
-        self.tf_static_pub.publish(TFMessage([mount]))
+        turn an imu_link orientation into base_link's), and the navsat antenna's (its fix is the base's
+        position, so at the base's origin)."""
+        mounts = []
+        for child, xyz in ((self.outputs.imu_frame, self.sim.robot.imu_xyz), ("navsat_link", (0.0, 0.0, 0.0))):
+            mount = TransformStamped()
+            mount.header.stamp = rospy.Time(0)
+            mount.header.frame_id, mount.child_frame_id = self.outputs.base_frame, child
+            t = mount.transform.translation
+            t.x, t.y, t.z = xyz
+            mount.transform.rotation.w = 1.0
+            mounts.append(mount)
+        self.tf_static_pub.publish(TFMessage(mounts))
+
+    def _publish_terrain(self) -> None:
+        """~terrain, once (latched), when rviz first subscribes: a few hundred thousand points take a while."""
+        with self.lock:
+            if self.terrain_published:
+                return
+            self.terrain_published = True
+        terrain = self.sim.terrain
+        triangles = terrain_triangles(terrain.xs, terrain.ys, terrain.heights,
+                                      None if terrain.mesh is None else terrain.mesh.triangles)
+        marker = Marker()
+        marker.header.frame_id = "world"
+        marker.ns, marker.id, marker.type, marker.action = "terrain", 0, Marker.TRIANGLE_LIST, Marker.ADD
+        marker.pose.orientation.w = 1.0
+        marker.scale.x = marker.scale.y = marker.scale.z = 1.0
+        marker.color.r, marker.color.g, marker.color.b, marker.color.a = TERRAIN_COLOUR
+        marker.points = [Point(float(x), float(y), float(z)) for x, y, z in triangles.reshape(-1, 3)]
+        self.terrain_pub.publish(marker)
+        rospy.loginfo("pybullet_sim: ~terrain published (%d triangles)", len(triangles))
 
     def _publish_start_pose(self) -> None:
         pose = PoseStamped()
@@ -348,7 +394,14 @@ class PybulletSimNode:
         transform.child_frame_id = base
         transform.transform.translation.x, transform.transform.translation.y = odom.x, odom.y
         transform.transform.rotation = wp.orientation
-        self.tf_pub.publish(TFMessage([transform]))
+        # world -> odom: the localisation the robot does not have, from ground truth (REP-105).
+        localisation = TransformStamped()
+        localisation.header.stamp, localisation.header.frame_id = wheel.header.stamp, "world"
+        localisation.child_frame_id = self.outputs.odom_frame
+        (tx, ty, tz), (qx, qy, qz, qw) = odom_in_world((x, y, z), q, odom.x, odom.y, odom.yaw)
+        lt, lq = localisation.transform.translation, localisation.transform.rotation
+        lt.x, lt.y, lt.z, lq.x, lq.y, lq.z, lq.w = tx, ty, tz, qx, qy, qz, qw
+        self.tf_pub.publish(TFMessage([localisation, transform]))
 
     def _publish_navsat(self, now: float) -> None:
         (x, y, z), _ = self.sim.pose()

@@ -91,6 +91,9 @@ def _quiet_stdout():
         os.close(saved)
 
 
+GUI_CAMERA_STEPS = 24   # physics steps between moves of the window's camera (10 a second at 240 Hz)
+
+
 class Simulation:
     """One robot on one terrain. Call :meth:`set_cmd_vel` whenever a command arrives, :meth:`step` to advance."""
 
@@ -119,6 +122,8 @@ class Simulation:
             self.client = bullet_client.BulletClient(connection_mode=pybullet.GUI if config.gui else pybullet.DIRECT)
         c = self.client
         self.cid = c._client   # hot paths call pybullet directly: BulletClient's __getattr__ is slow per call
+        if config.gui:
+            c.configureDebugVisualizer(c.COV_ENABLE_GUI, 0)   # the 3D view alone, without pybullet's side panels
         c.resetSimulation()
         c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=config.solver_iterations,
                                     deterministicOverlappingPairs=1, contactBreakingThreshold=config.contact_threshold)
@@ -219,6 +224,12 @@ class Simulation:
                                        flags=c.URDF_USE_INERTIA_FROM_FILE | c.URDF_MERGE_FIXED_LINKS)
         c.changeDynamics(self.robot_id, -1, lateralFriction=0.0, rollingFriction=0.0, spinningFriction=0.0,
                          linearDamping=0.0, angularDamping=0.0)
+        if self.config.gui:
+            # Merged links keep one material for all their shapes (the wheels' black): the chassis box is
+            # painted back in the URDF's yellow, for the window only.
+            for index, shape in enumerate(c.getVisualShapeData(self.robot_id)):
+                if shape[1] == -1 and shape[2] == c.GEOM_BOX:
+                    c.changeVisualShape(self.robot_id, -1, shapeIndex=index, rgbaColor=[0.9, 0.75, 0.1, 1.0])
         # pybullet reports the base's centre of mass; base_link is offset from it by the inertial origin.
         self._com_in_base = tuple(c.getDynamicsInfo(self.robot_id, -1)[3])
         self._wheels = [(1 if y > 0 else -1, x, y) for _, x, y in spec.wheels()]
@@ -318,6 +329,15 @@ class Simulation:
             self.odometry.update(left, right, self.dt)
             self.steps += 1
             self.time = self.steps * self.dt
+            if self.config.gui and self.steps % GUI_CAMERA_STEPS == 0:
+                self._follow_with_camera()
+
+    def _follow_with_camera(self) -> None:
+        """The window's camera behind and above the robot (the window only; the physics does not see it)."""
+        (x, y, z), q = self.pose()
+        yaw = math.degrees(math.atan2(2.0 * (q[3] * q[2] + q[0] * q[1]), 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2])))
+        pybullet.resetDebugVisualizerCamera(cameraDistance=4.0, cameraYaw=yaw - 90.0 - 35.0, cameraPitch=-30.0,
+                                            cameraTargetPosition=[x, y, z], physicsClientId=self.cid)
 
     # -- state ---------------------------------------------------------------------------------------------
     def pose(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float, float]]:
