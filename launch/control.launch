@@ -21,6 +21,7 @@
   <arg name="sensor_timeout" default="0.2"/>
   <arg name="synchronous_publish" default="false" doc="true only where no subscriber can block (README)"/>
   <arg name="config" default="$(find dynamic_drive)/config/control2.yaml" doc="YAML with the remaining gains"/>
+  <arg name="lockstep" default="false" doc="with a simulator in lockstep (sim.launch lockstep:=true)"/>
   <arg name="rviz" default="false" doc="true: rviz with rviz/dynamic_drive.rviz (the robot's own bringup loads robot_description)"/>
   <arg name="rviz_fixed_frame" default="odom" doc="rviz's fixed frame: where control2's line and path live (odometry's frame)"/>
   <arg name="launch_prefix" default="" doc="prefix of both nodes' command lines (sim.launch: chrt --batch 0 when flat out)"/>
@@ -55,6 +56,7 @@
     <param name="max_angular" value="$(arg max_angular)"/>
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" required="false"

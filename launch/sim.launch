@@ -27,10 +27,12 @@
   <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
   <arg name="sensor_timeout" default="0.5" doc="control2's stale-input stop, sim s (control.launch: 0.2; flat out
        at 20x real time, 0.2 s of sim time is 10 ms of wall time: a scheduling hiccup)"/>
+  <arg name="lockstep" default="false" doc="true: the simulator and the driving node (control2 or Teleop) advance in lockstep, each tick's command before the next step: the same seed gives the same run (needs imu_rate = odom_rate = clock_rate = control_rate)"/>
   <arg name="sync_topics" default="euler_angles" doc="stamped topics the simulator waits for when it runs ahead"/>
   <arg name="max_lag" default="0.1" doc="sim s the simulator may run ahead of cmd_vel and sync_topics"/>
   <arg name="start_timeout" default="10.0" doc="wall s to hold t = 0 until the nodes (and the recorder) are connected"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
+  <arg name="trajectory_file" default="" doc="CSV the simulator writes the ground truth to at the end (empty = none)"/>
   <arg name="yaw_rate_bias" default="0.0" doc="rad/s of track difference added to the robot's own (docs/simulator.md)"/>
   <arg name="traction_asymmetry" default="0.0"/>
   <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
@@ -65,6 +67,9 @@
     <param name="sync_topics" value="$(arg sync_topics)"/>
     <param name="max_lag" value="$(arg max_lag)"/>
     <param name="start_timeout" value="$(arg start_timeout)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_rate" value="$(arg control_rate)"/>
+    <param name="trajectory_file" value="$(arg trajectory_file)"/>
     <!-- imu/data: euler_angles; ground truth: control2, or the Teleop node when it drives a distance; each plus
          rosbag record if recording -->
     <param name="wait_for_subscribers" value="$(eval 'imu/data:{},odometry/ground_truth:{}'.format(
@@ -91,6 +96,7 @@
     <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <arg name="synchronous_publish" value="true"/>
     <arg name="launch_prefix" value="$(arg node_launch_prefix)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
   </include>
 
   <group if="$(eval arg('mode') == 'teleop')">
@@ -99,6 +105,9 @@
       <param name="speed" value="$(arg speed)"/>
       <param name="duration" value="$(arg teleop_duration)"/>
       <param name="distance" value="$(arg distance)"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
+      <!-- in lockstep the Teleop ticks with the simulator at the control rate -->
+      <param if="$(arg lockstep)" name="rate" value="$(arg control_rate)"/>
       <remap from="odom" to="odometry/ground_truth"/>
     </node>
     <!-- euler_angles runs in Teleop too, so both kinds of run record the same topics. -->

@@ -51,6 +51,9 @@ def main(argv: Optional[List[str]] = None) -> int:
                         help="run at the nodes' default message rates ({}) instead of the campaign's ({})".format(
                             rates_text(NODE_DEFAULT_RATES), rates_text(CAMPAIGN_RATES)))
     parser.add_argument("--keep-logs", action="store_true", help="keep roslaunch logs of successful runs")
+    parser.add_argument("--free-running", action="store_true",
+                        help="the simulator flat out without the lockstep handshake (faster; the same seed no longer "
+                             "gives the same run)")
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error("--jobs must be >= 1")
@@ -63,7 +66,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         specs = [s for s in specs if s.location in wanted]
     out_dir = os.path.abspath(args.out)
     rates = NODE_DEFAULT_RATES if args.node_rates else CAMPAIGN_RATES
-    runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates)
+    runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates, lockstep=not args.free_running)
     results: List[Optional[RunSummary]] = [None] * len(specs)
     started = time.monotonic()
     from tqdm import tqdm
@@ -88,7 +91,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     wall = time.monotonic() - started
     with atomic_write(os.path.join(out_dir, "campaign.json")) as handle:
         json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
-                   "rates": rates, "only": args.only, "runs": len(runs), "failed": sum(1 for r in runs if r.error),
+                   "rates": rates, "lockstep": not args.free_running, "only": args.only, "runs": len(runs),
+                   "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
     print(write_report(out_dir, runs))
     print("{} runs ({} failed) in {:.0f} s wall (to the last bag read); summary, tables and plots in {}".format(

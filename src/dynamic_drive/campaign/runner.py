@@ -18,6 +18,22 @@ from dynamic_drive.campaign.results import RunSummary, summarise
 from dynamic_drive.geometry import Line, yaw_from_quaternion
 
 
+def read_trajectory_file(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
+    """Ground-truth samples (t, x, y, yaw) and the start pose of the simulator's ~trajectory_file: every sample
+    (rosbag record may lose some flat out), the same in every lockstep run."""
+    samples = []
+    start = None
+    with open(path) as handle:
+        next(handle)   # the header
+        for line in handle:
+            t, x, y, yaw = (float(v) for v in line.split(","))
+            if start is None and t != t:   # the start pose's row, t = nan
+                start = (x, y, yaw)
+            else:
+                samples.append((t, x, y, yaw))
+    return samples, start
+
+
 def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
     """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag."""
     import rosbag  # ROS's own reader: the bags are written by rosbag record
@@ -40,7 +56,7 @@ class Runner:
     """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
 
     def __init__(self, out_dir: str, rtf: float, keep_logs: bool = False,
-                 rates: Optional[Dict[str, float]] = None) -> None:
+                 rates: Optional[Dict[str, float]] = None, lockstep: bool = True) -> None:
         self.out_dir = out_dir
         self.bag_dir = os.path.join(out_dir, "bags")
         self.log_dir = os.path.join(out_dir, "logs")
@@ -49,6 +65,7 @@ class Runner:
         self.rtf = rtf
         self.rates = dict(CAMPAIGN_RATES if rates is None else rates)
         self.keep_logs = keep_logs
+        self.lockstep = lockstep   # the simulator and the driving node in lockstep (simulation.pacing)
         self.processes: Dict[str, subprocess.Popen] = {}
         self.cleanups: List[threading.Thread] = []
         self.lock = threading.Lock()
@@ -61,8 +78,9 @@ class Runner:
             summary.error = "not run (interrupted)"
             return summary
         bag = os.path.join(self.bag_dir, spec.name + ".bag")
+        trajectory = os.path.join(self.bag_dir, spec.name + ".trajectory.csv")
         summary.bag = os.path.relpath(bag, self.out_dir)
-        for stale in (bag, bag + ".active"):
+        for stale in (bag, bag + ".active", trajectory):
             if os.path.exists(stale):
                 os.remove(stale)
         port = free_port()
@@ -76,7 +94,8 @@ class Runner:
                 "mode:=" + spec.driver, "speed:={:.6f}".format(spec.speed), "seed:={}".format(spec.seed),
                 "distance:={:.3f}".format(spec.distance), "end_distance:={:.3f}".format(spec.distance),
                 "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
-                "record:=" + bag]
+                "record:=" + bag, "lockstep:={}".format("true" if self.lockstep else "false"),
+                "trajectory_file:=" + trajectory]
         if spec.start is not None:
             args.append("start_pose:={:.6f},{:.6f},{:.6f}".format(*spec.start))
         args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
@@ -122,7 +141,8 @@ class Runner:
             if not os.path.exists(bag):
                 summary.error = summary.error or "no bag written (see {})".format(log_path)
                 return summary
-            samples, start = read_ground_truth(bag)
+            samples, start = (read_trajectory_file(trajectory) if os.path.exists(trajectory)
+                              else read_ground_truth(bag))
             if start is None:
                 summary.error = summary.error or "bag has no start pose"
                 return summary

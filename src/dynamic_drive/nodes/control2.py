@@ -51,10 +51,20 @@ from dynamic_drive.msg import (
     DriveStraightResult,
     EulerAngles,
 )
-from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.common import (
+    WARN_PERIOD,
+    ClockTicks,
+    LockstepInputs,
+    PublishConfig,
+    load_config,
+    lockstep_hello,
+    make_publisher,
+    publish_stamped_command,
+)
 from dynamic_drive.params import ParameterError
+from dynamic_drive.simulation.pacing import LockstepConfig
 
-CONFIGS = (ControlConfig, PublishConfig)   # every ~parameter of the node, in table order
+CONFIGS = (ControlConfig, PublishConfig, LockstepConfig)   # every ~parameter of the node, in table order
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
@@ -72,6 +82,10 @@ class Control2Node:
         synchronous = load_config(PublishConfig).synchronous_publish
         self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
         self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
+        lockstep = load_config(LockstepConfig)
+        # With ~lockstep, each tick waits for its inputs of that instant and says what it commanded, stamped
+        # (simulation.pacing): the simulator steps on when it has it.
+        self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
         self.line_pub = rospy.Publisher("~line", Marker, queue_size=1, latch=True)
         self.path_pub = rospy.Publisher("~path", Path, queue_size=1)
         self.drawn_line: Optional[tuple] = None
@@ -93,8 +107,11 @@ class Control2Node:
                                              auto_start=False)
         self.action.start()
         rospy.on_shutdown(self._on_shutdown)
-        # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying.
-        self.timer = rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True)
+        # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying. In
+        # lockstep the ticks come from /clock itself, on the simulator's boundaries (nodes.common.ClockTicks).
+        self.stamped_pub = lockstep_hello() if self.lockstep is not None else None
+        self.timer = (ClockTicks(cfg.rate, lambda: self._on_timer(None)) if self.lockstep is not None
+                      else rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True))
         self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.force_update(), reset=True)
         rospy.loginfo("control2: mode %s, speed %.3f m/s, rate %.0f Hz, %s", cfg.mode, cfg.speed, cfg.rate,
                       "driving from the start (autostart), distance {}".format(cfg.distance or "unlimited")
@@ -110,6 +127,8 @@ class Control2Node:
         with self.lock:
             self.core.on_euler(msg.roll, msg.pitch, msg.yaw, now)
             self.input_time["euler_angles"] = now
+        if self.lockstep is not None:
+            self.lockstep.heard("euler_angles", msg.header.stamp.to_sec())
 
     def _on_odom(self, msg: Odometry) -> None:
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -122,6 +141,8 @@ class Control2Node:
             self.odom_z = p.z if math.isfinite(p.z) else 0.0
             if self.drawn_line is not None and self.path.add(p.x, p.y, p.z):
                 self.path_changed = True
+        if self.lockstep is not None:
+            self.lockstep.heard("odom", msg.header.stamp.to_sec())
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:
@@ -191,15 +212,21 @@ class Control2Node:
             goal_handle.set_canceled(DriveStraightResult(stop_reason="preempted"), why)
 
     # -- each tick -----------------------------------------------------------------------------------------
-    def _on_timer(self, _event: rospy.timer.TimerEvent) -> None:
+    def _on_timer(self, _event: Optional[rospy.timer.TimerEvent]) -> None:
+        now = rospy.get_time()
+        if self.lockstep is not None:
+            self.lockstep.wait(now, ("euler_angles", "odom"))
         with self.lock:
-            out = self.core.step(rospy.get_time())
+            out = self.core.step(now)
             rejected = self.core.rejected_inputs
             end = self.core.take_end()
             goal, self.goal = self.goal, (None if end is not None else self.goal)
             line = self.core.line()
         if out.publish:
             self._publish(out)
+        if self.stamped_pub is not None:   # every tick, idle or not: the lockstep simulator waits for it
+            publish_stamped_command(self.stamped_pub, out.linear if out.publish else 0.0,
+                                    out.angular if out.publish else 0.0, rospy.Time.from_sec(now))
         self._draw(line)
         if goal is not None:
             if end is None:

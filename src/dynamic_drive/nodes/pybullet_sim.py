@@ -14,16 +14,17 @@ The stepping loop below is the clock source of the whole graph (nothing can wait
 ``~real_time_factor`` > 0 it sleeps on the wall clock to pace itself, with 0 it runs flat out.
 """
 import math
+import os
 import random
 import struct
 import sys
 import threading
 import time
 from dataclasses import dataclass
-from typing import Callable, Dict, Optional, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 import rospy
-from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Twist
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
@@ -31,11 +32,11 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
 from dynamic_drive.frames import odom_in_world
-from dynamic_drive.geometry import along_line, quat_conjugate, rotate
+from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.markers import terrain_triangles
 from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
-from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
+from dynamic_drive.simulation.pacing import InputPacer, LockstepConfig, PacingConfig, TickCounter
 from dynamic_drive.simulation.sensors import navsat_from_xyz
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.world import SimConfig, Simulation
@@ -52,9 +53,11 @@ class SimOutputConfig:
     odom_frame: str = param("odom", "frame of the odometry and tf parent")
     base_frame: str = param("base_link", "robot frame")
     imu_frame: str = param("imu_link", "frame_id of imu/data")
+    trajectory_file: str = param("", "write the start pose and the ground truth (t, x, y, yaw at odom_rate) to "
+                                     "this CSV when the run ends (the campaign reads it); empty = none")
 
 
-CONFIGS = (SimConfig, PacingConfig, SimOutputConfig)   # every ~parameter of the node, in table order
+CONFIGS = (SimConfig, PacingConfig, LockstepConfig, SimOutputConfig)   # every ~parameter, in table order
 
 
 # Every topic the simulator publishes at its sensors' rates, and its type (~wait_for_subscribers names these).
@@ -99,6 +102,7 @@ class PybulletSimNode:
         config = load_config(SimConfig)
         pacing = load_config(PacingConfig)
         self.outputs = load_config(SimOutputConfig)
+        self.lockstep = load_config(LockstepConfig)
         if config.world not in available_worlds():
             fail_startup("parameter ~world = {!r}: unknown world; allowed: one of {}".format(
                 config.world, ", ".join(available_worlds())))
@@ -138,7 +142,15 @@ class PybulletSimNode:
         self.terrain_published = False
         self.terrain_pub = rospy.Publisher("~terrain", Marker, queue_size=1, latch=True,
                                            subscriber_listener=_OnSubscribe(self._publish_terrain))
-        rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
+        self.trajectory: List[Tuple[float, float, float, float]] = []   # ground truth for ~trajectory_file
+        self.stamped_cmds: Dict[int, Tuple[float, float]] = {}   # lockstep: tick stamp (ns) -> its command
+        self.lockstep_misses = 0
+        self.stamped_sub = None
+        if self.lockstep.lockstep:
+            self.stamped_sub = rospy.Subscriber("cmd_vel_stamped", TwistStamped, self._on_stamped_cmd, queue_size=100,
+                                                tcp_nodelay=True)
+        else:
+            rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
         self.sync_topics = [t.strip() for t in pacing.sync_topics.split(",") if t.strip()]
         for topic in self.sync_topics:
             # AnyMsg: the stamp is read straight from the serialized header, whatever the message type.
@@ -161,7 +173,7 @@ class PybulletSimNode:
         sequence does not depend on how long the hold lasts), so the nodes start from the start pose.
         """
         timeout = self.pacing.start_timeout
-        if timeout <= 0.0 or not (self.wanted_subscribers or self.sync_topics):
+        if timeout <= 0.0 or not (self.wanted_subscribers or self.sync_topics or self.stamped_sub):
             return
         imu = self._imu_message(0.0)
         deadline = time.monotonic() + timeout
@@ -172,6 +184,11 @@ class PybulletSimNode:
                 connected = self.publishers[topic].get_num_connections()
                 if connected < count:
                     missing.append("{} ({}/{} subscribers)".format(topic, connected, count))
+            if self.stamped_sub is not None:
+                with self.lock:
+                    hello = bool(self.stamped_cmds)
+                if not hello:
+                    missing.append("cmd_vel_stamped (the driving node's first word: lockstep)")
             # Published after the check as well: a subscriber that has just connected gets the t = 0 messages.
             self.clock_pub.publish(Clock(clock=_stamp(0.0)))
             self.imu_pub.publish(imu)
@@ -188,6 +205,43 @@ class PybulletSimNode:
             self.pending_cmd = (msg.linear.x, msg.angular.z)
             self.pacer.heard("cmd_vel", self.sim.time)
             self.input_arrived.notify()
+
+    def _on_stamped_cmd(self, msg: TwistStamped) -> None:
+        with self.input_arrived:
+            self.stamped_cmds[msg.header.stamp.to_nsec()] = (msg.twist.linear.x, msg.twist.angular.z)
+            self.input_arrived.notify()
+
+    def _lockstep_tick(self, now: float, published_imu: bool) -> None:
+        """At a control tick (lockstep): the IMU's euler_angles back first, then /clock, then the tick's
+        command before the next step (simulation.pacing)."""
+        deadline = time.monotonic() + self.lockstep.lockstep_timeout
+        with self.input_arrived:
+            while published_imu and self.sync_topics and not self.stopping:
+                behind = [t for t in self.sync_topics if (self.pacer.latest(t) or -1.0) < now - 1e-6]
+                remaining = deadline - time.monotonic()
+                if not behind or remaining <= 0.0:
+                    break
+                self.input_arrived.wait(remaining)
+        self.clock_pub.publish(Clock(clock=_stamp(now)))
+        wanted = _stamp(now).to_nsec() - 1000   # a stamp through to_sec and back may lose a nanosecond
+        with self.input_arrived:
+            while not self.stopping and not rospy.core.is_shutdown():
+                ready = [stamp for stamp in self.stamped_cmds if stamp >= wanted]
+                remaining = deadline - time.monotonic()
+                if ready or remaining <= 0.0:
+                    break
+                self.input_arrived.wait(min(remaining, 0.5))
+            ready = sorted(stamp for stamp in self.stamped_cmds if stamp >= wanted)
+            command = self.stamped_cmds[ready[0]] if ready else None
+            for stamp in [s for s in self.stamped_cmds if s <= wanted]:
+                del self.stamped_cmds[stamp]
+        if command is None:
+            self.lockstep_misses += 1
+            rospy.logwarn_throttle(WARN_PERIOD, "pybullet_sim: lockstep: no command stamped %.3f s after %.1f s "
+                                   "wall (%d times); going on without", now, self.lockstep.lockstep_timeout,
+                                   self.lockstep_misses)
+        elif not self.sim.set_cmd_vel(*command):
+            self.rejected_cmds += 1
 
     def _on_sync_message(self, msg: rospy.AnyMsg, topic: str) -> None:
         # A std_msgs/Header first: uint32 seq, then the stamp as uint32 secs, uint32 nsecs (little endian).
@@ -275,21 +329,26 @@ class PybulletSimNode:
         o = pose.pose.orientation
         o.x, o.y, o.z, o.w = q
         self.start_pub.publish(pose)
+        self.start_pose = (pose.pose.position.x, pose.pose.position.y, yaw_from_quaternion(*q))
 
     def run(self) -> None:
         """Step until shutdown (or ~duration), publishing at each sensor's rate on the sim clock."""
         pacing, out, sim = self.pacing, self.outputs, self.sim
-        periods = {"clock": 1.0 / pacing.clock_rate, "imu": 1.0 / out.imu_rate, "odom": 1.0 / out.odom_rate,
-                   "navsat": 1.0 / out.navsat_rate}
-        next_due = dict.fromkeys(periods, 0.0)
+        # Each stream is due at the first step at or past each of its periods, counted in whole nanoseconds as
+        # /clock carries time (TickCounter): the lockstep node counts its ticks the same way.
+        due = {"clock": TickCounter(pacing.clock_rate), "imu": TickCounter(out.imu_rate),
+               "odom": TickCounter(out.odom_rate), "navsat": TickCounter(out.navsat_rate)}
         rtf = pacing.real_time_factor
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
         self.clock_pub.publish(Clock(clock=_stamp(0.0)))
         self._hold_until_connected()
         wall_start = time.monotonic()
+        lockstep = self.lockstep.lockstep
+        ticks = TickCounter(pacing.lockstep_rate)   # the driving node's ticks, counted as it counts them
         while not self.stopping and not rospy.core.is_shutdown():
-            self._wait_for_inputs()   # flat out, do not outrun the nodes in the loop (see simulation.pacing)
+            if not lockstep:
+                self._wait_for_inputs()   # flat out, do not outrun the nodes in the loop (see simulation.pacing)
             cmd = None
             if self.pending_cmd is not None:   # peeked without the lock: most steps have no new command
                 with self.lock:
@@ -299,18 +358,24 @@ class PybulletSimNode:
                 rospy.logwarn_throttle(WARN_PERIOD, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
             sim.step()
             now = sim.time
-            if now >= next_due["clock"]:
+            now_ns = _stamp(now).to_nsec()
+            # In lockstep the sensors of an instant go out before its /clock (the node ticking on that clock
+            # must find them); free running, /clock first, so that a message is never stamped ahead of it.
+            clock_due = due["clock"].due(now_ns)
+            if clock_due and not lockstep:
                 self.clock_pub.publish(Clock(clock=_stamp(now)))
-                next_due["clock"] += periods["clock"]
-            if now >= next_due["imu"]:
+            published_imu = due["imu"].due(now_ns)
+            if published_imu:
                 self._publish_imu(now)
-                next_due["imu"] += periods["imu"]
-            if now >= next_due["odom"]:
+            if due["odom"].due(now_ns):
                 self._publish_odometry(now)
-                next_due["odom"] += periods["odom"]
-            if now >= next_due["navsat"]:
+            if lockstep:
+                if ticks.due(now_ns):
+                    self._lockstep_tick(now, published_imu)
+                elif clock_due:
+                    self.clock_pub.publish(Clock(clock=_stamp(now)))
+            if due["navsat"].due(now_ns):
                 self._publish_navsat(now)
-                next_due["navsat"] += periods["navsat"]
             if pacing.duration and now >= pacing.duration:
                 rospy.loginfo("pybullet_sim: duration %.1f s reached", pacing.duration)
                 break
@@ -334,9 +399,23 @@ class PybulletSimNode:
                 if lag > 0.0:
                     time.sleep(lag)
         wall = time.monotonic() - wall_start
-        rospy.loginfo("pybullet_sim: simulated %.2f s in %.2f s wall (real-time factor %.2f)", sim.time, wall,
-                      sim.time / wall if wall > 0 else float("inf"))
+        if self.outputs.trajectory_file:
+            self._write_trajectory(self.outputs.trajectory_file)
+        rospy.loginfo("pybullet_sim: simulated %.2f s in %.2f s wall (real-time factor %.2f)%s", sim.time, wall,
+                      sim.time / wall if wall > 0 else float("inf"),
+                      ", lockstep, {} ticks without their command".format(self.lockstep_misses) if lockstep else "")
         sim.close()
+
+    def _write_trajectory(self, path: str) -> None:
+        """~trajectory_file: the start pose's row (t = nan), then one row per odometry sample, written complete
+        or not at all (a temporary file renamed)."""
+        partial = path + ".partial"
+        with open(partial, "w") as handle:
+            handle.write("t,x,y,yaw\n")
+            handle.write("nan,{!r},{!r},{!r}\n".format(*self.start_pose))
+            for row in self.trajectory:
+                handle.write(",".join(repr(v) for v in row) + "\n")
+        os.replace(partial, path)
 
     def _publish_imu(self, now: float) -> None:
         self.imu_pub.publish(self._imu_message(now))
@@ -366,6 +445,8 @@ class PybulletSimNode:
         truth = self._odometry(now, base)
         truth.header.frame_id = "world"
         (x, y, z), q = sim.pose()
+        if self.outputs.trajectory_file and (not self.trajectory or now > self.trajectory[-1][0]):
+            self.trajectory.append((now, x, y, yaw_from_quaternion(*q)))
         pose = truth.pose.pose
         pose.position.x, pose.position.y, pose.position.z = x, y, z
         pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q

@@ -13,11 +13,27 @@ heard and its own topics have their subscribers, so that nothing runs before the
 
 An input that stays silent for the whole wait is given up (a node that died or was never there must not slow
 the run down) until its next message.
+
+Lockstep (``~lockstep``) replaces that following by a handshake, so that a run is the same run after run:
+the simulator publishes the sensors due at a control tick, waits until the stamped topics it follows carry
+that instant, publishes /clock, and steps on only when the command for that tick (a TwistStamped on
+``cmd_vel_stamped``, stamped with the tick's time) has arrived; the node ticking on /clock waits, before it
+computes, until its stamped inputs carry the tick's instant. Every message then meets the same state in every
+run, whatever the machine's scheduling. It needs the IMU, odometry and /clock at the control rate.
 """
 from dataclasses import dataclass
 from typing import Dict, List, Optional
 
 from dynamic_drive.params import param
+
+
+@dataclass(frozen=True)
+class LockstepConfig:
+    """The lockstep handshake, on the simulator and on the node that drives it (control2 or Teleop)."""
+
+    lockstep: bool = param(False, "in lockstep with the simulator (docs/simulator.md)")
+    lockstep_timeout: float = param(5.0, "lockstep: wall s to wait for the other side",
+                                    0.0, 600.0, min_exclusive=True)
 
 
 @dataclass(frozen=True)
@@ -42,6 +58,8 @@ class PacingConfig:
                                           "~sync_topics is heard)")
     start_timeout: float = param(10.0, "longest wall-clock hold at t = 0 for ~wait_for_subscribers and "
                                        "~sync_topics, s; 0 = start at once", 0.0, 600.0)
+    lockstep_rate: float = param(50.0, "with ~lockstep: the driving node's tick rate, Hz", 0.0, 1000.0,
+                                 min_exclusive=True)
 
 
 class InputPacer:
@@ -57,6 +75,10 @@ class InputPacer:
         """A message of ``name`` that reflects ``sim_time`` (s). Out-of-order stamps never move it back."""
         latest = self._latest.get(name)
         self._latest[name] = sim_time if latest is None else max(latest, sim_time)
+
+    def latest(self, name: str) -> Optional[float]:
+        """The newest sim time ``name`` reflects (None: not heard, or given up)."""
+        return self._latest.get(name)
 
     def unheard(self, names: List[str]) -> List[str]:
         """Those of ``names`` never heard."""
@@ -74,3 +96,22 @@ class InputPacer:
         for name in names:
             self._latest[name] = None
             self.given_up[name] = self.given_up.get(name, 0) + 1
+
+
+class TickCounter:
+    """Which clock readings are a lockstep tick: the first reading at or past each period k / rate (k = 1, 2,
+    ...), counted in whole nanoseconds (as /clock carries time), so that the simulator and the node that
+    ticks on its /clock agree on every one."""
+
+    SLACK_NS = 1000   # a time through a float and back may lose a nanosecond
+
+    def __init__(self, rate: float) -> None:
+        self.period_ns = int(round(1e9 / rate))
+        self.count = 0
+
+    def due(self, clock_ns: int) -> bool:
+        """True (and counted) when ``clock_ns`` is a tick: one tick, even after a jump over several periods."""
+        if (self.count + 1) * self.period_ns <= clock_ns + self.SLACK_NS:
+            self.count = (clock_ns + self.SLACK_NS) // self.period_ns
+            return True
+        return False
