@@ -25,6 +25,7 @@
   <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
   <arg name="physics_rate" default="240.0" doc="physics steps per sim second"/>
   <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
+  <arg name="lockstep_teleop_rate" default="$(arg control_rate)" doc="the Teleop's rate in lockstep (it ticks with the simulator)"/>
   <arg name="sensor_timeout" default="0.5" doc="control2's stale-input stop, sim s (control.launch: 0.2; flat out
        at 20x real time, 0.2 s of sim time is 10 ms of wall time: a scheduling hiccup)"/>
   <arg name="lockstep" default="false" doc="true: the simulator and the driving node (control2 or Teleop) advance in lockstep, each tick's command before the next step: the same seed gives the same run (needs imu_rate = odom_rate = clock_rate = control_rate)"/>
@@ -107,7 +108,7 @@
       <param name="distance" value="$(arg distance)"/>
       <param name="lockstep" value="$(arg lockstep)"/>
       <!-- in lockstep the Teleop ticks with the simulator at the control rate -->
-      <param if="$(arg lockstep)" name="rate" value="$(arg control_rate)"/>
+      <param if="$(arg lockstep)" name="rate" value="$(arg lockstep_teleop_rate)"/>
       <remap from="odom" to="odometry/ground_truth"/>
     </node>
     <!-- euler_angles runs in Teleop too, so both kinds of run record the same topics. -->

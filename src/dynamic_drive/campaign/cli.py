@@ -12,9 +12,11 @@ import os
 import signal
 import sys
 import time
-from typing import List, Optional
+from typing import Callable, List, Optional, Tuple
 
-from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, grid, rates_text
+from dynamic_drive.campaign import montecarlo
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, RunSpec, grid, rates_text
+from dynamic_drive.campaign.montecarlo import with_seeds
 from dynamic_drive.campaign.report import write_report
 from dynamic_drive.campaign.results import RunSummary, atomic_write, write_summary
 from dynamic_drive.campaign.runner import Runner
@@ -51,12 +53,20 @@ def main(argv: Optional[List[str]] = None) -> int:
                         help="run at the nodes' default message rates ({}) instead of the campaign's ({})".format(
                             rates_text(NODE_DEFAULT_RATES), rates_text(CAMPAIGN_RATES)))
     parser.add_argument("--keep-logs", action="store_true", help="keep roslaunch logs of successful runs")
+    parser.add_argument("--seeds", type=int, default=1, metavar="N",
+                        help="run every cell with N seeds (IMU and traction noise, start-pose jitter of the thesis's "
+                             "spread) and add mean, sd and 95%% intervals: montecarlo.md, distributions.png")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="send the runs as tasks to this Dask distributed scheduler (e.g. tcp://host:8786); "
+                             "bags and logs stay on the workers")
     parser.add_argument("--free-running", action="store_true",
                         help="the simulator flat out without the lockstep handshake (faster; the same seed no longer "
                              "gives the same run)")
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error("--jobs must be >= 1")
+    if args.seeds < 1:
+        parser.error("--seeds must be >= 1")
     if args.report:
         print(write_report(os.path.abspath(args.report)))
         return 0
@@ -64,6 +74,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.only:
         wanted = set(args.only.split(","))
         specs = [s for s in specs if s.location in wanted]
+    if args.seeds > 1:
+        specs = with_seeds(specs, args.seeds, args.seed, _start_of)
     out_dir = os.path.abspath(args.out)
     rates = NODE_DEFAULT_RATES if args.node_rates else CAMPAIGN_RATES
     runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates, lockstep=not args.free_running)
@@ -74,15 +86,19 @@ def main(argv: Optional[List[str]] = None) -> int:
     previous_sigint = signal.getsignal(signal.SIGINT)
     signal.signal(signal.SIGINT, lambda *_: runner.interrupt())
     try:
-        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool, \
-                tqdm(total=len(specs), unit="run", desc="campaign", file=sys.stderr) as bar:
-            futures = {pool.submit(runner.run, spec): i for i, spec in enumerate(specs)}
-            for future in concurrent.futures.as_completed(futures):
-                index = futures[future]
-                result = results[index] = future.result()
+        with tqdm(total=len(specs), unit="run", desc="campaign", file=sys.stderr) as bar:
+            def done(index: int, result: RunSummary) -> None:
+                results[index] = result
                 if result.error:
                     tqdm.write("run {} failed: {}".format(specs[index].name, result.error), file=sys.stderr)
                 bar.update(1)
+            if args.scheduler:
+                _run_on_cluster(args.scheduler, specs, runner, done)
+            else:
+                with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+                    futures = {pool.submit(runner.run, spec): i for i, spec in enumerate(specs)}
+                    for future in concurrent.futures.as_completed(futures):
+                        done(futures[future], future.result())
         runner.finish()
     finally:
         signal.signal(signal.SIGINT, previous_sigint)
@@ -91,15 +107,43 @@ def main(argv: Optional[List[str]] = None) -> int:
     wall = time.monotonic() - started
     with atomic_write(os.path.join(out_dir, "campaign.json")) as handle:
         json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
-                   "rates": rates, "lockstep": not args.free_running, "only": args.only, "runs": len(runs),
+                   "rates": rates, "lockstep": not args.free_running, "seeds": args.seeds,
+                   "scheduler": args.scheduler or "", "only": args.only, "runs": len(runs),
                    "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
     print(write_report(out_dir, runs))
+    if args.seeds > 1:
+        montecarlo.write(runs, out_dir)
     print("{} runs ({} failed) in {:.0f} s wall (to the last bag read); summary, tables and plots in {}".format(
         len(runs), sum(1 for r in runs if r.error), wall, out_dir))
     return 1 if runner.interrupted or any(r.error for r in runs) else 0
 
 
+
+
+def _start_of(spec: RunSpec) -> Tuple[float, float, float]:
+    """The start pose a spec runs from: its own, else its location's."""
+    if spec.start is not None:
+        return spec.start
+    from dynamic_drive.simulation.terrain import load_world
+
+    loc = load_world(spec.world).locations[spec.location]
+    return loc.x, loc.y, loc.yaw
+
+
+def _run_on_cluster(address: str, specs: List[RunSpec], runner: Runner,
+                    done: Callable[[int, RunSummary], None]) -> None:
+    """The runs as tasks of a Dask distributed cluster (``--scheduler``), each a Runner of its own on a worker."""
+    from distributed import Client, as_completed
+
+    from dynamic_drive.campaign.runner import run_on_worker
+
+    with Client(address, timeout=30) as client:
+        futures = {client.submit(run_on_worker, spec, runner.out_dir, runner.rtf, runner.keep_logs, runner.rates,
+                                 runner.lockstep, pure=False, key="{}-{}".format(spec.name, index)): index
+                   for index, spec in enumerate(specs)}
+        for future in as_completed(futures):
+            done(futures[future], future.result())
 
 
 if __name__ == "__main__":

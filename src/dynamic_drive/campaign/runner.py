@@ -256,3 +256,14 @@ class Runner:
             self._stop(proc)
 
 
+
+
+def run_on_worker(spec: RunSpec, out_dir: str, rtf: float, keep_logs: bool, rates: Dict[str, float],
+                  lockstep: bool) -> RunSummary:
+    """One run as a task of a Dask worker (``experiments --scheduler``): a Runner of its own on the worker's
+    machine, its private master as every run has; the bag and log stay there, under ``out_dir``."""
+    runner = Runner(out_dir, rtf, keep_logs, rates, lockstep=lockstep)
+    try:
+        return runner.run(spec)
+    finally:
+        runner.finish()

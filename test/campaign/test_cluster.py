@@ -1,0 +1,59 @@
+"""``experiments --scheduler``: the runs as tasks of a Dask distributed cluster (a local scheduler and two
+workers here), each with its private ROS master: in lockstep the results equal the local run's, the committed
+test/campaign/lockstep/summary.json."""
+import json
+import os
+import socket
+import subprocess
+import sys
+import time
+
+import pytest
+from test_lockstep import COMMITTED, NOT_COMPARED, same
+
+pytest.importorskip("distributed")
+
+
+def free_port():
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+@pytest.mark.ros
+def test_a_campaign_through_a_scheduler_and_two_workers_equals_the_local_one(tmp_path):
+    port = free_port()
+    address = "tcp://127.0.0.1:{}".format(port)
+    log = open(str(tmp_path / "cluster.log"), "w")   # noqa: SIM115 (closed below)
+    cluster = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                 "--port", str(port), "--no-dashboard"], stdout=log, stderr=subprocess.STDOUT)]
+    try:
+        time.sleep(3.0)
+        for _ in range(2):
+            cluster.append(subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address,
+                                             "--nthreads", "1", "--no-dashboard"], stdout=log,
+                                            stderr=subprocess.STDOUT))
+        time.sleep(5.0)
+        out = str(tmp_path / "campaign")
+        done = subprocess.run(["rosrun", "dynamic_drive", "experiments", "--quick", "--only", "location1",
+                               "--scheduler", address, "--out", out], stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True, timeout=900)
+        assert done.returncode == 0, done.stdout[-3000:]
+    finally:
+        for process in reversed(cluster):
+            process.terminate()
+        for process in cluster:
+            process.wait(timeout=30)
+        log.close()
+    with open(os.path.join(out, "summary.json")) as handle:
+        remote = json.load(handle)
+    with open(COMMITTED) as handle:
+        local = json.load(handle)
+    assert len(remote) == len(local)
+    for new, old in zip(remote, local):
+        assert not new["error"], new["error"]
+        for key in old:
+            if key not in NOT_COMPARED:
+                assert same(new[key], old[key]), "{} run: {} differs".format(old["mode"], key)
+    with open(os.path.join(out, "campaign.json")) as handle:
+        assert json.load(handle)["scheduler"] == address
