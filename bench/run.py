@@ -54,6 +54,8 @@ KEYS = {
     "sim_rtf_inspection_pinned": "the same launched as `taskset -c 1 chrt --batch 0 roslaunch ... sim_cpus:=0` "
                                  "(the simulator alone on the first CPU)",
     "sim_rtf_inspection_campaign_rates": "as `sim_rtf_inspection`, at the campaign's 25 Hz rates",
+    "sim_rtf_inspection_lockstep": "as `sim_rtf_inspection` (node rates) and `..._campaign_rates`, in lockstep "
+                                   "(`lockstep:=true`: each control tick's command before the next step)",
     "graph_cpu_s_per_sim_s": "CPU seconds of every process of that launch (simulator, nodes, master, rosout) per "
                              "simulated second of its 40 s run, start-up included, at both rate sets",
     "replay_offline_x_realtime": "`replay_bag` on a 400 s recording with 12 000 IMU messages (30 Hz) and as many "
@@ -61,8 +63,9 @@ KEYS = {
                                  "(reading, the cores, outputs.bag, summary.json; no plot)",
     "replay_bag_wall_s": "the same `rosrun dynamic_drive replay_bag` from start to exit, plot included",
     "memory_mb": "peak resident memory of each node",
-    "campaign_full_wall_s": "one `experiments --full` from start to exit (once: it takes minutes), with the count "
-                            "of runs and failed runs",
+    "campaign_full_wall_s": "one `experiments --full` (lockstep, 2 jobs) from start to exit (once: it takes "
+                            "minutes), with the count of runs and failed runs and the mean wall time of one run "
+                            "(`run_wall_s_mean`: runs x it / workers estimates a cluster's wall time)",
 }
 
 
@@ -331,8 +334,9 @@ def bench_campaign_full(out: str = "") -> Dict[str, float]:
     wall = time.perf_counter() - start
     with open(os.path.join(out, "summary.json")) as handle:
         runs = json.load(handle)
+    walls = [r["wall_s"] for r in runs if not r.get("error")]
     result = dict(summary([wall]), total_runs=len(runs), failed_runs=sum(1 for r in runs if r.get("error")),
-                  exit_status=proc.returncode)
+                  exit_status=proc.returncode, run_wall_s_mean=statistics.fmean(walls) if walls else None)
     if not keep:
         shutil.rmtree(out, ignore_errors=True)
     return result
@@ -381,6 +385,9 @@ def main() -> None:
     pinned = (repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES, pinned=True), args.repeats)
               if len(os.sched_getaffinity(0)) > 1 else {"rtf": None})
     campaign_rates = repeat(lambda: bench_sim_with_nodes(40.0, CAMPAIGN_RATES), args.repeats)
+    lockstep = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES, ("lockstep:=true",)), args.repeats)
+    lockstep_campaign_rates = repeat(lambda: bench_sim_with_nodes(40.0, CAMPAIGN_RATES, ("lockstep:=true",)),
+                                     args.repeats)
     steal = {"simulator": steal_percent(ticks_sim, cpu_ticks())}
     print("offline replay ...", flush=True)
     replays = [bench_replay() for _ in range(args.repeats)]
@@ -402,6 +409,7 @@ def main() -> None:
         "sim_rtf_inspection_normal_scheduling": normal_scheduling["rtf"],
         "sim_rtf_inspection_pinned": pinned["rtf"],
         "sim_rtf_inspection_campaign_rates": campaign_rates["rtf"],
+        "sim_rtf_inspection_lockstep": {"node_rates": lockstep["rtf"], "campaign_rates": lockstep_campaign_rates["rtf"]},
         "graph_cpu_s_per_sim_s": {"node_rates": with_nodes["cpu_s_per_sim_s"],
                                   "campaign_rates": campaign_rates["cpu_s_per_sim_s"]},
         "replay_offline_x_realtime": replay_speed, "replay_bag_wall_s": replay_command,
