@@ -282,7 +282,8 @@ class Control2Node:
                 self.drawn_line = line
                 if line is not None:
                     self.path.clear()
-        if self.path_changed and (now - self.path_published >= 0.5 or now < self.path_published):
+        if (self.path_changed and (now - self.path_published >= 0.5 or now < self.path_published)
+                and self.path_pub.get_num_connections()):   # building it costs: only for a listener
             path = Path()
             path.header.stamp, path.header.frame_id = rospy.Time.now(), self.odom_frame
             with self.lock:

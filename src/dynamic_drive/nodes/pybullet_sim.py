@@ -358,7 +358,8 @@ class PybulletSimNode:
                 rospy.logwarn_throttle(WARN_PERIOD, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
             sim.step()
             now = sim.time
-            now_ns = _stamp(now).to_nsec()
+            whole = int(now)
+            now_ns = whole * 1000000000 + int((now - whole) * 1e9)   # _stamp(now) in ns, without the object
             # In lockstep the sensors of an instant go out before its /clock (the node ticking on that clock
             # must find them); free running, /clock first, so that a message is never stamped ahead of it.
             clock_due = due["clock"].due(now_ns)
