@@ -143,7 +143,6 @@ class InputBag:
     _source: Any = None
     _decoders: Dict[str, "Decoder"] = field(default_factory=dict)
     _kinds: Dict[Any, str] = field(default_factory=dict)        # channel key -> input kind
-    _counts: Dict[str, int] = field(default_factory=dict)
 
     @property
     def start(self) -> float:
@@ -152,10 +151,6 @@ class InputBag:
     @property
     def end(self) -> float:
         return self.end_ns / 1e9
-
-    def count(self, kind: str) -> int:
-        """Messages of ``kind``'s topic in the bags."""
-        return self._counts.get(kind, 0)
 
     def messages(self, start: float = 0.0, duration: float = math.inf) -> Iterator[InputMessage]:
         """The inputs from ``start`` s after the bags' start for ``duration`` s, in record-time order (within
@@ -283,7 +278,6 @@ def _choose(source: Any, paths: List[str], chosen: Dict[str, str]) -> InputBag:
     bag = InputBag(paths, topics, source.start_ns, source.end_ns, source.ros2, _source=source)
     for kind, topic in topics.items():
         bag._decoders[kind] = _decoder(kind, types[topic], source.ros2)
-        bag._counts[kind] = counts[topic]
         for channel in by_topic[topic]:
             bag._kinds[channel.key] = kind
     if TF_STATIC in by_topic:
