@@ -223,16 +223,15 @@ class PybulletSimNode:
                     break
                 self.input_arrived.wait(remaining)
         self.clock_pub.publish(Clock(clock=_stamp(now)))
-        wanted = _stamp(now).to_nsec() - 1000   # a stamp through to_sec and back may lose a nanosecond
+        wanted = _stamp(now).to_nsec() - TickCounter.SLACK_NS   # the node's stamp went through a float
         with self.input_arrived:
-            while not self.stopping and not rospy.core.is_shutdown():
+            while True:
                 ready = [stamp for stamp in self.stamped_cmds if stamp >= wanted]
                 remaining = deadline - time.monotonic()
-                if ready or remaining <= 0.0:
+                if ready or remaining <= 0.0 or self.stopping or rospy.core.is_shutdown():
                     break
                 self.input_arrived.wait(min(remaining, 0.5))
-            ready = sorted(stamp for stamp in self.stamped_cmds if stamp >= wanted)
-            command = self.stamped_cmds[ready[0]] if ready else None
+            command = self.stamped_cmds[min(ready)] if ready else None
             for stamp in [s for s in self.stamped_cmds if s <= wanted]:
                 del self.stamped_cmds[stamp]
         if command is None:
