@@ -37,6 +37,7 @@
     <param name="expected_rate" value="$(arg expected_imu_rate)"/>
     <param name="hold_when_stopped" value="$(arg hold_when_stopped)"/>
     <param name="synchronous_publish" value="$(arg synchronous_publish)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 
   <node pkg="dynamic_drive" type="control2" name="control2" output="screen" required="false"

@@ -116,6 +116,7 @@
           launch-prefix="$(arg node_launch_prefix)">
       <param name="deadband" value="$(arg deadband)"/>
       <param name="synchronous_publish" value="true"/>
+      <param name="lockstep" value="$(arg lockstep)"/>
     </node>
   </group>
 

@@ -1,5 +1,6 @@
 """rospy helpers shared by the nodes (not a node itself): validated private parameters, clean start-up failures,
 publishers."""
+import math
 import sys
 import threading
 import time
@@ -72,13 +73,14 @@ class LockstepInputs:
             self._latest[name] = max(stamp, self._latest.get(name, stamp))
             self._changed.notify_all()
 
-    def wait(self, now: float, names: Sequence[str]) -> bool:
-        """Wait (at most ``timeout`` wall s) until every one of ``names`` heard so far is stamped >= ``now``;
-        False (counted) when it timed out."""
+    def wait(self, now: float, names: Sequence[str], unheard_too: bool = False) -> bool:
+        """Wait (at most ``timeout`` wall s) until every one of ``names`` heard so far (``unheard_too``: every
+        one) is stamped >= ``now``; False (counted) when it timed out."""
         deadline = time.monotonic() + self.timeout
         with self._changed:
             while True:
-                behind = [n for n in names if n in self._latest and self._latest[n] < now - 1e-6]
+                behind = [n for n in names if (unheard_too or n in self._latest)
+                          and self._latest.get(n, -math.inf) < now - 1e-6]
                 remaining = deadline - time.monotonic()
                 if not behind:
                     return True

@@ -122,17 +122,22 @@ class Control2Node:
         with self.lock:
             self.core.set_yaw_initial(msg.data)
 
+    def _arrival(self, stamp: rospy.Time) -> float:
+        """When an input is taken to arrive (s): now on the node's clock; in lockstep its stamp, which does not
+        depend on which thread ran first."""
+        return rospy.get_time() if self.lockstep is None else stamp.to_sec()
+
     def _on_euler(self, msg: EulerAngles) -> None:
-        now = rospy.get_time()
+        now = self._arrival(msg.header.stamp)
         with self.lock:
             self.core.on_euler(msg.roll, msg.pitch, msg.yaw, now)
             self.input_time["euler_angles"] = now
         if self.lockstep is not None:
-            self.lockstep.heard("euler_angles", msg.header.stamp.to_sec())
+            self.lockstep.heard("euler_angles", now)
 
     def _on_odom(self, msg: Odometry) -> None:
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        now = rospy.get_time()
+        now = self._arrival(msg.header.stamp)
         yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w) if (q.x, q.y, q.z, q.w) != (0.0, 0.0, 0.0, 0.0) else None
         with self.lock:
             self.core.on_odom(p.x, p.y, now, yaw)
@@ -142,7 +147,7 @@ class Control2Node:
             if self.drawn_line is not None and self.path.add(p.x, p.y, p.z):
                 self.path_changed = True
         if self.lockstep is not None:
-            self.lockstep.heard("odom", msg.header.stamp.to_sec())
+            self.lockstep.heard("odom", now)
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:

@@ -1,18 +1,20 @@
 """``euler_angles`` node: IMU quaternion -> roll, pitch, yaw (thesis Annex A, cleaned up).
 
 Subscribes ``imu/data`` (sensor_msgs/Imu) and ``cmd_vel_watch`` (geometry_msgs/Twist: the command the base
-actually receives, e.g. twist_mux's output; ``cmd_vel`` unless remapped); publishes ``euler_angles``
+actually receives, e.g. twist_mux's output; ``cmd_vel`` unless remapped; with ``~lockstep``, the stamped
+commands a lockstep simulator executes, ``cmd_vel_stamped``); publishes ``euler_angles``
 (dynamic_drive/EulerAngles, one per valid IMU message, same stamp and frame_id) and ``yaw_initial``
 (std_msgs/Float64, latched). Service ``~reset`` (std_srvs/Trigger) re-captures yaw_initial. Health on
 /diagnostics. All the logic is in :mod:`dynamic_drive.orientation`.
 """
 import threading
 from dataclasses import dataclass
+from typing import Optional
 
 import diagnostic_msgs.msg
 import diagnostic_updater
 import rospy
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, TwistStamped
 from sensor_msgs.msg import Imu
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
@@ -20,9 +22,10 @@ from tf2_msgs.msg import TFMessage
 
 from dynamic_drive.frames import ImuMount, MountConfig
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.common import WARN_PERIOD, LockstepInputs, PublishConfig, load_config, make_publisher
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig, OrientationFilter
 from dynamic_drive.params import param
+from dynamic_drive.simulation.pacing import LockstepConfig
 
 
 @dataclass(frozen=True)
@@ -36,7 +39,7 @@ class ImuInputConfig:
 
 
 # every ~parameter of the node, in table order
-CONFIGS = (OrientationConfig, MountConfig, ImuInputConfig, PublishConfig)
+CONFIGS = (OrientationConfig, MountConfig, ImuInputConfig, PublishConfig, LockstepConfig)
 
 
 def watched_command_topic() -> str:
@@ -69,7 +72,16 @@ class EulerAnglesNode:
         self.updater.add(self.rate_diag)
         self.updater.add("orientation", self._diagnose)
         rospy.Service("~reset", Trigger, self._on_reset)
-        rospy.Subscriber(watched_command_topic(), Twist, self._on_cmd_vel, queue_size=10)
+        lockstep = load_config(LockstepConfig)
+        # In lockstep the stand-still hold must see, for the IMU message of each tick, the command of the tick
+        # before, whatever order the two connections' threads run in: the commands come stamped, times are the
+        # stamps, and each IMU message waits for the previous tick's command (simulation.pacing).
+        self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
+        self.previous_imu_stamp: Optional[float] = None
+        if self.lockstep is not None:
+            rospy.Subscriber("cmd_vel_stamped", TwistStamped, self._on_stamped_cmd, queue_size=100, tcp_nodelay=True)
+        else:
+            rospy.Subscriber(watched_command_topic(), Twist, self._on_cmd_vel, queue_size=10)
         # Static transforms only (a sensor's mount): /tf's stream is not needed, and not worth its traffic.
         rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
         rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=imu_input.queue_size, tcp_nodelay=True)
@@ -88,6 +100,23 @@ class EulerAnglesNode:
         if not self.core.on_cmd_vel(msg.linear.x, msg.angular.z, rospy.get_time()):
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: ignored cmd_vel with NaN/inf (%d so far)",
                                    self.core.cmd_rejected)
+
+    def _on_stamped_cmd(self, msg: TwistStamped) -> None:
+        stamp = msg.header.stamp.to_sec()
+        self.core.on_cmd_vel(msg.twist.linear.x, msg.twist.angular.z, stamp)
+        assert self.lockstep is not None
+        self.lockstep.heard("command", stamp)
+
+    def _imu_time(self, msg: Imu) -> float:
+        """When the IMU message is taken to arrive (s): now on the node's clock; in lockstep its stamp, once the
+        command of the tick before it has been heard."""
+        if self.lockstep is None:
+            return rospy.get_time()
+        stamp = msg.header.stamp.to_sec()
+        previous, self.previous_imu_stamp = self.previous_imu_stamp, stamp
+        if previous is not None and stamp > previous:
+            self.lockstep.wait(previous, ("command",), unheard_too=True)
+        return stamp
 
     def _on_tf_static(self, msg: TFMessage) -> None:
         with self.frames_lock:
@@ -109,7 +138,7 @@ class EulerAnglesNode:
                                    "messages dropped (%d so far)", self.base_frame, frame,
                                    self.core.rejected[NO_TRANSFORM])
             return
-        result = self.core.on_imu(*orientation, msg.orientation_covariance[0], rospy.get_time())
+        result = self.core.on_imu(*orientation, msg.orientation_covariance[0], self._imu_time(msg))
         if result is None:
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: dropped IMU messages %s",
                                    dict(self.core.rejected))
