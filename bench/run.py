@@ -231,7 +231,7 @@ def bench_physics(seconds: float) -> float:
 
     sim = Simulation(SimConfig(world="inspection", location="location4"))
     try:
-        steps = int(seconds * sim.config.physics_rate)
+        steps = int(seconds * sim.physics_rate)
         start = time.perf_counter()
         for k in range(steps):
             if k % 5 == 0:

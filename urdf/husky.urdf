@@ -25,25 +25,25 @@
   <link name="left_wheel_link_0">
     <inertial><mass value="2.6370"/><inertia ixx="0.0208408" ixy="0" ixz="0" iyy="0.0359397" iyz="0" izz="0.0208408"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.1651"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry></collision>
   </link>
-  <joint name="left_wheel_0" type="fixed"><parent link="base_link"/><child link="left_wheel_link_0"/><origin xyz="0.256 0.2854 0"/></joint>
+  <joint name="left_wheel_0" type="continuous"><parent link="base_link"/><child link="left_wheel_link_0"/><origin xyz="0.256 0.2854 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_1">
     <inertial><mass value="2.6370"/><inertia ixx="0.0208408" ixy="0" ixz="0" iyy="0.0359397" iyz="0" izz="0.0208408"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.1651"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry></collision>
   </link>
-  <joint name="left_wheel_1" type="fixed"><parent link="base_link"/><child link="left_wheel_link_1"/><origin xyz="-0.256 0.2854 0"/></joint>
+  <joint name="left_wheel_1" type="continuous"><parent link="base_link"/><child link="left_wheel_link_1"/><origin xyz="-0.256 0.2854 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_0">
     <inertial><mass value="2.6370"/><inertia ixx="0.0208408" ixy="0" ixz="0" iyy="0.0359397" iyz="0" izz="0.0208408"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.1651"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry></collision>
   </link>
-  <joint name="right_wheel_0" type="fixed"><parent link="base_link"/><child link="right_wheel_link_0"/><origin xyz="0.256 -0.2854 0"/></joint>
+  <joint name="right_wheel_0" type="continuous"><parent link="base_link"/><child link="right_wheel_link_0"/><origin xyz="0.256 -0.2854 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_1">
     <inertial><mass value="2.6370"/><inertia ixx="0.0208408" ixy="0" ixz="0" iyy="0.0359397" iyz="0" izz="0.0208408"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.1651"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.1651" length="0.1143"/></geometry></collision>
   </link>
-  <joint name="right_wheel_1" type="fixed"><parent link="base_link"/><child link="right_wheel_link_1"/><origin xyz="-0.256 -0.2854 0"/></joint>
+  <joint name="right_wheel_1" type="continuous"><parent link="base_link"/><child link="right_wheel_link_1"/><origin xyz="-0.256 -0.2854 0"/><axis xyz="0 1 0"/></joint>
 </robot>

@@ -16,85 +16,85 @@
   <link name="left_wheel_link_0">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_0" type="fixed"><parent link="base_link"/><child link="left_wheel_link_0"/><origin xyz="0.72 0.635 0"/></joint>
+  <joint name="left_wheel_0" type="continuous"><parent link="base_link"/><child link="left_wheel_link_0"/><origin xyz="0.72 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_1">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_1" type="fixed"><parent link="base_link"/><child link="left_wheel_link_1"/><origin xyz="0.48 0.635 0"/></joint>
+  <joint name="left_wheel_1" type="continuous"><parent link="base_link"/><child link="left_wheel_link_1"/><origin xyz="0.48 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_2">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_2" type="fixed"><parent link="base_link"/><child link="left_wheel_link_2"/><origin xyz="0.24 0.635 0"/></joint>
+  <joint name="left_wheel_2" type="continuous"><parent link="base_link"/><child link="left_wheel_link_2"/><origin xyz="0.24 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_3">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_3" type="fixed"><parent link="base_link"/><child link="left_wheel_link_3"/><origin xyz="0.0 0.635 0"/></joint>
+  <joint name="left_wheel_3" type="continuous"><parent link="base_link"/><child link="left_wheel_link_3"/><origin xyz="0.0 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_4">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_4" type="fixed"><parent link="base_link"/><child link="left_wheel_link_4"/><origin xyz="-0.24 0.635 0"/></joint>
+  <joint name="left_wheel_4" type="continuous"><parent link="base_link"/><child link="left_wheel_link_4"/><origin xyz="-0.24 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_5">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_5" type="fixed"><parent link="base_link"/><child link="left_wheel_link_5"/><origin xyz="-0.48 0.635 0"/></joint>
+  <joint name="left_wheel_5" type="continuous"><parent link="base_link"/><child link="left_wheel_link_5"/><origin xyz="-0.48 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="left_wheel_link_6">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="left_wheel_6" type="fixed"><parent link="base_link"/><child link="left_wheel_link_6"/><origin xyz="-0.72 0.635 0"/></joint>
+  <joint name="left_wheel_6" type="continuous"><parent link="base_link"/><child link="left_wheel_link_6"/><origin xyz="-0.72 0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_0">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_0" type="fixed"><parent link="base_link"/><child link="right_wheel_link_0"/><origin xyz="0.72 -0.635 0"/></joint>
+  <joint name="right_wheel_0" type="continuous"><parent link="base_link"/><child link="right_wheel_link_0"/><origin xyz="0.72 -0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_1">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_1" type="fixed"><parent link="base_link"/><child link="right_wheel_link_1"/><origin xyz="0.48 -0.635 0"/></joint>
+  <joint name="right_wheel_1" type="continuous"><parent link="base_link"/><child link="right_wheel_link_1"/><origin xyz="0.48 -0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_2">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_2" type="fixed"><parent link="base_link"/><child link="right_wheel_link_2"/><origin xyz="0.24 -0.635 0"/></joint>
+  <joint name="right_wheel_2" type="continuous"><parent link="base_link"/><child link="right_wheel_link_2"/><origin xyz="0.24 -0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_3">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_3" type="fixed"><parent link="base_link"/><child link="right_wheel_link_3"/><origin xyz="0.0 -0.635 0"/></joint>
+  <joint name="right_wheel_3" type="continuous"><parent link="base_link"/><child link="right_wheel_link_3"/><origin xyz="0.0 -0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_4">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_4" type="fixed"><parent link="base_link"/><child link="right_wheel_link_4"/><origin xyz="-0.24 -0.635 0"/></joint>
+  <joint name="right_wheel_4" type="continuous"><parent link="base_link"/><child link="right_wheel_link_4"/><origin xyz="-0.24 -0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_5">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_5" type="fixed"><parent link="base_link"/><child link="right_wheel_link_5"/><origin xyz="-0.48 -0.635 0"/></joint>
+  <joint name="right_wheel_5" type="continuous"><parent link="base_link"/><child link="right_wheel_link_5"/><origin xyz="-0.48 -0.635 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_6">
     <inertial><mass value="8.0000"/><inertia ixx="0.105" ixy="0" ixz="0" iyy="0.09" iyz="0" izz="0.105"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.15"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.15" length="0.3"/></geometry></collision>
   </link>
-  <joint name="right_wheel_6" type="fixed"><parent link="base_link"/><child link="right_wheel_link_6"/><origin xyz="-0.72 -0.635 0"/></joint>
+  <joint name="right_wheel_6" type="continuous"><parent link="base_link"/><child link="right_wheel_link_6"/><origin xyz="-0.72 -0.635 0"/><axis xyz="0 1 0"/></joint>
 </robot>

@@ -21,13 +21,13 @@
   <link name="left_wheel_link_0">
     <inertial><mass value="0.0285"/><inertia ixx="8.52863e-06" ixy="0" ixz="0" iyy="1.55183e-05" iyz="0" izz="8.52863e-06"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.033" length="0.018"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.033"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.033" length="0.018"/></geometry></collision>
   </link>
-  <joint name="left_wheel_0" type="fixed"><parent link="base_link"/><child link="left_wheel_link_0"/><origin xyz="0.0 0.1435 0"/></joint>
+  <joint name="left_wheel_0" type="continuous"><parent link="base_link"/><child link="left_wheel_link_0"/><origin xyz="0.0 0.1435 0"/><axis xyz="0 1 0"/></joint>
   <link name="right_wheel_link_0">
     <inertial><mass value="0.0285"/><inertia ixx="8.52863e-06" ixy="0" ixz="0" iyy="1.55183e-05" iyz="0" izz="8.52863e-06"/></inertial>
     <visual><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.033" length="0.018"/></geometry><material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>
-    <collision><geometry><sphere radius="0.033"/></geometry></collision>
+    <collision><origin rpy="1.570796 0 0"/><geometry><cylinder radius="0.033" length="0.018"/></geometry></collision>
   </link>
-  <joint name="right_wheel_0" type="fixed"><parent link="base_link"/><child link="right_wheel_link_0"/><origin xyz="0.0 -0.1435 0"/></joint>
+  <joint name="right_wheel_0" type="continuous"><parent link="base_link"/><child link="right_wheel_link_0"/><origin xyz="0.0 -0.1435 0"/><axis xyz="0 1 0"/></joint>
 </robot>

@@ -6,7 +6,7 @@ from dynamic_drive.simulation.drive import DiffDriveController, TrackDisturbance
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import ImuNoise
 
-QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
 
 
 def test_drive_controller_refuses_nan_and_applies_limits():

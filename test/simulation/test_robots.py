@@ -7,7 +7,7 @@ from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.robots import ROBOTS, chassis_spheres, urdf_dir, urdf_text
 from dynamic_drive.simulation.sensors import ImuNoise
 
-QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
 
 
 def test_shipped_urdfs_are_generated_from_the_specs():

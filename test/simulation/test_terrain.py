@@ -6,7 +6,7 @@ from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import ImuNoise
 from dynamic_drive.simulation.terrain import available_worlds, load_world
 
-QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
 
 
 def test_every_world_loads_and_a_heightmap_has_cells_smaller_than_the_wheels():

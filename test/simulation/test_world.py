@@ -11,11 +11,11 @@ from dynamic_drive.simulation.sensors import GRAVITY, ImuNoise
 from dynamic_drive.simulation.terrain import build_terrain
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
-QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
 
 
 def drive(sim, linear, angular, seconds):
-    for _ in range(int(seconds * sim.config.physics_rate)):
+    for _ in range(int(seconds * sim.physics_rate)):
         sim.set_cmd_vel(linear, angular)
         sim.step()
 
@@ -118,7 +118,7 @@ def test_speed_limit_and_cmd_vel_timeout(flat):
     drive(flat, 3.0, 0.0, 3.0)
     assert math.hypot(*flat.velocity()[0][:2]) == pytest.approx(1.0, abs=0.03)   # Husky default limit
     flat.set_cmd_vel(1.0, 0.0)
-    flat.step(int(1.5 * 240))               # no new command: stops after the 0.25 s timeout
+    flat.step(int(1.5 * flat.physics_rate))               # no new command: stops after the 0.25 s timeout
     assert math.hypot(*flat.velocity()[0][:2]) < 0.02
 
 
@@ -151,9 +151,10 @@ def test_imu_rate_matches_the_turn(flat):
     drive(flat, 0.0, 0.5, 3.0)
     flat.imu()
     yaw0 = flat.yaw()
-    flat.step(12)   # one 20 Hz period
+    period = int(flat.physics_rate / 20)   # one 20 Hz period
+    flat.step(period)
     reading = flat.imu()
-    expected = math.atan2(math.sin(flat.yaw() - yaw0), math.cos(flat.yaw() - yaw0)) / (12 / 240.0)
+    expected = math.atan2(math.sin(flat.yaw() - yaw0), math.cos(flat.yaw() - yaw0)) / (period / flat.physics_rate)
     assert reading.angular_velocity[2] == pytest.approx(expected, abs=1e-3)
 
 

@@ -100,17 +100,17 @@ def lockstep_run(run: GoldenRun, imu_rate: float = RATE) -> List[Event]:
                                  frame="imu_link")]
     mount = ImuMount()
     mount.frames.add("base_link", "imu_link", (0.0, 0.0, 0.0, 1.0))
-    steps_per_imu = int(round(sim.config.physics_rate / imu_rate))
-    steps_per_tick = int(round(sim.config.physics_rate / control_rate))
-    if steps_per_imu * imu_rate != sim.config.physics_rate or steps_per_tick * control_rate != sim.config.physics_rate:
+    steps_per_imu = int(round(sim.physics_rate / imu_rate))
+    steps_per_tick = int(round(sim.physics_rate / control_rate))
+    if steps_per_imu * imu_rate != sim.physics_rate or steps_per_tick * control_rate != sim.physics_rate:
         raise ValueError("the IMU's and control2's rates must divide the physics rate {} Hz".format(
-            sim.config.physics_rate))
-    total = int(round(run.seconds * sim.config.physics_rate))
+            sim.physics_rate))
+    total = int(round(run.seconds * sim.physics_rate))
     command = (run.speed, 0.0) if control is None else (0.0, 0.0)
     e_stop = False
     try:
         for step in range(total + 1):
-            t = round(CLOCK_START + step / sim.config.physics_rate, 9)
+            t = round(CLOCK_START + step / sim.physics_rate, 9)
             since = t - CLOCK_START
             if run.e_stop is not None and (run.e_stop[0] <= since < run.e_stop[1]) != e_stop:
                 e_stop = not e_stop

@@ -6,13 +6,15 @@ z up; ``imu_link`` fixed on it. Masses in kg, lengths in m.
 * ``husky``: Clearpath Husky A200 as in its own description (46.034 kg chassis, wheel radius 0.1651 m,
   wheel separation 0.5708 m, wheelbase 0.512 m) -- not pybullet_data's husky.urdf, whose links are 1 kg
   placeholders (50 kg in all), whose wheel radius is 0.17775 m and whose IMU joint does not resolve.
-Wheels collide as spheres of the wheel radius and are fixed to the chassis: the simulator applies tyre
-forces at their contacts (see world.Simulation._apply_wheels), so pybullet can merge the robot into one rigid
-body (twice as fast), and RViz needs no joint_states for it. The chassis looks like its box but collides as a
-grid of touching spheres inscribed in it (:func:`chassis_spheres`): Bullet tests a box against every terrain
-triangle under its tilted bounding box, a quarter of each physics step on a slope, although no campaign run
-ever put load on the chassis; a sphere clear of the ground costs next to nothing, and the grid still catches
-a crest under the belly (tested: the robot is high-centred on a ridge between its tracks).
+Wheels are the description's: cylinders of the wheel radius and width on continuous joints, driven at the
+commanded joint velocity with the description's torque limit (gazebo_ros_control's velocity interface, or
+the Turtlebot's gazebo_ros_diff_drive), touching the ground through Bullet's own contacts with the friction
+and contact softness the descriptions' ``<gazebo>`` blocks give (see world.Simulation). The chassis looks
+like its box but collides as a grid of touching spheres inscribed in it (:func:`chassis_spheres`): Bullet
+tests a box against every terrain triangle under its tilted bounding box, a quarter of each physics step on
+a slope, although no campaign run ever put load on the chassis; a sphere clear of the ground costs next to
+nothing, and the grid still catches a crest under the belly (tested: the robot is high-centred on a ridge
+between its tracks).
 
 * ``tracked``: a slope mower shaped like the thesis's target machine, the Green Climber LV400 Pro (Table 1:
   1860 x 1570 x 1110 mm, 875 kg). Each track is modelled as seven road wheels driven at one speed.
@@ -23,6 +25,8 @@ import math
 import os
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Tuple
+
+from dynamic_drive.simulation.sensors import HUSKY_IMU, SILENT_IMU, ImuNoise
 
 # rad/s: the Turtlebot's yaw-rate bias, fitted to the thesis's Teleop drift on location 1 (Table 6) by
 # `python -m dynamic_drive.simulation.world --fit-turtlebot3` (docs/simulator.md); no other cell was used.
@@ -44,7 +48,8 @@ class RobotSpec:
     wheel_separation: float                    # distance between the left and right wheel (track) centres, m
     wheel_separation_multiplier: float         # diff_drive_controller's skid compensation
     imu_xyz: Tuple[float, float, float]        # imu_link in base_link, m
-    max_wheel_torque: float                    # N m per wheel
+    max_wheel_torque: float                    # N m per wheel; inf: none (a velocity-controlled joint)
+    imu: ImuNoise                              # the IMU plugin's error model, as the description sets it
     max_linear: float = 1.0                    # m/s
     max_linear_accel: float = 3.0              # m/s^2
     max_angular: float = 2.0                   # rad/s
@@ -55,7 +60,15 @@ class RobotSpec:
     chassis_com: Optional[Tuple[float, float, float]] = None
     chassis_inertia: Optional[Tuple[float, float, float, float, float, float]] = None
     casters: Tuple[Tuple[float, float, float, float], ...] = ()   # (x, y, z, radius) sliding contacts, m
-    friction: float = 1.0                      # tyre-ground friction: Gazebo's ODE takes the lower of the two mu
+    # Contacts, as the description's <gazebo> blocks set them (ODE: mu1 = mu2, the lower of the two surfaces'
+    # mu is taken; stiffness kp N/m and damping kd N s/m combine as springs in series and dampers in parallel):
+    # the wheels', and the base's own collision shapes' (chassis spheres and casters).
+    friction: float = 1.0                      # the wheels' mu (the ground's is 1)
+    wheel_kp: float = 1e12                     # SDF's default surface stiffness, N/m
+    wheel_kd: float = 1.0                      # SDF's default surface damping, N s/m
+    base_friction: float = 1.0
+    base_kp: float = 1e12
+    base_kd: float = 1.0
     cmd_timeout: float = 0.25                  # s without cmd_vel after which the drive stops (inf: never)
     # rad/s of yaw rate from a speed-independent difference between the tracks; fitted, where a robot drifts
     # in the thesis without anything in its description to say why (docs/simulator.md)
@@ -83,35 +96,43 @@ ROBOTS: Dict[str, RobotSpec] = {
     # husky_description (urdf/husky.urdf.xacro, wheel.urdf.xacro) and husky_control/config/control.yaml: inertial
     # link 46.034 kg at (-0.00065, -0.085, 0.062) with its inertia; wheels 2.637 kg, r 0.1651 m, 0.1143 m wide,
     # wheelbase 0.512 m, track 0.5708 m; diff_drive_controller: separation multiplier 1.875, 1.0 m/s, 3 m/s^2,
-    # 2 rad/s, 6 rad/s^2, cmd_vel_timeout 0.25 s; wheels mu 1.0 on the worlds' mu 100 / mu2 50: friction 1.0.
+    # 2 rad/s, 6 rad/s^2, cmd_vel_timeout 0.25 s. Wheels (wheel.urdf.xacro): mu1 = mu2 = 1.0, kp 1e7, kd 1.0,
+    # continuous joints without <limit> on the VelocityJointInterface, so gazebo_ros_control sets ODE's fmax to
+    # an unlimited effort; the chassis has SDF's default surface. IMU: hector_gazebo_ros_imu (sensors.HUSKY_IMU).
     "husky": RobotSpec(
         name="husky", chassis_size=(0.9874, 0.5709, 0.2), chassis_offset_z=0.06, chassis_mass=46.034,
         wheel_radius=0.1651, wheel_width=0.1143, wheel_mass=2.637, wheel_x=(0.256, -0.256),
         wheel_separation=0.5708, wheel_separation_multiplier=1.875, imu_xyz=(0.19, 0.0, 0.149),
-        max_wheel_torque=40.0, chassis_com=(-0.00065, -0.085, 0.062 - HUSKY_AXLE),
-        chassis_inertia=(0.6022, -0.02364, -0.1197, 1.7386, -0.001544, 2.0296)),
+        max_wheel_torque=math.inf, imu=HUSKY_IMU, chassis_com=(-0.00065, -0.085, 0.062 - HUSKY_AXLE),
+        chassis_inertia=(0.6022, -0.02364, -0.1197, 1.7386, -0.001544, 2.0296), friction=1.0, wheel_kp=1e7,
+        wheel_kd=1.0),
     # turtlebot3_description (urdf/turtlebot3_waffle_pi.urdf.xacro and .gazebo.xacro): base 1.3729 kg with the
     # LDS 0.114 kg, box 0.266 x 0.266 x 0.094 m centred 0.064 m behind base_link; wheels 0.0285 kg, r 0.033 m,
     # 0.018 m wide, 0.287 m apart (gazebo_ros_diff_drive: no multiplier, wheel acceleration 1 m/s^2, torque
     # 10 N m, no cmd_vel timeout); two casters 0.177 m behind, 0.064 m aside, 1.5 mm clear of the ground; IMU
-    # 0.068 m above base_link; wheels and casters mu 0.1: friction 0.1. Speed limits: turtlebot3_teleop's for the
+    # 0.068 m above base_link; wheels mu 0.1, kp 5e5, kd 10, casters mu 0.1, kp 1e6, kd 100 (the chassis never
+    # touches the ground: the base's contacts are the casters'); gazebo_ros_imu with gaussianNoise 0 (no IMU
+    # noise; its <imu><noise> block is not read by that plugin). Speed limits: turtlebot3_teleop's for the
     # Waffle (0.26 m/s, 1.82 rad/s). The thesis's Turtlebot drifted on flat ground (section 3; Table 6): its
     # track_bias is fitted to Table 6 (location 1 only).
     "turtlebot3": RobotSpec(
         name="turtlebot3", chassis_size=(0.266, 0.266, 0.094), chassis_offset_z=0.047 - TURTLEBOT3_AXLE,
         chassis_offset_x=-0.064, chassis_mass=1.3729 + 0.114, wheel_radius=0.033, wheel_width=0.018,
         wheel_mass=0.0285, wheel_x=(0.0,), wheel_separation=0.287, wheel_separation_multiplier=1.0,
-        imu_xyz=(0.0, 0.0, 0.068 - TURTLEBOT3_AXLE), max_wheel_torque=10.0, max_linear=0.26, max_linear_accel=1.0,
+        imu_xyz=(0.0, 0.0, 0.068 - TURTLEBOT3_AXLE), max_wheel_torque=10.0, imu=SILENT_IMU, max_linear=0.26,
+        max_linear_accel=1.0,
         max_angular=1.82, max_angular_accel=2.0 * 1.0 / 0.287, chassis_com=(0.0, 0.0, -TURTLEBOT3_AXLE),
         chassis_inertia=(8.7002718e-03, -4.7576583e-05, 1.1160499e-04, 8.6195418e-03, -3.5422299e-06,
                          1.4612727e-02),
         casters=((-0.177, 0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045), (-0.177, -0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045)),
-        friction=0.1, cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
+        friction=0.1, wheel_kp=5e5, wheel_kd=10.0, base_friction=0.1, base_kp=1e6, base_kd=100.0,
+        cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
+    # Not from a description (none is published): the Husky's contacts and IMU, the machine's own drive.
     "tracked": RobotSpec(
         name="tracked", chassis_size=(1.86, 0.95, 0.75), chassis_offset_z=0.30, chassis_mass=763.0,
         wheel_radius=0.15, wheel_width=0.30, wheel_mass=8.0, wheel_x=(0.72, 0.48, 0.24, 0.0, -0.24, -0.48, -0.72),
         wheel_separation=1.27, wheel_separation_multiplier=1.5, imu_xyz=(0.0, 0.0, 0.45),
-        max_wheel_torque=350.0, max_linear=1.6, max_angular=1.0),
+        max_wheel_torque=350.0, imu=HUSKY_IMU, max_linear=1.6, max_angular=1.0, wheel_kp=1e7),
 }
 
 
@@ -180,12 +201,10 @@ def urdf_text(spec: RobotSpec) -> str:
             f'    <inertial><mass value="{m:.4f}"/><inertia ixx="{wheel_ixx:.6g}" ixy="0" ixz="0" '
             f'iyy="{wheel_iyy:.6g}" iyz="0" izz="{wheel_ixx:.6g}"/></inertial>',
             f'    <visual>{cylinder}<material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>',
-            # Spheres, not cylinders: one contact point per wheel instead of four (a much faster step) and a
-            # tyre-like rounded profile on uneven ground.
-            f'    <collision><geometry><sphere radius="{r}"/></geometry></collision>',
+            f'    <collision>{cylinder}</collision>',
             "  </link>",
-            f'  <joint name="{joint}" type="fixed"><parent link="base_link"/><child link="{link}"/>'
-            f'<origin xyz="{x} {y} 0"/></joint>',
+            f'  <joint name="{joint}" type="continuous"><parent link="base_link"/><child link="{link}"/>'
+            f'<origin xyz="{x} {y} 0"/><axis xyz="0 1 0"/></joint>',
         ]
     lines.append("</robot>")
     return "\n".join(lines) + "\n"

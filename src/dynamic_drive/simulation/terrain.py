@@ -74,6 +74,15 @@ class Location:
         return -1.0 if self.direction == "reverse" else 1.0
 
 
+@dataclass(frozen=True)
+class WorldPhysics:
+    """The physics block of the Gazebo world a world stands for: ODE's step (s) and quick-solver iterations.
+    Defaults: SDF's (Gazebo's empty.world)."""
+
+    step_size: float = 0.001
+    iterations: int = 50
+
+
 @dataclass
 class Terrain:
     """A heightmap on a regular grid. ``heights[i, j]`` is the height at x = xs[i], y = ys[j] (m). A mesh world
@@ -88,6 +97,7 @@ class Terrain:
     locations: Dict[str, Location] = field(default_factory=dict)
     description: str = ""
     mesh: Optional[Mesh] = None
+    physics: WorldPhysics = WorldPhysics()
 
     @property
     def is_flat(self) -> bool:
@@ -188,13 +198,23 @@ def build_terrain(spec: Dict[str, Any]) -> Terrain:
         feature = dict(feature)
         heights += _feature(feature.pop("type"), feature, gx, gy)
     return Terrain(str(spec.get("name", "world")), xs, ys, heights, cell, _locations(spec),
-                   str(spec.get("description", "")))
+                   str(spec.get("description", "")), physics=_physics(spec))
 
 
 def _locations(spec: Dict[str, Any]) -> Dict[str, Location]:
     return {name: Location(name, float(p["x"]), float(p["y"]), float(p.get("yaw", 0.0)),
                            float(p.get("distance", 50.0)), str(p.get("direction", "forward")))
             for name, p in (spec.get("locations") or {}).items()}
+
+
+def _physics(spec: Dict[str, Any]) -> WorldPhysics:
+    """The world's ``physics: {step_size: s, iterations: n}`` (SDF's defaults where absent); ValueError if bad."""
+    block = spec.get("physics") or {}
+    physics = WorldPhysics(float(block.get("step_size", WorldPhysics.step_size)),
+                           int(block.get("iterations", WorldPhysics.iterations)))
+    if not (1e-4 <= physics.step_size <= 0.02) or not 1 <= physics.iterations <= 1000:
+        raise ValueError("physics {}: step_size must be in [0.0001, 0.02] s and iterations in [1, 1000]".format(block))
+    return physics
 
 
 def worlds_dir() -> str:
@@ -229,7 +249,7 @@ def _load_mesh(spec: Dict[str, Any], folder: str) -> Terrain:
     xs = x0 + cell * np.arange(raster.shape[0])
     ys = y0 + cell * np.arange(raster.shape[1])
     return Terrain(str(spec.get("name", "world")), xs, ys, raster, cell, _locations(spec),
-                   str(spec.get("description", "")), Mesh(vertices, indices.astype(np.int64), path))
+                   str(spec.get("description", "")), Mesh(vertices, indices.astype(np.int64), path), _physics(spec))
 
 
 def load_world(name_or_path: str) -> Terrain:
@@ -242,10 +262,12 @@ def load_world(name_or_path: str) -> Terrain:
         raise WorldFileError("{}: cannot read the world file ({})".format(path, error)) from None
     if not isinstance(spec, dict):
         raise WorldFileError("{}: not a world description (a YAML mapping)".format(path))
-    if "mesh" in spec:
-        return _load_mesh(spec, os.path.dirname(os.path.abspath(path)))
     try:
+        if "mesh" in spec:
+            return _load_mesh(spec, os.path.dirname(os.path.abspath(path)))
         return build_terrain(spec)
+    except WorldFileError:
+        raise
     except (KeyError, TypeError, ValueError) as error:
         raise WorldFileError("{}: bad world description ({}: {})".format(path, type(error).__name__, error)) from None
 

@@ -22,10 +22,17 @@ from dynamic_drive.geometry import rotate, yaw_from_quaternion
 from dynamic_drive.params import group, param
 from dynamic_drive.simulation.drive import DiffDriveController, TrackDisturbance, WheelOdometry
 from dynamic_drive.simulation.robots import ROBOTS, urdf_path
-from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading
+from dynamic_drive.simulation.sensors import GRAVITY, ImuModel, ImuNoise, ImuReading
 from dynamic_drive.simulation.terrain import Location, Terrain, load_world
 
 SETTLE_TIME = 1.0   # s of physics with the brakes on before t = 0, so the run does not start with a drop
+SETTLE_ATTEMPTS = 4   # drops, each from a spawn pose corrected by the last landing, until at rest within:
+SETTLE_TOLERANCE = (0.005, 5e-4)   # m, rad
+MIN_PHYSICS_RATE = 50.0   # Hz
+DROP_HEIGHT = 0.02   # m above the ground at which the robot is put before it lands
+OUT_OF_THE_WAY = 2000.0   # m: above the rays that find the ground (they start at 1000 m)
+# The ground's contact surface: SDF's defaults (see Simulation._make_terrain).
+GROUND_MU, GROUND_KP, GROUND_KD = 1.0, 1e12, 1.0
 # m: a surface this far above the lowest one under a start pose is an obstacle over the robot (a roof). The
 # inspection world's two meshes of one terrain lie up to a few decimetres apart, which is not one.
 OBSTACLE_HEIGHT = 1.0
@@ -39,24 +46,25 @@ class SimConfig:
     location: str = param("", "start location of the world; empty = its first")
     robot: str = param("husky", "robot model", choices=tuple(ROBOTS))
     gui: bool = param(False, "open the pybullet window")
-    physics_rate: float = param(240.0, "physics steps per sim second, Hz", 50.0, 2000.0)
+    physics_rate: float = param(0.0, "physics steps per sim second, Hz; 0 = the world's own (its Gazebo world's "
+                                     "step: inspection 500, agriculture and empty 1000)", 0.0, 5000.0)
     seed: int = param(0, "seed of every noise and disturbance", 0, 2 ** 31 - 1)
     max_linear: float = param(0.0, "drive controller speed limit, m/s; 0 = the robot's own (Husky 1.0; the thesis "
                                    "drove it at up to 1.57)", 0.0, 5.0)
     cmd_timeout: float = param(0.0, "the drive stops when cmd_vel is older than this, s; 0 = the robot's own "
                                     "(Husky 0.25; the Turtlebot's never)", 0.0, 10.0)
-    friction: float = param(0.0, "tyre-ground friction coefficient (traction and side grip limits); 0 = the "
-                                 "robot's own (the lower of its wheels' and the ground's mu: Husky 1.0, Turtlebot "
-                                 "0.1)", 0.0, 3.0)
-    slip_velocity: float = param(0.05, "slip at which a tyre's force reaches friction x load, m/s", 0.001, 1.0)
-    # Bullet's default of 50 iterations costs twice the time for no visible difference here.
-    solver_iterations: int = param(10, "Bullet's constraint solver iterations per step", 1, 1000)
-    # Bullet's own 0.02 gave each wheel sphere speculative contacts with 3-4 neighbouring heightfield triangles
-    # for the 2-4 that carry load. 5 mm is more than a wheel closes in one 240 Hz step below 1.2 m/s; a faster
-    # impact is caught a little inside the ground and pushed out by Bullet's penetration recovery.
+    friction: float = param(0.0, "the wheels' friction coefficient (mu1 = mu2); 0 = the robot's own, from its "
+                                 "description (Husky 1.0, Turtlebot 0.1)", 0.0, 3.0)
+    solver_iterations: int = param(0, "constraint solver iterations per step; 0 = the world's own (ODE quick's "
+                                      "50 in every world here)", 0, 1000)
+    # Bullet's own 0.02 gave each wheel speculative contacts with 3-4 neighbouring terrain triangles for the 2-4
+    # that carry load; 5 mm is more than a wheel closes in one physics step below 2.5 m/s.
     contact_threshold: float = param(0.005, "distance at which Bullet makes a contact before surfaces touch, m",
                                      0.0, 0.1)
     disturbance: TrackDisturbance = group(TrackDisturbance)
+    imu_model: str = param("robot", "IMU errors: robot = the robot description's IMU plugin (Husky: "
+                                    "hector_gazebo_ros_imu; Turtlebot3: none), custom = the ~imu_* parameters",
+                           choices=("robot", "custom"))
     imu_noise: ImuNoise = group(ImuNoise, prefix="imu_")
     start_pose: str = param("", "x,y,yaw (m, m, rad) to start from instead of the location's own pose (its run "
                                 "stays the location's); empty = the location's")
@@ -102,7 +110,14 @@ class Simulation:
         self.terrain = terrain or load_world(config.world)
         self.robot = ROBOTS[config.robot]
         self._flat = self.terrain.is_flat   # a plane, not a heightfield (is_flat scans the whole map: once)
-        self.dt = 1.0 / config.physics_rate
+        physics = self.terrain.physics
+        rate = config.physics_rate or 1.0 / physics.step_size
+        if rate < MIN_PHYSICS_RATE:
+            raise ValueError("parameter ~physics_rate = {}: too low; allowed: 0 (the world's own) or {} to 5000 "
+                             "Hz".format(config.physics_rate, MIN_PHYSICS_RATE))
+        self.physics_rate = rate
+        self.solver_iterations = config.solver_iterations or physics.iterations
+        self.dt = 1.0 / rate
         self.time = 0.0
         self.steps = 0
         if config.start is not None:
@@ -125,17 +140,19 @@ class Simulation:
         if config.gui:
             c.configureDebugVisualizer(c.COV_ENABLE_GUI, 0)   # the 3D view alone, without pybullet's side panels
         c.resetSimulation()
-        c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=config.solver_iterations,
-                                    deterministicOverlappingPairs=1, contactBreakingThreshold=config.contact_threshold)
-        c.setGravity(0.0, 0.0, -9.80665)
+        # ODE's friction pyramid (each tangent direction limited to mu x N on its own), not Bullet's cone; no
+        # split impulse: ODE corrects penetration through the contact's ERP (from kp and kd), as below.
+        c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=self.solver_iterations,
+                                    deterministicOverlappingPairs=1, contactBreakingThreshold=config.contact_threshold,
+                                    enableConeFriction=0)
+        c.setGravity(0.0, 0.0, -GRAVITY)
+        self.friction = config.friction or self.robot.friction
         self._make_terrain()
         self._make_robot()
-        self.friction = config.friction or self.robot.friction
         self.drive = DiffDriveController(self.robot, config.cmd_timeout or self.robot.cmd_timeout,
                                          config.max_linear or None, config.disturbance, seed=config.seed)
-        self.imu_model = ImuModel(config.imu_noise, seed=config.seed + 1)
-        x, y, _ = self.position()
-        self.odometry = WheelOdometry(self.robot, x, y, self.location.yaw)
+        imu_noise = self.robot.imu if config.imu_model == "robot" else config.imu_noise
+        self.imu_model = ImuModel(imu_noise, seed=config.seed + 1)
         self._settle()
 
     # -- construction --------------------------------------------------------------------------------------
@@ -173,21 +190,27 @@ class Simulation:
             visual = -1 if self.config.gui else c.createVisualShape(c.GEOM_SPHERE, radius=0.001,
                                                                     rgbaColor=[0, 0, 0, 0])
         self.terrain_id = c.createMultiBody(0, shape, baseVisualShapeIndex=visual, basePosition=position)
-        c.changeDynamics(self.terrain_id, -1, lateralFriction=0.0)
+        # The ground's surface: SDF's defaults (mu 1, kp 1e12 N/m, kd 1 N s/m; the Clearpath worlds' <surface>
+        # sits inside a URDF <collision>, where Gazebo's URDF parser does not read it). Bullet multiplies the
+        # two bodies' friction (with the ground's 1: the wheel's, as ODE's min), puts the stiffnesses in series
+        # and adds the dampings, as Gazebo's ODEPhysics combines kp and kd.
+        c.changeDynamics(self.terrain_id, -1, lateralFriction=GROUND_MU, contactStiffness=GROUND_KP,
+                         contactDamping=GROUND_KD, restitution=0.0)
         if self.config.gui and not self._flat:
             c.changeVisualShape(self.terrain_id, -1, rgbaColor=[0.45, 0.6, 0.3, 1.0])
 
-    def _ground_under_footprint(self) -> Tuple[float, float, float]:
-        """The ground plane under the robot at the start pose, (height under its middle m, roll rad, pitch rad),
+    def _ground_under_footprint(self, x: float, y: float, yaw: float) -> Tuple[float, float, float, float]:
+        """The ground plane under the robot at pose (x m, y m, yaw rad), (height under its middle m, roll rad, pitch
+        rad, the highest ground above that plane m),
         fitted to vertical rays at nine points of its footprint; ValueError, naming the location, when the pose
         is off the terrain or inside or on an obstacle: the nine tops are not one plane within a wheel radius
         (a wall, a step, a fence under the robot), or there is something more than OBSTACLE_HEIGHT above
         the lowest surface (a roof over it)."""
         c, loc, spec = self.client, self.location, self.robot
         half_x, half_y = spec.chassis_size[0] / 2.0, (spec.wheel_separation + spec.wheel_width) / 2.0
-        cos_yaw, sin_yaw = math.cos(loc.yaw), math.sin(loc.yaw)
+        cos_yaw, sin_yaw = math.cos(yaw), math.sin(yaw)
         offsets = [(dx, dy) for dx in (-half_x, 0.0, half_x) for dy in (-half_y, 0.0, half_y)]
-        points = [(loc.x + dx * cos_yaw - dy * sin_yaw, loc.y + dx * sin_yaw + dy * cos_yaw) for dx, dy in offsets]
+        points = [(x + dx * cos_yaw - dy * sin_yaw, y + dx * sin_yaw + dy * cos_yaw) for dx, dy in offsets]
         high, low = 1000.0, -1000.0
         down = c.rayTestBatch([(x, y, high) for x, y in points], [(x, y, low) for x, y in points])
         up = c.rayTestBatch([(x, y, low) for x, y in points], [(x, y, high) for x, y in points])
@@ -205,25 +228,53 @@ class Simulation:
             raise ValueError("{}: inside or on an obstacle (the surface under the robot is {:.2f} m off a plane, "
                              "and {:.2f} m above the lowest surface)".format(where, unevenness, overhead))
         along, across = float(plane[1]), float(plane[2])   # dz per m forward, per m to the left
-        return float(plane[0]), math.atan(across), -math.atan(along)
+        return float(plane[0]), math.atan(across), -math.atan(along), max(0.0, float((tops - design @ plane).max()))
+
+    def _drop_pose(self, x: float, y: float, yaw: float) -> Tuple[Tuple[float, float, float],
+                                                                  Tuple[float, float, float, float]]:
+        """Where base_link is put before it lands at (x m, y m, yaw rad): DROP_HEIGHT above the ground, on a mesh
+        parallel to the ground under it (level, on a steep slope the uphill wheels would start inside it) and
+        clear of its bumps."""
+        spec = self.robot
+        if self.terrain.mesh is not None:
+            ground, roll, pitch, bump = self._ground_under_footprint(x, y, yaw)
+            # Lifted by the highest bump above the fitted plane too: a wheel started inside the ground is thrown
+            # out of it at once (Bullet has no cap like ODE's max_vel on how fast it corrects a penetration).
+            z = ground + spec.wheel_radius / (math.cos(roll) * math.cos(pitch)) + DROP_HEIGHT + bump
+        else:
+            roll = pitch = 0.0
+            z = self.terrain.height_at(x, y) + spec.wheel_radius + DROP_HEIGHT
+        return (x, y, z), tuple(self.client.getQuaternionFromEuler([roll, pitch, yaw]))
 
     def _make_robot(self) -> None:
         c, loc, spec = self.client, self.location, self.robot
-        if self.terrain.mesh is not None:
-            # Placed parallel to the ground under it: level, on a steep mesh slope the uphill wheels would start
-            # inside the ground and Bullet would push the robot off its start pose.
-            ground, roll, pitch = self._ground_under_footprint()
-            start_z = ground + spec.wheel_radius / (math.cos(roll) * math.cos(pitch)) + 0.02
-        else:
-            roll = pitch = 0.0
-            start_z = self.terrain.height_at(loc.x, loc.y) + spec.wheel_radius + 0.02
-        orientation = c.getQuaternionFromEuler([roll, pitch, loc.yaw])
-        # Fixed wheel and IMU joints merge into one rigid body with a compound collision shape.
+        position, orientation = self._drop_pose(loc.x, loc.y, loc.yaw)
+        # The IMU's fixed joint merges into the chassis; the wheels turn on their joints.
         with _quiet_stdout():
-            self.robot_id = c.loadURDF(urdf_path(spec.name), [loc.x, loc.y, start_z], orientation,
+            self.robot_id = c.loadURDF(urdf_path(spec.name), position, orientation,
                                        flags=c.URDF_USE_INERTIA_FROM_FILE | c.URDF_MERGE_FIXED_LINKS)
-        c.changeDynamics(self.robot_id, -1, lateralFriction=0.0, rollingFriction=0.0, spinningFriction=0.0,
-                         linearDamping=0.0, angularDamping=0.0)
+        c.changeDynamics(self.robot_id, -1, lateralFriction=spec.base_friction, contactStiffness=spec.base_kp,
+                         contactDamping=spec.base_kd, rollingFriction=0.0, spinningFriction=0.0, linearDamping=0.0,
+                         angularDamping=0.0, restitution=0.0)
+        joints = {c.getJointInfo(self.robot_id, j)[1].decode(): j for j in range(c.getNumJoints(self.robot_id))}
+        missing = [name for name, _, _ in spec.wheels() if name not in joints]
+        if missing:
+            raise ValueError("robot {!r}: its URDF has no wheel joint {}".format(spec.name, ", ".join(missing)))
+        self._left = [joints[name] for name, _, y in spec.wheels() if y > 0]
+        self._right = [joints[name] for name, _, y in spec.wheels() if y < 0]
+        self._joints = self._left + self._right
+        for joint in self._joints:
+            c.changeDynamics(self.robot_id, joint, lateralFriction=self.friction, contactStiffness=spec.wheel_kp,
+                             contactDamping=spec.wheel_kd, rollingFriction=0.0, spinningFriction=0.0,
+                             linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, restitution=0.0)
+            # No joint friction motor: pybullet's default velocity motor on every joint would brake the wheel.
+            c.setJointMotorControl2(self.robot_id, joint, c.VELOCITY_CONTROL, targetVelocity=0.0, force=0.0)
+        # gazebo_ros_control's fmax for a joint without <limit>: unlimited. Bullet needs a bound on the motor's
+        # impulse: far above anything the ground can take (the whole robot's weight at the wheel's rim, x100).
+        torque = spec.max_wheel_torque
+        self._max_torque = (torque if math.isfinite(torque)
+                            else 100.0 * spec.total_mass * GRAVITY * spec.wheel_radius)
+        self._wheel_command: Optional[Tuple[float, float]] = None
         if self.config.gui:
             # Merged links keep one material for all their shapes (the wheels' black): the chassis box is
             # painted back in the URDF's yellow, for the window only.
@@ -232,22 +283,32 @@ class Simulation:
                     c.changeVisualShape(self.robot_id, -1, shapeIndex=index, rgbaColor=[0.9, 0.75, 0.1, 1.0])
         # pybullet reports the base's centre of mass; base_link is offset from it by the inertial origin.
         self._com_in_base = tuple(c.getDynamicsInfo(self.robot_id, -1)[3])
-        self._wheels = [(1 if y > 0 else -1, x, y) for _, x, y in spec.wheels()]
 
     def _settle(self) -> None:
-        c = self.client
-        for attempt in range(2):
-            for _ in range(int(SETTLE_TIME / self.dt)):
-                self._apply_wheels(0.0, 0.0)
-                c.stepSimulation()
-            if attempt == 0:
-                # Landing on the triangle edges of the heightfield can twist the robot by ~0.02 rad: put the
-                # heading back to the start pose's, keep the settled roll and pitch, and let it rest again.
-                com, orientation = c.getBasePositionAndOrientation(self.robot_id)
-                roll, pitch, _ = c.getEulerFromQuaternion(orientation)
-                c.resetBasePositionAndOrientation(self.robot_id, com,
-                                                  c.getQuaternionFromEuler([roll, pitch, self.location.yaw]))
+        """Drop the robot and let it come to rest with the brakes on (the wheels held at zero speed). Landing
+        moves it a little; it is dropped again from a spawn pose corrected by what the landing did, until
+        base_link's x, y and yaw at rest are the start pose's within SETTLE_TOLERANCE: the run starts from the
+        table's pose, not from where a landing put it."""
+        c, loc = self.client, self.location
+        spawn = (loc.x, loc.y, loc.yaw)
+        for attempt in range(SETTLE_ATTEMPTS):
+            if attempt:
+                # Out of the way of the ground-finding rays first.
+                c.resetBasePositionAndOrientation(self.robot_id, [spawn[0], spawn[1], OUT_OF_THE_WAY], [0, 0, 0, 1])
+                position, orientation = self._drop_pose(*spawn)
+                com = rotate(orientation, self._com_in_base)
+                c.resetBasePositionAndOrientation(self.robot_id, [p + o for p, o in zip(position, com)], orientation)
                 c.resetBaseVelocity(self.robot_id, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
+                for joint in self._joints:
+                    c.resetJointState(self.robot_id, joint, 0.0, 0.0)
+            for _ in range(int(round(SETTLE_TIME / self.dt))):
+                self._drive_wheels(0.0, 0.0)
+                c.stepSimulation()
+            (x, y, _), _ = self.pose()
+            error = (loc.x - x, loc.y - y, shortest_angular_distance(self.yaw(), loc.yaw))
+            if math.hypot(error[0], error[1]) <= SETTLE_TOLERANCE[0] and abs(error[2]) <= SETTLE_TOLERANCE[1]:
+                break
+            spawn = (spawn[0] + error[0], spawn[1] + error[1], spawn[2] + error[2])
         self.time = 0.0
         self.steps = 0
         x, y, _ = self.position()
@@ -258,75 +319,35 @@ class Simulation:
         """A cmd_vel (m/s, rad/s) arriving now. NaN/inf is refused."""
         return self.drive.set_command(linear, angular, self.time)
 
-    def _apply_wheels(self, left: float, right: float) -> None:
-        """Tyre forces at every wheel in contact, for track speeds ``left``/``right`` (wheel rad/s).
+    def _drive_wheels(self, left: float, right: float) -> None:
+        """Each side's wheel joints driven at ``left``/``right`` rad/s, as gazebo_ros_control's velocity interface
+        (ODE's joint motor with ``fmax``) does: a constraint that holds the joint's speed while the torque it
+        needs stays within the robot's limit. The wheels' grip is Bullet's own contact friction."""
+        if self._wheel_command == (left, right):
+            return   # pybullet keeps the motors' targets: most steps change nothing
+        self._wheel_command = (left, right)
+        count = len(self._left)
+        pybullet.setJointMotorControlArray(self.robot_id, self._joints, pybullet.VELOCITY_CONTROL,
+                                           targetVelocities=[left] * count + [right] * count,
+                                           forces=[self._max_torque] * len(self._joints), physicsClientId=self.cid)
 
-        Bullet's Coulomb friction sticks at small speed differences, so a velocity-driven skid-steer robot
-        ignores most of a small steering command (docs/simulator.md, "Contact model"). Instead the
-        wheels touch the ground without friction and each gets a slip-proportional force, saturated at
-        friction * normal load (a linear-region brush tyre): longitudinal from the track speed minus the
-        ground speed under the wheel, lateral against the wheel's sideways sliding. Gravity, slopes and load
-        transfer stay Bullet's; sliding down a cross slope appears once the side force saturates.
-        """
-        spec, cfg, cid = self.robot, self.config, self.cid
-        (cx, cy, cz), orientation = pybullet.getBasePositionAndOrientation(self.robot_id, physicsClientId=cid)
-        (vx, vy, vz), (wx, wy, wz) = pybullet.getBaseVelocity(self.robot_id, physicsClientId=cid)
-        # Rotation matrix rows of the base orientation (body -> world columns), written out: this loop runs
-        # for every contact at 240 Hz and dominates the simulator's cost.
-        qx, qy, qz, qw = orientation
-        r00, r01, r02 = 1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)
-        r10, r11, r12 = 2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)
-        r20, r21, r22 = 2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)
-        fx0, fy0, fz0 = r00, r10, r20                     # the robot's forward axis in the world
-        stiffness = self.friction / cfg.slip_velocity      # (N per N of load) per m/s of slip
-        max_drive = spec.max_wheel_torque / spec.wheel_radius
-        ox, oy, oz = self._com_in_base
-        near = (spec.wheel_radius + 0.02) ** 2
-        friction = self.friction
-        left_track, right_track = left * spec.wheel_radius, right * spec.wheel_radius
-        for contact in pybullet.getContactPoints(self.robot_id, self.terrain_id, physicsClientId=cid):
-            load = contact[9]
-            if load <= 0.0:
-                continue
-            (px, py, pz), (nx, ny, nz) = contact[6], contact[7]   # on the terrain; normal towards the robot
-            rx, ry, rz = px - cx, py - cy, pz - cz
-            # Which wheel: the contact lies one radius from its centre (base_link frame); else it is the chassis.
-            bx = r00 * rx + r10 * ry + r20 * rz + ox
-            by = r01 * rx + r11 * ry + r21 * rz + oy
-            bz = r02 * rx + r12 * ry + r22 * rz + oz
-            track = None
-            for side, wheel_x, wheel_y in self._wheels:
-                if (bx - wheel_x) ** 2 + (by - wheel_y) ** 2 + bz * bz <= near:
-                    track = left_track if side > 0 else right_track
-                    break
-            # Contact axes: the forward axis projected on the ground plane, and normal x ahead.
-            d = fx0 * nx + fy0 * ny + fz0 * nz
-            ax, ay, az = fx0 - d * nx, fy0 - d * ny, fz0 - d * nz
-            norm = math.sqrt(ax * ax + ay * ay + az * az) or 1.0
-            ax, ay, az = ax / norm, ay / norm, az / norm
-            sx, sy, sz = ny * az - nz * ay, nz * ax - nx * az, nx * ay - ny * ax
-            # Velocity of the robot's material point at the contact: v + omega x r.
-            ux, uy, uz = vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, vz + wx * ry - wy * rx
-            limit = friction * load
-            f_long = stiffness * load * ((track or 0.0) - (ux * ax + uy * ay + uz * az))
-            f_long = -limit if f_long < -limit else (limit if f_long > limit else f_long)
-            if track is not None:
-                f_long = -max_drive if f_long < -max_drive else (max_drive if f_long > max_drive else f_long)
-            f_side = -stiffness * load * (ux * sx + uy * sy + uz * sz)
-            f_side = -limit if f_side < -limit else (limit if f_side > limit else f_side)
-            pybullet.applyExternalForce(self.robot_id, -1, (f_long * ax + f_side * sx, f_long * ay + f_side * sy,
-                                                            f_long * az + f_side * sz), (px, py, pz),
-                                        pybullet.WORLD_FRAME, physicsClientId=cid)
+    def wheel_speeds(self) -> Tuple[float, float]:
+        """The measured mean joint speed of each side's wheels, (left, right) rad/s (the encoders)."""
+        states = pybullet.getJointStates(self.robot_id, self._joints, physicsClientId=self.cid)
+        count = len(self._left)
+        left = sum(state[1] for state in states[:count]) / count
+        right = sum(state[1] for state in states[count:]) / count
+        return left, right
 
     def step(self, count: int = 1) -> None:
         """Advance ``count`` physics steps."""
         for _ in range(count):
             left, right = self.drive.wheel_speeds(self.time, self.dt)
-            self._apply_wheels(left, right)
+            self._drive_wheels(left, right)
             pybullet.stepSimulation(physicsClientId=self.cid)
-            # Wheel odometry sees the commanded track speeds (the encoders of a velocity-controlled track),
-            # so it drifts with every slip, as the real one does.
-            self.odometry.update(left, right, self.dt)
+            # Wheel odometry from the joints' measured speeds, as diff_drive_controller's: it drifts with
+            # every slip, as the real one does.
+            self.odometry.update(*self.wheel_speeds(), self.dt)
             self.steps += 1
             self.time = self.steps * self.dt
             if self.config.gui and self.steps % GUI_CAMERA_STEPS == 0:
@@ -390,10 +411,10 @@ class Simulation:
 def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0) -> float:
     """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
     config = SimConfig(world="empty", robot=robot, disturbance=TrackDisturbance(0.0, 0.0, 0.0),
-                       imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
+                       imu_model="custom", imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
     sim = Simulation(config)
     try:
-        rate = config.physics_rate
+        rate = sim.physics_rate
         half = int(seconds * rate / 2)
         yaw0 = None
         total = 0.0
@@ -420,7 +441,7 @@ def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "
     try:
         while sim.position()[0] < distance:
             sim.set_cmd_vel(speed, 0.0)
-            sim.step(24)   # 0.1 s, well inside the drive's cmd_vel timeout
+            sim.step(int(round(0.1 * sim.physics_rate)))   # 0.1 s, well inside the drive's cmd_vel timeout
         return sim.position()[1]
     finally:
         sim.close()
