@@ -23,7 +23,7 @@
   <arg name="clock_rate" default="100.0" doc="/clock messages per sim second"/>
   <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
   <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
-  <arg name="physics_rate" default="240.0" doc="physics steps per sim second"/>
+  <arg name="physics_rate" default="0" doc="physics steps per sim second; 0 = the world's own (its Gazebo world's step)"/>
   <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
   <arg name="lockstep_teleop_rate" default="$(arg control_rate)" doc="the Teleop's rate in lockstep (it ticks with the simulator)"/>
   <arg name="sensor_timeout" default="0.5" doc="control2's stale-input stop, sim s (control.launch: 0.2; flat out
@@ -36,6 +36,7 @@
   <arg name="trajectory_file" default="" doc="CSV the simulator writes the ground truth to at the end (empty = none)"/>
   <arg name="yaw_rate_bias" default="0.0" doc="rad/s of track difference added to the robot's own (docs/simulator.md)"/>
   <arg name="traction_asymmetry" default="0.0"/>
+  <arg name="traction_noise" default="0.0" doc="1 s correlated traction asymmetry, 1 sigma (Monte Carlo's: ours, Gazebo has none)"/>
   <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
        the simulator's own core and lets preempt it. SCHED_BATCH nodes never preempt on wakeup (they wait for
        the other core or the next tick): docs/simulator.md. -->
@@ -82,6 +83,7 @@
     <param name="end_distance" value="$(arg end_distance)"/>
     <param name="yaw_rate_bias" value="$(arg yaw_rate_bias)"/>
     <param name="traction_asymmetry" value="$(arg traction_asymmetry)"/>
+    <param name="traction_noise" value="$(arg traction_noise)"/>
   </node>
 
   <include if="$(eval arg('mode') != 'teleop')" file="$(find dynamic_drive)/launch/control.launch">

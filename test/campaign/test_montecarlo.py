@@ -9,10 +9,22 @@ from dynamic_drive.campaign.montecarlo import estimate, markdown, plot, start_ji
 from dynamic_drive.campaign.results import RunSummary
 
 
-def test_the_jitter_is_the_thesiss_own_start_spread():
-    sx, sy, syaw = start_jitter("location3")
-    assert 0.003 < sx < 0.02 and 0.01 < sy < 0.05 and 0.02 < syaw < 0.06   # Table 4's columns differ that much
-    assert start_jitter("location1")[0] < 1e-5                            # Table 2: all from the origin
+def test_the_jitter_is_each_columns_own_start_spread():
+    # Table 4: Code's yaws spread over 0.0053 rad, Teleop's over 0.0014; pooled, the columns' offset would
+    # make 0.037 rad of it.
+    code, teleop = start_jitter("location3", "code"), start_jitter("location3", "teleop")
+    assert code[2] == pytest.approx(0.0053, abs=5e-4) and teleop[2] == pytest.approx(0.0014, abs=3e-4)
+    assert start_jitter("location1", "teleop")[0] < 1e-5                   # Table 2: all from the origin
+
+
+def test_seeded_runs_get_monte_carlos_traction_noise_and_single_runs_none():
+    from dynamic_drive.campaign.montecarlo import MONTE_CARLO_TRACTION_NOISE
+    from dynamic_drive.simulation.drive import TrackDisturbance
+
+    cell = RunSpec("inspection", "location4", "husky", "teleop", 1.0718, 0, 5, 39.0)
+    assert all(r.params["traction_noise"] == MONTE_CARLO_TRACTION_NOISE
+               for r in with_seeds([cell], 3, 0, lambda spec: (1.0, 2.0, 0.1)))
+    assert TrackDisturbance().traction_noise == 0.0 and "traction_noise" not in cell.params
 
 
 def test_every_cell_gets_n_seeds_with_their_own_jittered_starts():

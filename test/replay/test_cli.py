@@ -278,7 +278,7 @@ def test_compare_exits_1_beyond_the_tolerances_and_0_within(tmp_path, capsys):
     assert run(tmp_path, JACKAL, "--no-plot", "--param", "gain=0.21", "--compare", base, *loose, name="loose")[0] == 0
     # against a bag the nodes' outputs were recorded in: a golden bag
     golden = os.path.join(BAGS, "flat_pid.bag")
-    assert run(tmp_path, golden, "--mode", "pid", "--param", "rate=48", "--compare", golden, name="g")[0] == 0
+    assert run(tmp_path, golden, "--mode", "pid", "--param", "rate=50", "--compare", golden, name="g")[0] == 0
 
 
 def test_an_interrupted_replay_leaves_the_previous_outputs_alone(tmp_path, monkeypatch):

@@ -4,7 +4,7 @@ rates they run at. ROS-free.
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence
 
-from dynamic_drive.campaign.thesis import CODE, TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START
+from dynamic_drive.campaign.thesis import CODE, TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
 from dynamic_drive.geometry import Line
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import load_world
@@ -21,6 +21,7 @@ CAMPAIGN_KINDS = ("quick", "full", "thesis", "sweeps", "all")
 SWEEP_GAINS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7)        # thesis Fig 5.4
 SWEEP_DEADBANDS = tuple(10.0 ** -exponent for exponent in range(2, 10))   # thesis Fig 5.5: 1e-2 .. 1e-9
 SWEEP_MODES = ("listing", "thesis")   # the sweeps run what Annex B did, and our reading of chapter 4
+THESIS_READ_MARGIN = 1.0   # m a thesis-grid run drives past the thesis's final along its start line
 QUICK_SPEEDS = {"location1": 0.25, "location2": 1.0718, "location3": 1.0718, "location4": 1.0718}
 
 
@@ -74,8 +75,11 @@ def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
                 for driver in drivers:
                     column = TELEOP_COLUMN if driver == TELEOP else CODE
                     start = THESIS_START[location][speed][column] if thesis_starts else None
+                    # From the thesis's pose, a run goes on past the thesis's final, to be read there.
+                    distance = (abs(thesis_along(location, speed, column)) + THESIS_READ_MARGIN if thesis_starts
+                                else loc.distance)
                     runs.append(RunSpec(world, location, robot_name or robot or thesis_robot, driver,
-                                        loc.sign * speed, repeat, seed + repeat, loc.distance, start=start))
+                                        loc.sign * speed, repeat, seed + repeat, distance, start=start))
 
     if kind == "quick":
         for location, speed in QUICK_SPEEDS.items():

@@ -13,7 +13,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.campaign.grid import RunSpec
 from dynamic_drive.campaign.results import RunSummary, atomic_write
-from dynamic_drive.campaign.thesis import THESIS_START
+from dynamic_drive.campaign.thesis import THESIS_START, column_of
 
 FIGURES = (("final_lateral_m", "final lateral deviation, m"), ("rms_lateral_m", "RMS lateral deviation, m"),
            ("max_lateral_m", "largest lateral deviation, m"), ("distance_m", "distance driven along the line, m"))
@@ -22,29 +22,36 @@ T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.
        2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042)
 
 
-def start_jitter(location: str) -> Tuple[float, float, float]:
-    """(sigma x m, sigma y m, sigma yaw rad) of the thesis's start poses at ``location`` (Tables 2-5)."""
-    poses = [pose for columns in THESIS_START[location].values() for pose in columns.values()]
+# Monte Carlo's own variation of the tracks (drive.TrackDisturbance.traction_noise): ours, not Gazebo's, which
+# has none; a run with one seed (every campaign but --seeds N) has none either.
+MONTE_CARLO_TRACTION_NOISE = 0.002
+
+
+def start_jitter(location: str, column: str) -> Tuple[float, float, float]:
+    """(sigma x m, sigma y m, sigma yaw rad) of the thesis's start poses of one column (Code or Teleop) at
+    ``location`` over its speeds (Tables 2-5): each column started its own way."""
+    poses = [columns[column] for columns in THESIS_START[location].values()]
     sx, sy, syaw = (statistics.pstdev(values) for values in zip(*poses))
     return sx, sy, syaw
 
 
 def with_seeds(specs: Sequence[RunSpec], seeds: int, base_seed: int,
                start_of: Callable[[RunSpec], Tuple[float, float, float]]) -> List[RunSpec]:
-    """Each cell of ``specs`` (its first repeat) run ``seeds`` times: seed ``base_seed + k``, the start pose
-    (``start_of(spec)``: the spec's own, or its location's) jittered by :func:`start_jitter` drawn from that
-    seed; repeat = k."""
+    """Each cell of ``specs`` (its first repeat) run ``seeds`` times: seed ``base_seed + k`` (the IMU's noise
+    and MONTE_CARLO_TRACTION_NOISE), the start pose (``start_of(spec)``: the spec's own, or its location's)
+    jittered by :func:`start_jitter` of its column, drawn from that seed; repeat = k."""
     runs: List[RunSpec] = []
     for spec in specs:
         if spec.repeat != 0:
             continue
         x0, y0, yaw0 = start_of(spec)
-        sx, sy, syaw = start_jitter(spec.location)
+        sx, sy, syaw = start_jitter(spec.location, column_of(spec.driver))
+        params = dict(spec.params, traction_noise=MONTE_CARLO_TRACTION_NOISE)
         for k in range(seeds):
             seed = base_seed + k
             draw = random.Random(seed * 7919 + 17)
             start = (x0 + draw.gauss(0.0, sx), y0 + draw.gauss(0.0, sy), yaw0 + draw.gauss(0.0, syaw))
-            runs.append(dataclasses.replace(spec, repeat=k, seed=seed, start=start))
+            runs.append(dataclasses.replace(spec, repeat=k, seed=seed, start=start, params=params))
     return runs
 
 

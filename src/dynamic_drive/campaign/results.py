@@ -44,6 +44,8 @@ class RunSummary:
     sweep: str = ""           # "gain" or "deadband" for the tuning sweeps (kept out of the location tables)
     sweep_value: float = float("nan")
     trajectory: List[List[float]] = field(default_factory=list)   # [x, y] subsampled, for plots (not in CSV)
+    # a run of a thesis cell: x, y where it is as far along the thesis's start line as the thesis's final
+    thesis_reading: List[float] = field(default_factory=list)
 
 
 def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, float]],
@@ -74,7 +76,7 @@ def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, floa
 
 CSV_KEYS = ("world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m", "final_lateral_m",
             "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error",
-            "sweep", "sweep_value")
+            "sweep", "sweep_value", "thesis_reading")
 
 
 def finite_mean(values: Sequence[float]) -> Optional[float]:

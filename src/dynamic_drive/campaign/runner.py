@@ -15,7 +15,10 @@ from typing import Dict, List, Optional, TextIO, Tuple
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, RunSpec
 from dynamic_drive.campaign.results import RunSummary, summarise
+from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.geometry import Line, yaw_from_quaternion
+
+SHORT_OF_DISTANCE = 0.5   # m: a run that ends this much short of its distance hit its cap: failed
 
 
 def read_trajectory_file(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
@@ -147,6 +150,15 @@ class Runner:
                 summary.error = summary.error or "bag has no start pose"
                 return summary
             summarise(summary, samples, start)
+            if not summary.error and summary.distance_m < spec.distance - SHORT_OF_DISTANCE:
+                summary.error = "stopped {:.2f} m along of its {:.2f} m (the run's sim-time cap)".format(
+                    summary.distance_m, spec.distance)
+            if spec.start is not None:   # a cell of the thesis's own grid: read it where the thesis's final is
+                reading = thesis_reading(spec.location, spec.speed, spec.driver, [(x, y) for _, x, y, _ in samples])
+                if reading is None:
+                    summary.error = summary.error or "never as far along as the thesis's final"
+                else:
+                    summary.thesis_reading = list(reading)
             return summary
         except Exception as error:   # one failed run must not stop the campaign
             summary.error = summary.error or "{}: {}".format(type(error).__name__, error)

@@ -6,7 +6,8 @@ World frame (x, y) in m, yaw in rad. Speeds in m/s.
 import math
 from typing import Dict, Optional, Tuple
 
-from dynamic_drive.geometry import Line
+from dynamic_drive.geometry import Line, along_line
+from dynamic_drive.teleop import TELEOP
 
 SPEEDS_EMPTY_WORLD = (0.11, 0.15, 0.25)        # location 1 (Tables 2 and 6)
 SPEEDS_SLOPES = (0.8053, 1.0718, 1.5692)       # locations 2-4 (Tables 3-5 and 7-9)
@@ -59,6 +60,19 @@ THESIS_FINAL: Dict[str, Dict[float, Dict[str, Tuple[Optional[float], float]]]] =
 # location: (table of initial positions, table of final positions)
 THESIS_TABLE: Dict[str, Tuple[int, int]] = {"location1": (2, 6), "location2": (3, 7), "location3": (4, 8),
                                             "location4": (5, 9)}
+
+
+def column_of(mode: str) -> str:
+    """The table column a run's mode stands for: Teleop's, else Code's (our modes ran from its pose)."""
+    return TELEOP_COLUMN if mode == TELEOP else CODE
+
+
+def thesis_along(location: str, speed: float, column: str) -> float:
+    """How far along its start line (m, signed: negative in reverse) the thesis's final of a cell lies."""
+    final = THESIS_FINAL[location][speed][column]
+    start = THESIS_START[location][speed][column]
+    x = final[0] if final[0] is not None else start[0] + LOCATION1_RUN
+    return along_line(x, final[1], start)
 
 
 def expected_by_line_equation(start: Line, final_x: float,

@@ -45,31 +45,39 @@ class GoldenRun:
 # s of clock at the golden runs' first step: rosbag's C++ reader (rosbag play) refuses messages at time 0. Small,
 # because listing mode's "distances" grow with the clock (docs/thesis.md).
 CLOCK_START = 0.01
-# The IMU's and control2's rate in the golden runs, Hz: a whole number of the simulator's 240 Hz physics steps.
-RATE = 48.0
-# stale_imu's sensor_timeout, s: the IMU's last sample before the stall is 0.208 s old at one tick and 0.229 s
+# The IMU's and control2's rate in the golden runs, Hz: a whole number of physics steps in every world (500 Hz on
+# the inspection world, 1000 Hz on the others).
+RATE = 50.0
+# stale_imu's sensor_timeout, s: the IMU's last sample before the stall is 0.20 s old at one tick and 0.22 s
 # at the next, so 5 % less stops a tick earlier and 5 % more a tick later.
-STALE_TIMEOUT = 0.219
+STALE_TIMEOUT = 0.21
 # A track difference of 0.05 rad/s (a worn track) drives the flat runs off their line within seconds.
 WORN = 0.05
+# On the inspection slopes the Husky's tyres hold (Coulomb friction below mu x N): a track difference of
+# 0.02 rad/s gives slope_thesis a drift that takes it through RECOVERING and REALIGNING in 30 s.
+SLOPE_BIAS = 0.02
+# flat_listing's tolerance, m: its recoveries end when the listing's "distances" balance within it, and they
+# grow at about the speed, 0.5 m/s; 5 % of 0.4 m moves that end by two control ticks (5 % of 0.1 m by half one).
+LISTING_TOLERANCE = 0.4
 GOLDEN: Dict[str, GoldenRun] = {
     "flat_thesis": GoldenRun("empty", "location1", "thesis", 0.5, 15.0, 1),
-    "slope_thesis": GoldenRun("inspection", "location4", "thesis", 1.0, 30.0, 4, yaw_rate_bias=0.0),
+    "slope_thesis": GoldenRun("inspection", "location4", "thesis", 1.0, 30.0, 4, yaw_rate_bias=SLOPE_BIAS),
     "reverse_thesis": GoldenRun("empty", "location1", "thesis", -0.5, 15.0, 5, yaw_rate_bias=WORN),
     "e_stop": GoldenRun("empty", "location1", "thesis", 0.5, 15.0, 8, yaw_rate_bias=WORN, e_stop=(8.0, 9.0)),
     "flat_pid": GoldenRun("empty", "location1", "pid", 0.5, 15.0, 6, yaw_rate_bias=WORN),
     "stale_imu": GoldenRun("empty", "location1", "pid", 0.5, 15.0, 9, yaw_rate_bias=WORN, imu_gap=(6.0, 7.0),
                            control_params={"sensor_timeout": STALE_TIMEOUT}),
     "inspection_line": GoldenRun("synthetic_inspection", "location4", "line", 1.0718, 15.0, 2),
-    "flat_listing": GoldenRun("empty", "location1", "listing", 0.5, 15.0, 7, yaw_rate_bias=WORN),
+    "flat_listing": GoldenRun("empty", "location1", "listing", 0.5, 15.0, 7, yaw_rate_bias=WORN,
+                              control_params={"tolerance": LISTING_TOLERANCE}),
     "flat_teleop": GoldenRun("empty", "location1", TELEOP, 0.5, 15.0, 3),
 }
 # What each controlled golden bag exercises, and the control2 parameters its branches depend on: the replay
 # tests show that a 5 % change of each makes the replay differ from the recording.
 BRANCHES: Dict[str, Tuple[str, Tuple[str, ...]]] = {
     "flat_thesis": ("thesis mode on the flat: STRAIGHT and DEVIATION", ("speed",)),
-    "slope_thesis": ("thesis mode on Clearpath's inspection slopes, no added drift: DEVIATION -> RECOVERING -> "
-                     "REALIGNING", ("gain", "tolerance")),
+    "slope_thesis": ("thesis mode on Clearpath's inspection slopes with a track difference: DEVIATION -> "
+                     "RECOVERING -> REALIGNING", ("gain", "tolerance")),
     "reverse_thesis": ("thesis mode in reverse: the recovery heading's sign flips", ("gain", "speed")),
     "e_stop": ("an e-stop for 1 s while correcting: STOPPED (e_stop), then the turn ramps up again",
                ("max_angular_accel",)),

@@ -32,7 +32,8 @@ class TrackDisturbance:
                                       "thesis's Table 6)", -1.0, 1.0)
     traction_asymmetry: float = param(0.0, "right/left achieved track speed ratio - 1 (the right track runs "
                                            "(1 + a/2) times, the left (1 - a/2) times the command)", -0.5, 0.5)
-    traction_noise: float = param(0.002, "1 s correlated extra traction asymmetry, 1 sigma", 0.0, 0.5)
+    traction_noise: float = param(0.0, "1 s correlated extra traction asymmetry, 1 sigma (ours, for Monte Carlo: "
+                                       "Gazebo has none)", 0.0, 0.5)
 
 
 class DiffDriveController:

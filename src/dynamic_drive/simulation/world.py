@@ -224,7 +224,9 @@ class Simulation:
         plane = np.linalg.lstsq(design, tops, rcond=None)[0]
         unevenness = float(np.abs(design @ plane - tops).max())
         overhead = float((tops - lowest).max())
-        if unevenness > spec.wheel_radius or overhead > OBSTACLE_HEIGHT:
+        # A mesh world's buildings and fences are obstacles; a heightmap is ground everywhere (a crest under the
+        # belly is a test's start).
+        if self.terrain.mesh is not None and (unevenness > spec.wheel_radius or overhead > OBSTACLE_HEIGHT):
             raise ValueError("{}: inside or on an obstacle (the surface under the robot is {:.2f} m off a plane, "
                              "and {:.2f} m above the lowest surface)".format(where, unevenness, overhead))
         along, across = float(plane[1]), float(plane[2])   # dz per m forward, per m to the left
@@ -232,11 +234,11 @@ class Simulation:
 
     def _drop_pose(self, x: float, y: float, yaw: float) -> Tuple[Tuple[float, float, float],
                                                                   Tuple[float, float, float, float]]:
-        """Where base_link is put before it lands at (x m, y m, yaw rad): DROP_HEIGHT above the ground, on a mesh
-        parallel to the ground under it (level, on a steep slope the uphill wheels would start inside it) and
-        clear of its bumps."""
+        """Where base_link is put before it lands at (x m, y m, yaw rad): DROP_HEIGHT above the ground, parallel to
+        the ground under it (level, on a steep slope the uphill wheels would start inside it) and clear of its
+        bumps."""
         spec = self.robot
-        if self.terrain.mesh is not None:
+        if not self._flat:
             ground, roll, pitch, bump = self._ground_under_footprint(x, y, yaw)
             # Lifted by the highest bump above the fitted plane too: a wheel started inside the ground is thrown
             # out of it at once (Bullet has no cap like ODE's max_vel on how fast it corrects a penetration).
@@ -448,18 +450,18 @@ def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "
 
 
 # The thesis's Teleop drift on location 1 (Table 6: y final after about 50 m, the Turtlebot), m, by speed m/s:
-# the only cells the Turtlebot's track bias is fitted to.
+# the only cells the Turtlebot's track bias is fitted to. A Teleop run on the Turtlebot has no noise (Gazebo's
+# has none, and its IMU none): one seed is every seed.
 TABLE6_TELEOP = {0.11: 10.07538, 0.15: 7.013503, 0.25: 3.650052}
-FIT_SEEDS = (0, 1, 2)
 
 
 def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
-    """The extra track bias (rad/s) that puts ``robot``'s Teleop drift, over FIT_SEEDS, closest to Table 6 in least
-    squares: drift is linear in the bias over this range, so two runs per cell (none and ``probe``) give it."""
+    """The extra track bias (rad/s) that puts ``robot``'s Teleop drift closest to Table 6 in least squares:
+    drift is linear in the bias over this range, so two runs per cell (none and ``probe``) give it."""
     slopes, offsets, targets = [], [], []
     for speed, thesis in TABLE6_TELEOP.items():
-        plain = sum(teleop_drift(speed, seed, robot=robot) for seed in FIT_SEEDS) / len(FIT_SEEDS)
-        biased = sum(teleop_drift(speed, seed, robot=robot, yaw_rate_bias=probe) for seed in FIT_SEEDS) / len(FIT_SEEDS)
+        plain = teleop_drift(speed, 0, robot=robot)
+        biased = teleop_drift(speed, 0, robot=robot, yaw_rate_bias=probe)
         slopes.append((biased - plain) / probe)
         offsets.append(plain)
         targets.append(thesis)
@@ -482,13 +484,10 @@ def main(argv: Optional[List[str]] = None) -> None:
             linear, angular = min(linear, ROBOTS[robot].max_linear), min(angular, ROBOTS[robot].max_angular)
             achieved = flat_turn_rate(robot, linear, angular)
             print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
-    print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m (seeds {}) | mean | thesis Table 6 |".format(
-        ", ".join(str(seed) for seed in FIT_SEEDS)))
-    print("|---|---|---|---|")
+    print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m | thesis Table 6 |")
+    print("|---|---|---|")
     for speed, thesis in TABLE6_TELEOP.items():
-        drifts = [teleop_drift(speed, seed) for seed in FIT_SEEDS]
-        print("| {} | {} | {:.2f} | {:.2f} |".format(speed, ", ".join("{:.2f}".format(d) for d in drifts),
-                                                    sum(drifts) / len(drifts), thesis))
+        print("| {} | {:.2f} | {:.2f} |".format(speed, teleop_drift(speed, 0), thesis))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,70 @@
+"""The wheels' contacts (simulation.world): Coulomb friction that holds below mu x N and slides above it, as
+Gazebo's ODE contacts do, and a skid-steer that still turns."""
+import math
+
+import pytest
+
+from dynamic_drive.simulation.drive import TrackDisturbance
+from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.simulation.sensors import SILENT_IMU
+from dynamic_drive.simulation.terrain import build_terrain
+from dynamic_drive.simulation.world import SimConfig, Simulation, flat_turn_rate
+
+QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
+
+
+def drift_at_rest(sim, seconds):
+    """(m, rad) the base moves in ``seconds`` with zero commands."""
+    (x0, y0, _), _ = sim.pose()
+    yaw0 = sim.yaw()
+    for _ in range(int(round(seconds * sim.physics_rate))):
+        sim.set_cmd_vel(0.0, 0.0)
+        sim.step()
+    (x, y, _), _ = sim.pose()
+    return math.hypot(x - x0, y - y0), abs(sim.yaw() - yaw0)
+
+
+@pytest.mark.parametrize("world, location", [("agriculture", "location2"), ("inspection", "location3"),
+                                             ("inspection", "location4")])
+def test_the_husky_at_rest_on_the_thesiss_start_poses_holds(world, location):
+    # The slip-proportional tyre force this replaced let it creep 4.4 cm (location 2) and 7.7 cm (location 4)
+    # in 10 s; Coulomb friction below mu x N holds it, and the start is the table's pose.
+    sim = Simulation(SimConfig(world=world, location=location, **QUIET))
+    try:
+        (x, y, _), _ = sim.pose()
+        loc = sim.location
+        assert math.hypot(x - loc.x, y - loc.y) <= 0.01 and abs(sim.yaw() - loc.yaw) <= 1e-3
+        moved, turned = drift_at_rest(sim, 10.0)
+        assert moved <= 1e-3 and turned <= 1e-4
+    finally:
+        sim.close()
+
+
+def slope(grade):
+    return build_terrain({"name": "slope", "size": [12.0, 12.0], "cell": 0.1,
+                          "features": [{"type": "plane", "grade_x": grade}],
+                          "locations": {"middle": {"x": 0.0, "y": 0.0}}})
+
+
+@pytest.mark.parametrize("robot, holds, slides", [("husky", 0.85, 1.15), ("turtlebot3", 0.07, 0.15)])
+def test_a_slope_steeper_than_the_friction_allows_slides_and_one_below_holds(robot, holds, slides):
+    # Facing up a plane with the brakes on: Coulomb friction holds while the grade (tan of the slope) is below
+    # mu (Husky 1.0, Turtlebot 0.1), and the robot slides down once it is above.
+    for grade, slid in ((holds, False), (slides, True)):
+        sim = Simulation(SimConfig(world="slope", robot=robot, **QUIET), terrain=slope(grade))
+        try:
+            moved, _ = drift_at_rest(sim, 2.0)
+            assert (moved > 0.05) == slid, "{} on a {:.0%} grade moved {:.4f} m".format(robot, grade, moved)
+        finally:
+            sim.close()
+
+
+def test_the_skid_steer_turns_for_the_thesiss_commands_about_as_its_multiplier_was_set():
+    husky = ROBOTS["husky"]
+    # husky_control's wheel_separation_multiplier 1.875 was set so that the Husky in Gazebo turns at about the
+    # commanded rate: with ODE-like contacts it does, within 20 %.
+    assert flat_turn_rate("husky", 0.5, 0.5) / 0.5 == pytest.approx(1.0, abs=0.2)
+    # The thesis's turn, gain 0.2 x speed, at its slowest Husky speed: the robot still turns that way.
+    command = 0.2 * 0.8053
+    assert flat_turn_rate("husky", 0.8053, command) / command == pytest.approx(1.0, abs=0.2)
+    assert husky.wheel_separation_multiplier == 1.875
