@@ -10,9 +10,10 @@ import concurrent.futures
 import json
 import os
 import signal
+import subprocess
 import sys
 import time
-from typing import Callable, List, Optional, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 from dynamic_drive.campaign import montecarlo
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, RunSpec, grid, rates_text
@@ -21,6 +22,7 @@ from dynamic_drive.campaign.report import write_report
 from dynamic_drive.campaign.results import RunSummary, atomic_write, write_summary
 from dynamic_drive.campaign.runner import Runner
 from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.teleop import DRIVERS
 
 
 def main(argv: Optional[List[str]] = None) -> int:
@@ -49,6 +51,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                         help="every run's robot (default: the thesis's, the Turtlebot on location 1, else the Husky)")
     parser.add_argument("--real-time-factor", type=float, default=0.0, help="simulator pace; 0 = flat out")
     parser.add_argument("--only", default="", help="comma-separated locations to run (e.g. location1,location4)")
+    parser.add_argument("--drivers", default="", help="comma-separated drivers to run (e.g. teleop,listing)")
     parser.add_argument("--node-rates", action="store_true",
                         help="run at the nodes' default message rates ({}) instead of the campaign's ({})".format(
                             rates_text(NODE_DEFAULT_RATES), rates_text(CAMPAIGN_RATES)))
@@ -74,6 +77,12 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.only:
         wanted = set(args.only.split(","))
         specs = [s for s in specs if s.location in wanted]
+    if args.drivers:
+        drivers = set(args.drivers.split(","))
+        unknown = drivers - set(DRIVERS)
+        if unknown:
+            parser.error("--drivers: unknown {}; known: {}".format(", ".join(sorted(unknown)), ", ".join(DRIVERS)))
+        specs = [s for s in specs if s.driver in drivers]
     if args.seeds > 1:
         specs = with_seeds(specs, args.seeds, args.seed, _start_of)
     out_dir = os.path.abspath(args.out)
@@ -108,7 +117,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     with atomic_write(os.path.join(out_dir, "campaign.json")) as handle:
         json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
                    "rates": rates, "lockstep": not args.free_running, "seeds": args.seeds,
-                   "scheduler": args.scheduler or "", "only": args.only, "runs": len(runs),
+                   "scheduler": args.scheduler or "", "only": args.only, "drivers": args.drivers,
+                   "commit": _commit(), "physics": _physics(specs), "runs": len(runs),
                    "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
     print(write_report(out_dir, runs))
@@ -119,6 +129,29 @@ def main(argv: Optional[List[str]] = None) -> int:
     return 1 if runner.interrupted or any(r.error for r in runs) else 0
 
 
+
+
+def _commit() -> str:
+    """The package's git commit (with "+changes" if its tree differs), or "" outside a clone."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
+                               capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return ""
+    if head.returncode != 0:
+        return ""
+    return head.stdout.strip() + ("+changes" if dirty.stdout.strip() else "")
+
+
+def _physics(specs: List[RunSpec]) -> Dict[str, Dict[str, float]]:
+    """Each world's physics as the simulator runs it: step (s) and solver iterations."""
+    from dynamic_drive.simulation.terrain import load_world
+
+    worlds = sorted({spec.world for spec in specs})
+    return {world: {"step_size": load_world(world).physics.step_size,
+                    "iterations": load_world(world).physics.iterations} for world in worlds}
 
 
 def _start_of(spec: RunSpec) -> Tuple[float, float, float]:

@@ -142,7 +142,8 @@ class ImuModel:
         accels = _with_errors(specific_force, self.accel, dt)
         yaw_error = self.yaw(dt)
         # hector: attitude error (world side, from the accelerometer's error) * orientation * heading error.
-        tilt = attitude_error(rotate(to_body, (0.0, 0.0, -GRAVITY)), tuple(e.current for e in self.accel))
+        current = (self.accel[0].current, self.accel[1].current, self.accel[2].current)
+        tilt = attitude_error(rotate(to_body, (0.0, 0.0, -GRAVITY)), current)
         heading = (0.0, 0.0, math.sin(yaw_error / 2.0), math.cos(yaw_error / 2.0))
         q = quat_multiply(quat_multiply(tilt, orientation), heading)
         tilt_variance = max(n.accel_noise / GRAVITY, 1e-9) ** 2
