@@ -54,18 +54,18 @@ def mesh_triangles(triangles: np.ndarray, limit: int = MAX_TRIANGLES) -> np.ndar
     return triangles[::step]
 
 
+def _every(count: int, stride: int) -> np.ndarray:
+    """Every ``stride``-th index of ``count``, and the last one."""
+    return np.unique(np.append(np.arange(0, count, stride), count - 1))
+
+
 def heightmap_triangles(xs: np.ndarray, ys: np.ndarray, heights: np.ndarray,
                         limit: int = MAX_TRIANGLES) -> np.ndarray:
     """A heightmap (heights[i, j] at xs[i], ys[j], m) as (n, 3, 3) triangles, two per cell of a grid thinned so
     that there are at most ``limit``; cells with a NaN corner are left out."""
     cells = max(1, (len(xs) - 1) * (len(ys) - 1))
     stride = max(1, int(math.ceil(math.sqrt(2.0 * cells / float(limit)))))
-    ii = np.arange(0, len(xs), stride)
-    jj = np.arange(0, len(ys), stride)
-    if ii[-1] != len(xs) - 1:
-        ii = np.append(ii, len(xs) - 1)
-    if jj[-1] != len(ys) - 1:
-        jj = np.append(jj, len(ys) - 1)
+    ii, jj = _every(len(xs), stride), _every(len(ys), stride)
     gx, gy = np.meshgrid(xs[ii], ys[jj], indexing="ij")
     grid = np.stack([gx, gy, heights[np.ix_(ii, jj)]], axis=-1)   # (a, b, 3)
     a, b, c, d = grid[:-1, :-1], grid[1:, :-1], grid[1:, 1:], grid[:-1, 1:]

@@ -316,3 +316,40 @@ def test_rosrun_replay_bag_and_rosbag_read_its_outputs(tmp_path):
     for topic in ("/euler_angles", "/yaw_initial", "/cmd_vel", "/control2/state"):
         assert topic in info.stdout
     shutil.rmtree(out)
+
+
+def _golden_without(tmp_path, name, keep_tf_static):
+    """flat_thesis.bag's inputs (IMU in imu_link) with no /tf_static, or with one for another frame only."""
+    import dataclasses
+
+    from dynamic_drive.replay.bagio import write_events
+    events = [e for e in read_events(os.path.join(BAGS, "flat_thesis.bag"), ["imu", "odom", "tf_static"])]
+    if keep_tf_static:
+        events = [dataclasses.replace(e, frame="camera_link") if e.kind == "tf_static" else e for e in events]
+    else:
+        events = [e for e in events if e.kind != "tf_static"]
+    path = str(tmp_path / name)
+    write_events(path, events)
+    return path
+
+
+def test_a_bag_without_transforms_takes_the_imu_as_mounted_like_the_base_and_says_so(tmp_path, capsys):
+    bag = _golden_without(tmp_path, "no_tf.bag", keep_tf_static=False)
+    status, out = run(tmp_path, bag, "--no-plot")
+    err = capsys.readouterr().err
+    assert status == 0
+    assert "no transforms: the IMU's frame 'imu_link' is taken as mounted like 'base_link'" in err
+    assert "--param base_frame=imu_link" in err and "/tf_static" in err
+    s = summary(out)
+    assert s["imu_mount"]["assumed_like_base_frame"] == ["imu_link"]
+    assert s["messages"]["imu"]["used"] == s["messages"]["imu"]["read"] > 500
+
+
+def test_a_bag_with_transforms_but_not_the_imus_is_refused_by_name_and_exits_3(tmp_path, capsys):
+    bag = _golden_without(tmp_path, "other_tf.bag", keep_tf_static=True)
+    status, out = run(tmp_path, bag, "--no-plot")
+    err = capsys.readouterr().err
+    assert status == cli.NO_IMU_USED == 3
+    assert "no transform base_link -> imu_link" in err and "no IMU message was used (dropped:" in err
+    assert "no_transform" in err
+    assert summary(out)["imu_mount"]["without_transform"] == ["imu_link"]

@@ -4,11 +4,12 @@ import math
 
 import pytest
 
+from dynamic_drive.simulation.calibration import flat_turn_rate
 from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import SILENT_IMU
 from dynamic_drive.simulation.terrain import build_terrain
-from dynamic_drive.simulation.world import SimConfig, Simulation, flat_turn_rate
+from dynamic_drive.simulation.world import SimConfig, Simulation
 
 QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
 

@@ -135,8 +135,10 @@ class EulerAnglesNode:
         if orientation is None:
             self.core.rejected[NO_TRANSFORM] += 1
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: no static transform %s -> %s on /tf_static: IMU "
-                                   "messages dropped (%d so far)", self.base_frame, frame,
-                                   self.core.rejected[NO_TRANSFORM])
+                                   "messages dropped (%d so far). Publish the IMU's mount on /tf_static (the robot's "
+                                   "robot_state_publisher, or a static transform), or set ~base_frame:=%s if the "
+                                   "robot's attitude is the IMU frame's own", self.base_frame, frame,
+                                   self.core.rejected[NO_TRANSFORM], frame)
             return
         result = self.core.on_imu(*orientation, msg.orientation_covariance[0], self._imu_time(msg))
         if result is None:

@@ -48,6 +48,11 @@ def _record(header: bytes, data: bytes) -> bytes:
     return _U32.pack(len(header)) + header + _U32.pack(len(data)) + data
 
 
+def _text(value: bytes) -> str:
+    """A header field's bytes as text (UTF-8)."""
+    return value.decode()
+
+
 def parse_header(raw: bytes) -> Dict[str, bytes]:
     """A record header's fields {name: value bytes}."""
     fields: Dict[str, bytes] = {}
@@ -226,7 +231,7 @@ class Bag1Reader:
             record, data = self._read_record()
             if record.get("op") != bytes([OP_CONNECTION]):
                 raise Bag1Error("{}: the index lacks a connection record".format(self.path))
-            found.append((_U32.unpack(record["conn"])[0], record["topic"].decode(), parse_header(data)))
+            found.append((_U32.unpack(record["conn"])[0], _text(record["topic"]), parse_header(data)))
         self.chunks: List[_ChunkInfo] = []
         for _ in range(chunk_count):
             record, data = self._read_record()
@@ -239,8 +244,8 @@ class Bag1Reader:
         for chunk in self.chunks:
             for connection, count in chunk.counts.items():
                 totals[connection] = totals.get(connection, 0) + count
-        self.connections = [Connection(cid, topic, fields["type"].decode(), fields.get("md5sum", b"").decode(),
-                                       fields.get("message_definition", b"").decode(), fields.get("latching") == b"1",
+        self.connections = [Connection(cid, topic, _text(fields["type"]), _text(fields.get("md5sum", b"")),
+                                       _text(fields.get("message_definition", b"")), fields.get("latching") == b"1",
                                        totals.get(cid, 0)) for cid, topic, fields in found]
         self.start = min((c.start for c in self.chunks), default=0)
         self.end = max((c.end for c in self.chunks), default=0)

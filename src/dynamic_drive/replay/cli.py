@@ -26,7 +26,7 @@ from dynamic_drive.replay.events import Event
 from dynamic_drive.replay.offline import BagReplay, ReplayConfig
 
 OUTPUT_KINDS = ("euler", "yaw_initial", "state", "cmd_vel")
-BAD_INPUT, DIFFERENT = 2, 1
+BAD_INPUT, DIFFERENT, NO_IMU_USED = 2, 1, 3
 
 
 class Progress:
@@ -179,6 +179,14 @@ def run(args: argparse.Namespace, out_dir: str, log: IO[str]) -> int:
         print("read {}; outputs {}".format(
             ", ".join("{} {} ({} dropped)".format(k, m["read"], m["read"] - m["used"]) for k, m in messages.items()),
             ", ".join("{} {}".format(k, n) for k, n in summary["outputs"].items())), file=log)
+        for note in replay.mount_notes():
+            print("replay_bag: " + note, file=sys.stderr)
+        imu = messages.get("imu", {"used": 0, "dropped": {}})
+        if not imu["used"]:
+            reasons = ", ".join("{} {}".format(n, r) for r, n in imu["dropped"].items()) or "none in the window"
+            print("replay_bag: no IMU message was used (dropped: {}): the replay has no attitude".format(reasons),
+                  file=sys.stderr)
+            return NO_IMU_USED
         return status
     finally:
         bag.close()

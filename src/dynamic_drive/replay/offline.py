@@ -69,8 +69,14 @@ class BagReplay:
         self.emit = emit
         self.pipeline = DrivePipeline(config.orientation, config.control)
         self.mount = ImuMount(config.mount)
-        for parent, child, rotation in static_frames:
+        frames = list(static_frames)
+        for parent, child, rotation in frames:
             self.mount.frames.add(parent, child, rotation)
+        # A bag with no static transform at all (common in old recordings): its IMU is taken as mounted like
+        # base_frame, and that assumption is reported; a bag that has some but not the IMU's is not guessed at.
+        self.assume_mounted_like_base = not frames
+        self.assumed_frames: Counter = Counter()   # IMU frames taken as mounted like base_frame: messages
+        self.unmounted_frames: Counter = Counter()   # IMU frames dropped without a transform: messages
         self.read: Counter = Counter()
         self.dropped: Dict[str, Counter] = {}
         self.outputs: Dict[str, int] = {}
@@ -117,7 +123,11 @@ class BagReplay:
             self.stamps_back += 1
         self._last_imu_stamp = stamp
         orientation = self.mount.to_base(message.frame, values[:4])
+        if orientation is None and self.assume_mounted_like_base:
+            orientation = values[:4]
+            self.assumed_frames[message.frame] += 1
         if orientation is None:
+            self.unmounted_frames[message.frame] += 1
             self.count_dropped("imu", NO_TRANSFORM)
             return
         result = self.pipeline.on_imu(*orientation, values[4], now)
@@ -235,4 +245,21 @@ class BagReplay:
             "distance": distance,
             "outputs": dict(sorted(self.outputs.items())),
             "parameters": self.config.as_dict(),
+            "imu_mount": {"assumed_like_base_frame": sorted(self.assumed_frames),
+                          "without_transform": sorted(self.unmounted_frames),
+                          "base_frame": self.mount.base_frame},
         }
+
+    def mount_notes(self) -> List[str]:
+        """What a user must know of the IMU's mount: an assumption made, or frames that had no transform."""
+        notes = []
+        base = self.mount.base_frame
+        for frame in sorted(self.assumed_frames):
+            notes.append("the bag has no transforms: the IMU's frame {!r} is taken as mounted like {!r} (level and "
+                         "facing forward); give its real mount with --param base_frame={} if the robot's attitude "
+                         "is the IMU's own, or with a bag that has /tf_static".format(frame, base, frame))
+        for frame in sorted(self.unmounted_frames):
+            notes.append("the bag's /tf_static has no transform {} -> {}: its {} IMU messages were dropped; add "
+                         "that transform to the bag or set --param base_frame={}".format(
+                             base, frame, self.unmounted_frames[frame], frame))
+        return notes

@@ -3,7 +3,6 @@
 Sim time starts at 0 when the robot has settled at its start pose and advances by ``1 / physics_rate`` per
 :meth:`Simulation.step`. Nothing here reads a wall clock; the same config and seed give the same run.
 """
-import argparse
 import contextlib
 import ctypes
 import dataclasses
@@ -11,7 +10,7 @@ import math
 import os
 import sys
 from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from typing import Optional, Tuple
 
 import numpy as np
 import pybullet
@@ -408,87 +407,3 @@ class Simulation:
         if self.client is not None:
             self.client.disconnect()
             self.client = None
-
-
-def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0) -> float:
-    """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
-    config = SimConfig(world="empty", robot=robot, disturbance=TrackDisturbance(0.0, 0.0, 0.0),
-                       imu_model="custom", imu_noise=ImuNoise(0, 0, 0, 0, 0, 0, 0))
-    sim = Simulation(config)
-    try:
-        rate = sim.physics_rate
-        half = int(seconds * rate / 2)
-        yaw0 = None
-        total = 0.0
-        for k in range(2 * half):
-            sim.set_cmd_vel(linear, angular)
-            before = sim.yaw()
-            sim.step()
-            if k >= half:
-                if yaw0 is None:
-                    yaw0 = before
-                total += shortest_angular_distance(before, sim.yaw())
-        return total / (half / rate)
-    finally:
-        sim.close()
-
-
-def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "turtlebot3",
-                 yaw_rate_bias: float = 0.0) -> float:
-    """Sideways drift (m) of a constant ``speed`` command (m/s, no controller) once the robot is ``distance``
-    (m) along x on the empty world, with the default disturbances plus ``yaw_rate_bias`` (rad/s): the thesis's
-    Teleop runs of Table 6."""
-    config = SimConfig(world="empty", robot=robot, seed=seed, disturbance=TrackDisturbance(yaw_rate_bias=yaw_rate_bias))
-    sim = Simulation(config)
-    try:
-        while sim.position()[0] < distance:
-            sim.set_cmd_vel(speed, 0.0)
-            sim.step(int(round(0.1 * sim.physics_rate)))   # 0.1 s, well inside the drive's cmd_vel timeout
-        return sim.position()[1]
-    finally:
-        sim.close()
-
-
-# The thesis's Teleop drift on location 1 (Table 6: y final after about 50 m, the Turtlebot), m, by speed m/s:
-# the only cells the Turtlebot's track bias is fitted to. A Teleop run on the Turtlebot has no noise (Gazebo's
-# has none, and its IMU none): one seed is every seed.
-TABLE6_TELEOP = {0.11: 10.07538, 0.15: 7.013503, 0.25: 3.650052}
-
-
-def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
-    """The extra track bias (rad/s) that puts ``robot``'s Teleop drift closest to Table 6 in least squares:
-    drift is linear in the bias over this range, so two runs per cell (none and ``probe``) give it."""
-    slopes, offsets, targets = [], [], []
-    for speed, thesis in TABLE6_TELEOP.items():
-        plain = teleop_drift(speed, 0, robot=robot)
-        biased = teleop_drift(speed, 0, robot=robot, yaw_rate_bias=probe)
-        slopes.append((biased - plain) / probe)
-        offsets.append(plain)
-        targets.append(thesis)
-    return sum(k * (t - d) for k, t, d in zip(slopes, targets, offsets)) / sum(k * k for k in slopes)
-
-
-def main(argv: Optional[List[str]] = None) -> None:
-    """``python -m dynamic_drive.simulation.world``: commanded vs achieved yaw rate on flat ground, and the
-    Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track bias."""
-    args = argparse.ArgumentParser(description=main.__doc__).parse_known_args(argv)[1]
-    if "--fit-turtlebot3" in args:
-        extra = fit_track_bias()
-        print("turtlebot3 track_bias: {:.4g} rad/s (robots.TURTLEBOT3_TRACK_BIAS + {:.4g})".format(
-            ROBOTS["turtlebot3"].track_bias + extra, extra))
-        return
-    print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
-    print("|---|---|---|---|---|")
-    for robot in ROBOTS:
-        for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
-            linear, angular = min(linear, ROBOTS[robot].max_linear), min(angular, ROBOTS[robot].max_angular)
-            achieved = flat_turn_rate(robot, linear, angular)
-            print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
-    print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m | thesis Table 6 |")
-    print("|---|---|---|")
-    for speed, thesis in TABLE6_TELEOP.items():
-        print("| {} | {:.2f} | {:.2f} |".format(speed, teleop_drift(speed, 0), thesis))
-
-
-if __name__ == "__main__":
-    main()

@@ -1,0 +1,150 @@
+"""Calibration and checks of the simulator against what it stands for, without ROS: the skid-steer's achieved
+yaw rate on flat ground, the Turtlebot's Teleop drift and the one fitted value (its track bias, fitted to
+Table 6's Teleop cells only), and the Teleop cells of locations 2-4 at the worlds' physics rate and at twice
+it (docs/simulator.md)."""
+import argparse
+from typing import List, Optional, Tuple
+
+from angles import shortest_angular_distance
+
+from dynamic_drive.simulation.drive import TrackDisturbance
+from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.simulation.sensors import SILENT_IMU
+from dynamic_drive.simulation.world import SimConfig, Simulation
+
+
+def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0) -> float:
+    """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
+    config = SimConfig(world="empty", robot=robot, disturbance=TrackDisturbance(0.0, 0.0, 0.0),
+                       imu_model="custom", imu_noise=SILENT_IMU)
+    sim = Simulation(config)
+    try:
+        rate = sim.physics_rate
+        half = int(seconds * rate / 2)
+        yaw0 = None
+        total = 0.0
+        for k in range(2 * half):
+            sim.set_cmd_vel(linear, angular)
+            before = sim.yaw()
+            sim.step()
+            if k >= half:
+                if yaw0 is None:
+                    yaw0 = before
+                total += shortest_angular_distance(before, sim.yaw())
+        return total / (half / rate)
+    finally:
+        sim.close()
+
+
+def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "turtlebot3",
+                 yaw_rate_bias: float = 0.0) -> float:
+    """Sideways drift (m) of a constant ``speed`` command (m/s, no controller) once the robot is ``distance``
+    (m) along x on the empty world, with the default disturbances plus ``yaw_rate_bias`` (rad/s): the thesis's
+    Teleop runs of Table 6."""
+    config = SimConfig(world="empty", robot=robot, seed=seed, disturbance=TrackDisturbance(yaw_rate_bias=yaw_rate_bias))
+    sim = Simulation(config)
+    try:
+        while sim.position()[0] < distance:
+            sim.set_cmd_vel(speed, 0.0)
+            sim.step(int(round(0.1 * sim.physics_rate)))   # 0.1 s, well inside the drive's cmd_vel timeout
+        return sim.position()[1]
+    finally:
+        sim.close()
+
+
+# The thesis's Teleop drift on location 1 (Table 6: y final after about 50 m, the Turtlebot), m, by speed m/s:
+# the only cells the Turtlebot's track bias is fitted to. A Teleop run on the Turtlebot has no noise (Gazebo's
+# has none, and its IMU none): one seed is every seed.
+TABLE6_TELEOP = {0.11: 10.07538, 0.15: 7.013503, 0.25: 3.650052}
+
+
+def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
+    """The extra track bias (rad/s) that puts ``robot``'s Teleop drift closest to Table 6 in least squares:
+    drift is linear in the bias over this range, so two runs per cell (none and ``probe``) give it."""
+    slopes, offsets, targets = [], [], []
+    for speed, thesis in TABLE6_TELEOP.items():
+        plain = teleop_drift(speed, 0, robot=robot)
+        biased = teleop_drift(speed, 0, robot=robot, yaw_rate_bias=probe)
+        slopes.append((biased - plain) / probe)
+        offsets.append(plain)
+        targets.append(thesis)
+    return sum(k * (t - d) for k, t, d in zip(slopes, targets, offsets)) / sum(k * k for k in slopes)
+
+
+def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0) -> float:
+    """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
+    at a constant ``speed`` (m/s), read where it is as far along the thesis's start line as the thesis's final;
+    its lateral deviation from that line, m. ``physics_rate`` 0: the world's own."""
+    from dynamic_drive.campaign.thesis import TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
+    from dynamic_drive.campaign.validation import reading_at
+    from dynamic_drive.geometry import lateral_offset
+
+    world, robot, _, _ = THESIS_LOCATIONS[location]
+    start = THESIS_START[location][speed][TELEOP_COLUMN]
+    along = thesis_along(location, speed, TELEOP_COLUMN)
+    sim = Simulation(SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate,
+                               start=start))
+    try:
+        sign = -1.0 if along < 0.0 else 1.0
+        points = []
+        command_period = int(round(0.04 * sim.physics_rate))   # the campaign's 25 Hz
+        while sim.time < 3.0 * abs(along) / min(speed, sim.robot.max_linear) + 10.0:
+            sim.set_cmd_vel(sign * speed, 0.0)
+            sim.step(command_period)
+            x, y, _ = sim.position()
+            points.append((x, y))
+            reading = reading_at(points[-2:] if len(points) > 1 else points, start, along)
+            if reading is not None:
+                return lateral_offset(reading[0], reading[1], start)
+        raise RuntimeError("{} at {} m/s never got {:.1f} m along".format(location, speed, along))
+    finally:
+        sim.close()
+
+
+def convergence_rows() -> List[Tuple[str, float, float, float, float]]:
+    """(location, speed, physics rate Hz, lateral at it, lateral at twice it) of every Teleop cell of locations
+    2-4 (:func:`teleop_lateral`)."""
+    from dynamic_drive.campaign.thesis import SPEEDS_SLOPES, THESIS_LOCATIONS
+    from dynamic_drive.simulation.terrain import load_world
+
+    rows = []
+    for location in ("location2", "location3", "location4"):
+        rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
+        for speed in SPEEDS_SLOPES:
+            rows.append((location, speed, rate, teleop_lateral(location, speed, rate),
+                         teleop_lateral(location, speed, 2.0 * rate)))
+    return rows
+
+
+def main(argv: Optional[List[str]] = None) -> None:
+    """``python -m dynamic_drive.simulation.calibration``: commanded vs achieved yaw rate on flat ground, and the
+    Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
+    bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it."""
+    args = argparse.ArgumentParser(description=main.__doc__).parse_known_args(argv)[1]
+    if "--fit-turtlebot3" in args:
+        extra = fit_track_bias()
+        print("turtlebot3 track_bias: {:.4g} rad/s (robots.TURTLEBOT3_TRACK_BIAS + {:.4g})".format(
+            ROBOTS["turtlebot3"].track_bias + extra, extra))
+        return
+    if "--convergence" in args:
+        print("| location | speed m/s | physics Hz | Teleop lateral m | at twice the rate | difference m |")
+        print("|---|---|---|---|---|---|")
+        for location, speed, rate, once, twice in convergence_rows():
+            print("| {} | {:g} | {:.0f} | {:+.3f} | {:+.3f} | {:+.3f} |".format(location, speed, rate, once, twice,
+                                                                          twice - once))
+        return
+    print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
+    print("|---|---|---|---|---|")
+    for robot in ROBOTS:
+        for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
+            linear, angular = min(linear, ROBOTS[robot].max_linear), min(angular, ROBOTS[robot].max_angular)
+            achieved = flat_turn_rate(robot, linear, angular)
+            print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
+    print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m | thesis Table 6 |")
+    print("|---|---|---|")
+    for speed, thesis in TABLE6_TELEOP.items():
+        print("| {} | {:.2f} | {:.2f} |".format(speed, teleop_drift(speed, 0), thesis))
+
+
+if __name__ == "__main__":
+    main()
