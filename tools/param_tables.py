@@ -15,22 +15,31 @@ from dynamic_drive import params
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Where each node's table is kept, in the order the tables stand in that file.
-TABLE_FILES = {"README.md": ("euler_angles", "control2"), "docs/simulator.md": ("pybullet_sim", "constant_cmd_vel"),
+TABLE_FILES = {"README.md": ("euler_angles", "control2"),
+               "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
                "docs/replay.md": ("replay_bag_tolerances",)}
-# Tables of what is not a node: name -> (module, its config classes).
-OTHER_TABLES = {"replay_bag_tolerances": ("dynamic_drive.replay.compare", ("Tolerances",))}
+# Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
+SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"), ("dynamic_drive.simulation.pacing", "LockstepConfig"))
+# Tables of what is not a node: name -> (module, config class) pairs.
+OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
+                "simulation_only": SIMULATION_ONLY}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
 
 def table(node_type: str) -> str:
-    """The markdown table of every ~parameter of ``node_type`` (dynamic_drive.nodes.NODE_TYPE.CONFIGS)."""
+    """The markdown table of every ~parameter of ``node_type`` (dynamic_drive.nodes.NODE_TYPE.CONFIGS), but those
+    the robot's nodes take only under the simulator (SIMULATION_ONLY: their own table)."""
     if node_type in OTHER_TABLES:
-        name, classes = OTHER_TABLES[node_type]
-        module = importlib.import_module(name)
-        configs = [getattr(module, c) for c in classes]
+        configs = [_config(module, name) for module, name in OTHER_TABLES[node_type]]
     else:
-        configs = list(importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS)
+        simulation_only = {_config(module, name) for module, name in SIMULATION_ONLY}
+        configs = [c for c in importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS
+                   if c not in simulation_only or node_type == "pybullet_sim"]
     return params.markdown_table([spec for config in configs for spec in params.specs(config)])
+
+
+def _config(module: str, name: str) -> type:
+    return getattr(importlib.import_module(module), name)
 
 
 def write() -> None:
