@@ -19,7 +19,8 @@ TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
                "docs/replay.md": ("replay_bag_tolerances",)}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
-SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"), ("dynamic_drive.simulation.pacing", "LockstepConfig"))
+SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
+                   ("dynamic_drive.simulation.pacing", "LockstepConfig"))
 # Tables of what is not a node: name -> (module, config class) pairs.
 OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
                 "simulation_only": SIMULATION_ONLY}

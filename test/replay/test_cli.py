@@ -353,3 +353,20 @@ def test_a_bag_with_transforms_but_not_the_imus_is_refused_by_name_and_exits_3(t
     assert "no transform base_link -> imu_link" in err and "no IMU message was used (dropped:" in err
     assert "no_transform" in err
     assert summary(out)["imu_mount"]["without_transform"] == ["imu_link"]
+
+
+def test_a_silence_longer_than_max_gap_is_not_ticked_through():
+    # A corrupt receive time a year ahead (or a recording paused for hours): control2's timer resumes at the
+    # next input instead of ticking 50 times a second through the silence.
+    from dynamic_drive.replay.bagread import InputMessage
+    from dynamic_drive.replay.offline import MAX_GAP, BagReplay, ReplayConfig
+
+    outputs = []
+    replay = BagReplay(ReplayConfig(), outputs.append)
+    year = 365 * 24 * 3600 * 10 ** 9
+    for time_ns in (0, 20_000_000, 40_000_000, year, year + 20_000_000):
+        replay.feed(InputMessage("imu", time_ns / 1e9, (0.0, 0.0, 0.0, 1.0, 0.0), time_ns))
+    replay.finish()
+    assert replay.gaps_skipped == 1 and replay.summary()["gaps_skipped"] == 1
+    ticks = [e for e in outputs if e.kind == "state"]
+    assert len(ticks) < 2 * (MAX_GAP * 50 + 10)

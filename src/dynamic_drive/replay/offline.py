@@ -25,6 +25,10 @@ from dynamic_drive.replay.events import Event
 
 NON_FINITE = "non_finite"
 MAX_SEGMENTS = 200   # phase segments listed in the summary; the totals count them all
+# s of silence between two inputs that control2's timer is replayed through tick by tick; past it (a recording
+# paused for hours, or a corrupt receive time years ahead) the ticks resume at the next input, and the gap is
+# counted: a robot's control2 would only have published zero Twists (stale input) in between.
+MAX_GAP = 10.0
 
 
 @dataclass(frozen=True)
@@ -82,6 +86,7 @@ class BagReplay:
         self.outputs: Dict[str, int] = {}
         self.series = Series()
         self.stamps_back = 0
+        self.gaps_skipped = 0   # silences longer than MAX_GAP not ticked through
         self.yaw_wraps = 0
         self.first_ns: Optional[int] = None
         self.last_ns: Optional[int] = None
@@ -174,6 +179,13 @@ class BagReplay:
                 tick_ns = self._next_tick_ns = self._tick_time_ns(self._ticks)
             if tick_ns > time_ns or (tick_ns == time_ns and not inclusive):
                 return
+            if self.last_ns is not None and tick_ns - self.last_ns > MAX_GAP * 1e9:
+                assert self.first_ns is not None
+                period_ns = 1e9 / self.config.control.rate
+                self._ticks = max(self._ticks + 1, int(math.ceil((time_ns - self.first_ns) / period_ns)))
+                self._next_tick_ns = None
+                self.gaps_skipped += 1
+                continue
             self._ticks += 1
             self._next_tick_ns = None
             self._tick(tick_ns)
@@ -234,6 +246,7 @@ class BagReplay:
             "duration": duration,
             "messages": messages,
             "imu_stamps_back": self.stamps_back,
+            "gaps_skipped": self.gaps_skipped,
             "yaw": {"min": min(yaw) if yaw else None, "max": max(yaw) if yaw else None, "wraps": self.yaw_wraps,
                     "initial": self.series.yaw_initial[0] if yaw else None},
             "phases": {phase: round(ticks * period, 9) for phase, ticks in sorted(self._phase_ticks.items())},
