@@ -188,6 +188,9 @@ def _agreement_markdown(rows: Sequence[Agreement]) -> List[str]:
     return out
 
 
+MIN_SEEDS = 3   # runs of a cell that make an interval: a Monte Carlo's seeds, not the thesis grid's two repeats
+
+
 def _intervals_markdown(runs: Sequence[RunSummary]) -> List[str]:
     """With several seeds per cell: how many Teleop cells of locations 2-4 have the thesis's lateral inside
     our 95 % interval of the mean."""
@@ -198,7 +201,7 @@ def _intervals_markdown(runs: Sequence[RunSummary]) -> List[str]:
         for speed in THESIS_LOCATIONS[location][2]:
             start = THESIS_START[location][speed][TELEOP_COLUMN]
             ours = estimate([_read(r, start)[2] for r in _ours(runs, location, speed, TELEOP)])
-            if ours is None or ours.n < 2:
+            if ours is None or ours.n < MIN_SEEDS:
                 continue
             thesis = thesis_lateral(location, speed, TELEOP_COLUMN)
             hit = abs(thesis - ours.mean) <= ours.ci95

@@ -74,7 +74,7 @@ def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
 def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0) -> float:
     """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
     at a constant ``speed`` (m/s), read where it is as far along the thesis's start line as the thesis's final;
-    its lateral deviation from that line, m. ``physics_rate`` 0: the world's own."""
+    its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own."""
     from dynamic_drive.campaign.thesis import TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
     from dynamic_drive.campaign.validation import reading_at
     from dynamic_drive.geometry import lateral_offset
@@ -91,6 +91,8 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0) -> fl
         while sim.time < 3.0 * abs(along) / min(speed, sim.robot.max_linear) + 10.0:
             sim.set_cmd_vel(sign * speed, 0.0)
             sim.step(command_period)
+            if not sim.on_terrain():
+                return float("nan")   # it left the map before getting there
             x, y, _ = sim.position()
             points.append((x, y))
             reading = reading_at(points[-2:] if len(points) > 1 else points, start, along)

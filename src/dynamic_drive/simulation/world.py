@@ -54,8 +54,10 @@ class SimConfig:
                                     "(Husky 0.25; the Turtlebot's never)", 0.0, 10.0)
     friction: float = param(0.0, "the wheels' friction coefficient (mu1 = mu2); 0 = the robot's own, from its "
                                  "description (Husky 1.0, Turtlebot 0.1)", 0.0, 3.0)
-    solver_iterations: int = param(0, "constraint solver iterations per step; 0 = the world's own (ODE quick's "
-                                      "50 in every world here)", 0, 1000)
+    # The worlds' Gazebo ran ODE quick's SOR at 50 iterations; Bullet's sequential impulses at 50 left a
+    # skid-steer's Teleop run unconverged (docs/simulator.md, "Contact model": its lateral moved 2.2 m between 50
+    # and 200, 0.15 m between 200 and 1000).
+    solver_iterations: int = param(200, "Bullet's constraint solver iterations per step", 1, 1000)
     # Bullet's own 0.02 gave each wheel speculative contacts with 3-4 neighbouring terrain triangles for the 2-4
     # that carry load; 5 mm is more than a wheel closes in one physics step below 2.5 m/s.
     contact_threshold: float = param(0.005, "distance at which Bullet makes a contact before surfaces touch, m",
@@ -115,7 +117,7 @@ class Simulation:
             raise ValueError("parameter ~physics_rate = {}: too low; allowed: 0 (the world's own) or {} to 5000 "
                              "Hz".format(config.physics_rate, MIN_PHYSICS_RATE))
         self.physics_rate = rate
-        self.solver_iterations = config.solver_iterations or physics.iterations
+        self.solver_iterations = config.solver_iterations
         self.dt = 1.0 / rate
         self.time = 0.0
         self.steps = 0
