@@ -127,7 +127,7 @@ def test_numbers_given_as_strings_by_roslaunch_are_accepted():
     assert params.load(ControlConfig, dict(gain="2e-1")).gain == 0.2
 
 
-MODES = st.sampled_from(["thesis", "pid", "line"])
+MODES = st.sampled_from(["thesis", "pid", "line", "listing"])
 SPEED = st.floats(min_value=-5.0, max_value=5.0, allow_nan=False)
 MAX_ANGULAR = st.floats(min_value=0.01, max_value=10.0)
 
@@ -336,3 +336,40 @@ def test_the_drawn_line_is_the_drives_from_its_start_and_none_when_idle():
     assert origin == (5.0, 6.0) and direction == pytest.approx(0.3) and length == -12.0
     core.stop("cancelled", 0.1)
     assert core.line() is None
+
+
+def test_thesis_mode_recovers_along_the_heading_from_which_its_turn_back_lands_on_the_line():
+    # Off the line by more than tolerance, thesis mode heads back at sqrt(2 gain |offset|) (below
+    # max_recovery_heading), approached at 1 / THESIS_HEADING_TIME_CONSTANT: with a yaw error near that heading
+    # the command shows the heading itself, unclamped by the turn rate gain x speed.
+    from dynamic_drive.heading_control import THESIS_HEADING_TIME_CONSTANT
+
+    gain, speed = 0.2, 0.5
+    ctrl = active_controller(gain=gain, max_angular_accel=1000.0)
+    now, yaw, out = 0.0, 0.3, None
+    while out is None or out.lateral_offset < 0.2:   # drift left of the line at 0.3 rad
+        now += 0.02
+        ctrl.on_euler(0.0, 0.0, yaw, now)
+        out = ctrl.step(now)
+    for _ in range(3):
+        now += 0.02
+        yaw = -0.27   # turned back towards the line, close to the recovery heading
+        ctrl.on_euler(0.0, 0.0, yaw, now)
+        out = ctrl.step(now)
+        assert out.phase == "RECOVERING" and out.lateral_offset > 0.1
+        heading = -math.sqrt(2.0 * gain * out.lateral_offset)
+        expected = max(-gain * speed, min(gain * speed, (heading - yaw) / THESIS_HEADING_TIME_CONSTANT))
+        assert abs(expected) < gain * speed   # not at the turn-rate limit: the heading shows
+        assert out.angular == pytest.approx(expected, abs=1e-12)
+
+
+def test_line_mode_never_heads_more_than_1_2_rad_off_its_line():
+    # Far off the line the Stanley heading atan(k_cross e / (k_soft + |v|)) nears 90 degrees; it is held to
+    # 1.2 rad, and the command is k_heading x that heading (max_angular raised so that it shows).
+    ctrl = active_controller(mode="line", max_angular=10.0, max_angular_accel=1000.0, ki_cross=0.0, k_roll=0.0)
+    ctrl.step(0.0)
+    ctrl.on_odom(1.0, 100.0, 0.02)   # 100 m left of the line along +x
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.02)
+    out = ctrl.step(0.02)
+    assert out.lateral_offset == pytest.approx(100.0)
+    assert out.angular == pytest.approx(-2.0 * 1.2)
