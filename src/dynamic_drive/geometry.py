@@ -11,6 +11,7 @@ from typing import Tuple
 from angles import normalize_angle, shortest_angular_distance
 
 Line = Tuple[float, float, float]
+GRAVITY = 9.80665   # m/s^2, standard gravity
 
 
 Quat = Tuple[float, float, float, float]   # x, y, z, w

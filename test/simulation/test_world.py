@@ -204,5 +204,18 @@ def test_a_start_pose_off_the_terrain_or_in_an_obstacle_is_refused_by_name(start
 @pytest.mark.parametrize("world, location", [("inspection", "location3"), ("inspection", "location4"),
                                              ("agriculture", "location2")])
 def test_the_skid_steer_robots_start_at_every_location_of_the_thesis_worlds(robot, world, location):
+    # Each robot comes to rest on its wheels at the location's own pose (the settled start is the table's).
     sim = Simulation(SimConfig(world=world, location=location, robot=robot, **QUIET))
-    sim.close()
+    try:
+        (x, y, z), _ = sim.pose()
+        loc, spec = sim.location, ROBOTS[robot]
+        # The thesis's Husky within 1 cm and 1e-3 rad; the tracked robot's fourteen road wheels land less
+        # repeatably on location 4's rough slope (2 cm off after the last drop).
+        tolerance = 0.01 if robot == "husky" else 0.05
+        assert math.hypot(x - loc.x, y - loc.y) <= tolerance and abs(sim.yaw() - loc.yaw) <= 1e-3
+        assert z - sim.terrain.height_at(x, y) == pytest.approx(spec.wheel_radius, abs=0.06)
+        wheels = {contact[3] for contact in pybullet.getContactPoints(sim.robot_id, sim.terrain_id,
+                                                                      physicsClientId=sim.cid)}
+        assert len(wheels - {-1}) >= 3   # on its wheels (link -1 is the chassis)
+    finally:
+        sim.close()

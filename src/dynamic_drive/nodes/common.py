@@ -80,7 +80,7 @@ class LockstepInputs:
         with self._changed:
             while True:
                 behind = [n for n in names if (unheard_too or n in self._latest)
-                          and self._latest.get(n, -math.inf) < now - 1e-6]
+                          and self._latest.get(n, -math.inf) < now - TickCounter.SLACK]
                 remaining = deadline - time.monotonic()
                 if not behind:
                     return True

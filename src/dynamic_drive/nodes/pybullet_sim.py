@@ -217,7 +217,7 @@ class PybulletSimNode:
         deadline = time.monotonic() + self.lockstep.lockstep_timeout
         with self.input_arrived:
             while published_imu and self.sync_topics and not self.stopping:
-                behind = [t for t in self.sync_topics if (self.pacer.latest(t) or -1.0) < now - 1e-6]
+                behind = [t for t in self.sync_topics if (self.pacer.latest(t) or -1.0) < now - TickCounter.SLACK]
                 remaining = deadline - time.monotonic()
                 if not behind or remaining <= 0.0:
                     break
@@ -383,7 +383,7 @@ class PybulletSimNode:
                 if not sim.on_terrain():
                     x, y, _ = sim.position()
                     rospy.logerr("pybullet_sim: the robot left the %s map at (%.1f, %.1f), t = %.1f s; stopping "
-                                 "(a heightfield world ends at its edge)", sim.config.world, x, y, now)
+                                 "(the world's map ends there)", sim.config.world, x, y, now)
                     self.left_terrain = True
                     break
                 if pacing.end_distance and end_at is None:

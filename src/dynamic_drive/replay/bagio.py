@@ -17,6 +17,7 @@ from sensor_msgs.msg import Imu
 from std_msgs.msg import Bool, Float64
 from tf2_msgs.msg import TFMessage
 
+from dynamic_drive.geometry import GRAVITY
 from dynamic_drive.msg import ControllerState, EulerAngles
 from dynamic_drive.replay.bag1 import Bag1Writer
 from dynamic_drive.replay.events import Event
@@ -35,7 +36,6 @@ TOPICS: Dict[str, Tuple[str, Type[genpy.Message]]] = {
 KIND_OF_TOPIC = {topic: kind for kind, (topic, _) in TOPICS.items()}
 LATCHED = ("yaw_initial", "tf_static")   # published latched by the nodes (and so recorded)
 DEFAULT_FRAMES = {"imu": "imu_link", "euler": "base_link", "odom": "world"}
-GRAVITY = 9.80665   # m/s^2, the linear acceleration of an IMU at rest written into the bags' Imu messages
 
 _U32 = struct.Struct("<I")
 _HEADER = struct.Struct("<III")

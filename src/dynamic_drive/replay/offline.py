@@ -19,11 +19,10 @@ from dynamic_drive import params
 from dynamic_drive.frames import ImuMount, MountConfig
 from dynamic_drive.geometry import is_finite, yaw_from_quaternion
 from dynamic_drive.heading_control import ControlConfig
-from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
+from dynamic_drive.orientation import NO_TRANSFORM, NON_FINITE, OrientationConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.replay.events import Event
 
-NON_FINITE = "non_finite"
 MAX_SEGMENTS = 200   # phase segments listed in the summary; the totals count them all
 # s of silence between two inputs that control2's timer is replayed through tick by tick; past it (a recording
 # paused for hours, or a corrupt receive time years ahead) the ticks resume at the next input, and the gap is
@@ -220,10 +219,6 @@ class BagReplay:
         outputs = self.outputs
         outputs[event.kind] = outputs.get(event.kind, 0) + 1
         self.emit(event)
-
-    def _since_start(self, time_ns: int) -> float:
-        assert self.first_ns is not None
-        return (time_ns - self.first_ns) / 1e9
 
     # -- the end -----------------------------------------------------------------------------------------
     def finish(self) -> None:

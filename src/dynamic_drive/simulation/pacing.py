@@ -104,6 +104,7 @@ class TickCounter:
     ticks on its /clock agree on every one."""
 
     SLACK_NS = 1000   # a time through a float and back may lose a nanosecond
+    SLACK = SLACK_NS * 1e-9   # the same, s: how far a stamp may fall short of a tick's instant and still be it
 
     def __init__(self, rate: float) -> None:
         self.period_ns = int(round(1e9 / rate))

@@ -9,10 +9,10 @@ import random
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
-from dynamic_drive.geometry import Quat, Vec, quat_conjugate, quat_multiply, rotate
+from dynamic_drive.geometry import GRAVITY, Quat, Vec, quat_conjugate, quat_multiply, rotate
 from dynamic_drive.params import param
 
-GRAVITY = 9.80665
+
 def quat_from_rotation_vector(rx: float, ry: float, rz: float) -> Quat:
     angle = math.sqrt(rx * rx + ry * ry + rz * rz)
     if angle < 1e-12:
