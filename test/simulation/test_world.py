@@ -213,7 +213,8 @@ def test_the_skid_steer_robots_start_at_every_location_of_the_thesis_worlds(robo
         # repeatably on location 4's rough slope (2 cm and 0.022 rad off after the last drop).
         distance, turn = (0.01, 1e-3) if robot == "husky" else (0.05, 0.05)
         assert math.hypot(x - loc.x, y - loc.y) <= distance and abs(sim.yaw() - loc.yaw) <= turn
-        assert z - sim.terrain.height_at(x, y) == pytest.approx(spec.wheel_radius, abs=0.06)
+        if robot == "husky":   # the tracked robot's 1.9 m footprint spans dips under its middle
+            assert z - sim.terrain.height_at(x, y) == pytest.approx(spec.wheel_radius, abs=0.06)
         wheels = {contact[3] for contact in pybullet.getContactPoints(sim.robot_id, sim.terrain_id,
                                                                       physicsClientId=sim.cid)}
         assert len(wheels - {-1}) >= 3   # on its wheels (link -1 is the chassis)
