@@ -216,7 +216,9 @@ def test_the_skid_steer_robots_start_at_every_location_of_the_thesis_worlds(robo
         if robot == "husky":   # the tracked robot's 1.9 m footprint spans dips under its middle
             assert z - sim.terrain.height_at(x, y) == pytest.approx(spec.wheel_radius, abs=0.06)
         wheels = {contact[3] for contact in pybullet.getContactPoints(sim.robot_id, sim.terrain_id,
-                                                                      physicsClientId=sim.cid)}
-        assert len(wheels - {-1}) >= 3   # on its wheels (link -1 is the chassis)
+                                                                      physicsClientId=sim.cid)} - {-1}
+        # On its wheels (link -1 is the chassis): the Husky on three or four; the tracked robot's rigid road
+        # wheels may rest on as few as two of fourteen on location 4's uneven ground (docs/simulator.md).
+        assert len(wheels) >= (3 if robot == "husky" else 2)
     finally:
         sim.close()
