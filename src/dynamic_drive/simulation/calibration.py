@@ -71,10 +71,11 @@ def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
     return sum(k * (t - d) for k, t, d in zip(slopes, targets, offsets)) / sum(k * k for k in slopes)
 
 
-def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0) -> float:
+def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solver_iterations: int = 0) -> float:
     """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
     at a constant ``speed`` (m/s), read where it is as far along the thesis's start line as the thesis's final;
-    its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own."""
+    its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own;
+    ``solver_iterations`` 0: the simulator's default."""
     from dynamic_drive.campaign.thesis import TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
     from dynamic_drive.campaign.validation import reading_at
     from dynamic_drive.geometry import lateral_offset
@@ -82,8 +83,9 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0) -> fl
     world, robot, _, _ = THESIS_LOCATIONS[location]
     start = THESIS_START[location][speed][TELEOP_COLUMN]
     along = thesis_along(location, speed, TELEOP_COLUMN)
+    settings = {"solver_iterations": solver_iterations} if solver_iterations else {}
     sim = Simulation(SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate,
-                               start=start))
+                               start=start, **settings))
     try:
         sign = -1.0 if along < 0.0 else 1.0
         points = []
@@ -118,15 +120,36 @@ def convergence_rows() -> List[Tuple[str, float, float, float, float]]:
     return rows
 
 
+# (solver iterations, physics rate as a multiple of the world's) of the sensitivity check
+SENSITIVITY = ((50, 1.0), (100, 1.0), (200, 1.0), (500, 1.0), (200, 2.0), (200, 4.0))
+
+
+def sensitivity_rows(location: str = "location2", speed: float = 0.8053) -> List[Tuple[int, float, float]]:
+    """(solver iterations, physics rate Hz, Teleop lateral m) of one Teleop cell under SENSITIVITY's settings."""
+    from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
+    from dynamic_drive.simulation.terrain import load_world
+
+    rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
+    return [(iterations, rate * factor, teleop_lateral(location, speed, rate * factor, iterations))
+            for iterations, factor in SENSITIVITY]
+
+
 def main(argv: Optional[List[str]] = None) -> None:
     """``python -m dynamic_drive.simulation.calibration``: commanded vs achieved yaw rate on flat ground, and the
     Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
-    bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it."""
+    bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it;
+    ``--sensitivity``: one Teleop cell under other solver iterations and physics rates."""
     args = argparse.ArgumentParser(description=main.__doc__).parse_known_args(argv)[1]
     if "--fit-turtlebot3" in args:
         extra = fit_track_bias()
         print("turtlebot3 track_bias: {:.4g} rad/s (robots.TURTLEBOT3_TRACK_BIAS + {:.4g})".format(
             ROBOTS["turtlebot3"].track_bias + extra, extra))
+        return
+    if "--sensitivity" in args:
+        print("| solver iterations | physics Hz | location 2 Teleop at 0.8053 m/s, lateral m |")
+        print("|---|---|---|")
+        for iterations, rate, lateral in sensitivity_rows():
+            print("| {} | {:.0f} | {:+.3f} |".format(iterations, rate, lateral))
         return
     if "--convergence" in args:
         print("| location | speed m/s | physics Hz | Teleop lateral m | at twice the rate | difference m |")
