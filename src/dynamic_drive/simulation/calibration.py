@@ -3,6 +3,7 @@ yaw rate on flat ground, the Turtlebot's Teleop drift and the one fitted value (
 Table 6's Teleop cells only), and the Teleop cells of locations 2-4 at the worlds' physics rate and at twice
 it (docs/simulator.md)."""
 import argparse
+import dataclasses
 from typing import List, Optional, Tuple
 
 from angles import shortest_angular_distance
@@ -83,9 +84,10 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
     world, robot, _, _ = THESIS_LOCATIONS[location]
     start = THESIS_START[location][speed][TELEOP_COLUMN]
     along = thesis_along(location, speed, TELEOP_COLUMN)
-    settings = {"solver_iterations": solver_iterations} if solver_iterations else {}
-    sim = Simulation(SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate,
-                               start=start, **settings))
+    config = SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate, start=start)
+    if solver_iterations:
+        config = dataclasses.replace(config, solver_iterations=solver_iterations)
+    sim = Simulation(config)
     try:
         sign = -1.0 if along < 0.0 else 1.0
         points = []
