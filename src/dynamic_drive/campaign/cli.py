@@ -86,6 +86,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.seeds > 1:
         specs = with_seeds(specs, args.seeds, args.seed, _start_of)
     out_dir = os.path.abspath(args.out)
+    commit = _commit()   # of the code the runs start with (a commit made while they run is not theirs)
     rates = NODE_DEFAULT_RATES if args.node_rates else CAMPAIGN_RATES
     runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates, lockstep=not args.free_running)
     results: List[Optional[RunSummary]] = [None] * len(specs)
@@ -118,7 +119,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
                    "rates": rates, "lockstep": not args.free_running, "seeds": args.seeds,
                    "scheduler": args.scheduler or "", "only": args.only, "drivers": args.drivers,
-                   "commit": _commit(), "physics": _physics(specs), "runs": len(runs),
+                   "commit": commit, "physics": _physics(specs), "runs": len(runs),
                    "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
     print(write_report(out_dir, runs))
@@ -146,12 +147,15 @@ def _commit() -> str:
 
 
 def _physics(specs: List[RunSpec]) -> Dict[str, Dict[str, float]]:
-    """Each world's physics as the simulator runs it: step (s) and solver iterations."""
+    """Each world's physics as the simulator runs it: its step (s), Bullet's solver iterations, and its Gazebo
+    world's ODE iterations (for the record)."""
     from dynamic_drive.simulation.terrain import load_world
+    from dynamic_drive.simulation.world import SimConfig
 
     worlds = sorted({spec.world for spec in specs})
     return {world: {"step_size": load_world(world).physics.step_size,
-                    "iterations": load_world(world).physics.iterations} for world in worlds}
+                    "solver_iterations": SimConfig().solver_iterations,
+                    "gazebo_ode_iterations": load_world(world).physics.iterations} for world in worlds}
 
 
 def _start_of(spec: RunSpec) -> Tuple[float, float, float]:

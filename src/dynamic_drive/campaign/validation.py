@@ -232,7 +232,7 @@ def _summary(cells: Sequence[Cell], column: str, locations: Tuple[str, ...], lat
 def validation_markdown(runs: Sequence[RunSummary]) -> str:
     """The tables of docs/validation.md: every cell, a summary, location 1's two readings, our other modes."""
     rows = validation_rows(runs)
-    out = ["| location | robot | speed m/s | column | thesis x final | thesis y final | our x final | our y final "
+    out = ["| location | robot | speed m/s | column | thesis x final | thesis y final | our x read | our y read "
            "| distance m | thesis lateral m | our lateral m | lateral difference m | n |", "|---" * 13 + "|"]
     for c in rows:
         out.append("| {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |".format(
