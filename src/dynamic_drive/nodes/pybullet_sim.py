@@ -379,7 +379,7 @@ class PybulletSimNode:
             if pacing.duration and now >= pacing.duration:
                 rospy.loginfo("pybullet_sim: duration %.1f s reached", pacing.duration)
                 break
-            if sim.steps % 24 == 0:   # every 0.1 s at the default physics rate
+            if sim.steps % 24 == 0:   # every 24 physics steps (0.048 s at 500 Hz, 0.024 s at 1000 Hz)
                 if not sim.on_terrain():
                     x, y, _ = sim.position()
                     rospy.logerr("pybullet_sim: the robot left the %s map at (%.1f, %.1f), t = %.1f s; stopping "

@@ -100,7 +100,7 @@ def _quiet_stdout():
         os.close(saved)
 
 
-GUI_CAMERA_STEPS = 24   # physics steps between moves of the window's camera (10 a second at 240 Hz)
+GUI_CAMERA_PERIOD = 0.1   # s of sim time between moves of the window's camera
 
 
 class Simulation:
@@ -353,7 +353,7 @@ class Simulation:
             self.odometry.update(*self.wheel_speeds(), self.dt)
             self.steps += 1
             self.time = self.steps * self.dt
-            if self.config.gui and self.steps % GUI_CAMERA_STEPS == 0:
+            if self.config.gui and self.steps % max(1, int(round(GUI_CAMERA_PERIOD / self.dt))) == 0:
                 self._follow_with_camera()
 
     def _follow_with_camera(self) -> None:
