@@ -54,9 +54,8 @@ class SimConfig:
                                     "(Husky 0.25; the Turtlebot's never)", 0.0, 10.0)
     friction: float = param(0.0, "the wheels' friction coefficient (mu1 = mu2); 0 = the robot's own, from its "
                                  "description (Husky 1.0, Turtlebot 0.1)", 0.0, 3.0)
-    # The worlds' Gazebo ran ODE quick's SOR at 50 iterations; Bullet's sequential impulses at 50 left a
-    # skid-steer's Teleop run unconverged (docs/simulator.md, "Contact model": its lateral moved 2.2 m between 50
-    # and 200, 0.15 m between 200 and 1000).
+    # The worlds' Gazebo ran ODE quick's SOR at 50 iterations; Bullet's sequential impulses at 50 leave a
+    # skid-steer's Teleop run far from where more iterations take it (docs/simulator.md, "Contact model").
     solver_iterations: int = param(200, "Bullet's constraint solver iterations per step", 1, 1000)
     # Bullet's own 0.02 gave each wheel speculative contacts with 3-4 neighbouring terrain triangles for the 2-4
     # that carry load; 5 mm is more than a wheel closes in one physics step below 2.5 m/s.
@@ -141,8 +140,7 @@ class Simulation:
         if config.gui:
             c.configureDebugVisualizer(c.COV_ENABLE_GUI, 0)   # the 3D view alone, without pybullet's side panels
         c.resetSimulation()
-        # ODE's friction pyramid (each tangent direction limited to mu x N on its own), not Bullet's cone; no
-        # split impulse: ODE corrects penetration through the contact's ERP (from kp and kd), as below.
+        # ODE's friction pyramid (each tangent direction limited to mu x N on its own), not Bullet's cone.
         c.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSubSteps=1, numSolverIterations=self.solver_iterations,
                                     deterministicOverlappingPairs=1, contactBreakingThreshold=config.contact_threshold,
                                     enableConeFriction=0)
