@@ -251,19 +251,21 @@ def test_nan_and_bad_messages_are_counted_as_dropped_and_never_passed_on(tmp_pat
         assert all(v == v and abs(v) != float("inf") for v in event.values), event
 
 
-def test_an_imu_in_its_own_frame_needs_the_bags_tf_static(tmp_path):
-    """The golden bags' IMU is in imu_link with base_link -> imu_link on /tf_static; without that transform
-    every IMU message is dropped as no_transform (as euler_angles does), unless ~base_frame says imu_link."""
+def test_an_imu_in_its_own_frame_is_mounted_by_the_bags_tf_static(tmp_path):
+    """The golden bags' IMU is in imu_link with base_link -> imu_link on /tf_static: mounted by it, no drops. An
+    excerpt of the IMU alone (tools/bag_excerpt.py) has no transform at all: its IMU is taken as mounted like
+    base_link, and recorded so."""
+    status, out = run(tmp_path, os.path.join(BAGS, "flat_pid.bag"), name="with_tf")
+    assert status == 0 and summary(out)["messages"]["imu"]["dropped"] == {}
+    assert summary(out)["imu_mount"]["assumed_like_base_frame"] == []
     stripped = str(tmp_path / "no_tf.bag")
     subprocess.run([sys.executable, os.path.join(os.path.dirname(BAGS), "..", "tools", "bag_excerpt.py"),
                     os.path.join(BAGS, "flat_pid.bag"), stripped, "--duration", "3", "--topic", "/imu/data"],
                    check=True, stdout=subprocess.PIPE)
     status, out = run(tmp_path, stripped, name="stripped")
-    assert status == 0 and summary(out)["messages"]["imu"]["used"] == 0
     imu = summary(out)["messages"]["imu"]
-    assert imu["read"] > 100 and imu["dropped"] == {"no_transform": imu["read"]}
-    status, out = run(tmp_path, os.path.join(BAGS, "flat_pid.bag"), name="with_tf")
-    assert summary(out)["messages"]["imu"]["dropped"] == {}
+    assert status == 0 and imu["read"] > 100 and imu["used"] == imu["read"]
+    assert summary(out)["imu_mount"]["assumed_like_base_frame"] == ["imu_link"]
 
 
 def test_compare_exits_1_beyond_the_tolerances_and_0_within(tmp_path, capsys):
