@@ -152,10 +152,9 @@ def _physics(specs: List[RunSpec]) -> Dict[str, Dict[str, float]]:
     from dynamic_drive.simulation.terrain import load_world
     from dynamic_drive.simulation.world import SimConfig
 
-    worlds = sorted({spec.world for spec in specs})
-    return {world: {"step_size": load_world(world).physics.step_size,
-                    "solver_iterations": SimConfig().solver_iterations,
-                    "gazebo_ode_iterations": load_world(world).physics.iterations} for world in worlds}
+    physics = {world: load_world(world).physics for world in sorted({spec.world for spec in specs})}
+    return {world: {"step_size": p.step_size, "solver_iterations": SimConfig().solver_iterations,
+                    "gazebo_ode_iterations": p.iterations} for world, p in physics.items()}
 
 
 def _start_of(spec: RunSpec) -> Tuple[float, float, float]:

@@ -239,7 +239,6 @@ def validation_markdown(runs: Sequence[RunSummary]) -> str:
             c.location, c.robot, c.speed, c.label, _cell(c.thesis_final[0], 4), _cell(c.thesis_final[1], 4),
             _cell(c.final[0], 4), _cell(c.final[1], 4), _cell(c.gap, 2, signed=False), _cell(c.thesis_lateral),
             _cell(c.lateral), _cell(c.lateral - c.thesis_lateral), c.runs))
-    slopes = SLOPES
     out += ["", "The criterion (per location and column, over its three speeds):", ""] + _agreement_markdown(
         agreements(rows))
     out += _intervals_markdown(runs)
@@ -251,8 +250,8 @@ def validation_markdown(runs: Sequence[RunSummary]) -> str:
     for label, lateral in (("distance", False), ("lateral difference", True)):
         out += ["| {}, location 1 (y only) | {} | {} |".format(label, _summary(rows, CODE, ("location1",), lateral),
                                                             _summary(rows, TELEOP_COLUMN, ("location1",), lateral)),
-                "| {}, locations 2-4 | {} | {} |".format(label, _summary(rows, CODE, slopes, lateral),
-                                                       _summary(rows, TELEOP_COLUMN, slopes, lateral))]
+                "| {}, locations 2-4 | {} | {} |".format(label, _summary(rows, CODE, SLOPES, lateral),
+                                                       _summary(rows, TELEOP_COLUMN, SLOPES, lateral))]
     out += ["", "Location 1 (Table 6), the thesis's lateral deviation read two ways: its y final minus its own \"y "
             "expected\" (tan of the start yaw in degrees), and minus the line through its start along the start "
             "yaw in radians:", "", "| speed m/s | column | y final | y expected (printed) | lateral, as printed "
