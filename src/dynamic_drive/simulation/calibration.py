@@ -22,15 +22,12 @@ def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6
     try:
         rate = sim.physics_rate
         half = int(seconds * rate / 2)
-        yaw0 = None
         total = 0.0
         for k in range(2 * half):
             sim.set_cmd_vel(linear, angular)
             before = sim.yaw()
             sim.step()
             if k >= half:
-                if yaw0 is None:
-                    yaw0 = before
                 total += shortest_angular_distance(before, sim.yaw())
         return total / (half / rate)
     finally:
