@@ -18,7 +18,7 @@ class SimHoldsStart(unittest.TestCase):
         stamps = []
         rospy.Subscriber("imu/data", Imu, lambda m: stamps.append(m.header.stamp.to_sec()), queue_size=100)
         deadline = time.monotonic() + 30.0
-        while (not stamps or stamps[-1] < 1.0) and time.monotonic() < deadline:
+        while (not stamps or stamps[-1] <= 1.0) and time.monotonic() < deadline:
             time.sleep(0.05)
         self.assertTrue(stamps, "no imu/data")
         self.assertEqual(stamps[0], 0.0, "the first reading this subscriber got was not the start's")
