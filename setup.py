@@ -3,7 +3,7 @@ from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import setup
 
 setup(**generate_distutils_setup(
-    packages=["dynamic_drive", "dynamic_drive.campaign", "dynamic_drive.nodes", "dynamic_drive.replay",
-              "dynamic_drive.simulation"],
+    packages=["dynamic_drive", "dynamic_drive.campaign", "dynamic_drive.control", "dynamic_drive.nodes",
+              "dynamic_drive.replay", "dynamic_drive.simulation"],
     package_dir={"": "src"},
 ))

@@ -201,7 +201,8 @@ def bench_stall(seconds: float) -> Dict[str, float]:
 
 
 def bench_core() -> Dict[str, float]:
-    from dynamic_drive.heading_control import ControlConfig, StraightLineController
+    from dynamic_drive.control.config import ControlConfig
+    from dynamic_drive.control.controller import StraightLineController
     from dynamic_drive.orientation import OrientationFilter
 
     core = OrientationFilter()

@@ -4,8 +4,9 @@ import math
 import pytest
 from angles import normalize_angle
 
+from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.geometry import along_line, angle_diff, lateral_offset
-from dynamic_drive.heading_control import ControlConfig, StraightLineController
 
 
 def test_lateral_and_along_for_any_heading():

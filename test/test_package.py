@@ -27,7 +27,7 @@ def test_generated_messages_and_reconfigure_import():
 def test_reconfigure_ranges_match_the_validated_specs():
     from dynamic_drive import params
     from dynamic_drive.cfg import Control2Config
-    from dynamic_drive.heading_control import LIVE_PARAMS, ControlConfig
+    from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
 
     specs = {spec.name: spec for spec in params.specs(ControlConfig)}
     described = {p["name"]: p for p in Control2Config.config_description["parameters"]}
@@ -142,3 +142,17 @@ def test_control_launch_starts_from_an_install_space(tmp_path):
     run = subprocess.run(["bash", "-c", script], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                          timeout=180)
     assert "/control2/enable" in run.stdout and "/euler_angles/reset" in run.stdout, run.stdout[-4000:]
+
+
+def test_setup_py_installs_every_python_package():
+    # A subpackage missing from setup.py works in the devel space and is absent from an install space.
+    import ast
+
+    with open(os.path.join(ROOT, "setup.py")) as setup_py:
+        tree = ast.parse(setup_py.read())
+    listed = next(ast.literal_eval(keyword.value) for keyword in ast.walk(tree)
+                  if isinstance(keyword, ast.keyword) and keyword.arg == "packages")
+    source = os.path.join(ROOT, "src")
+    found = [os.path.relpath(os.path.dirname(init), source).replace(os.sep, ".")
+             for init in glob.glob(os.path.join(source, "dynamic_drive", "**", "__init__.py"), recursive=True)]
+    assert sorted(listed) == sorted(found)

@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from dynamic_drive.heading_control import ControlConfig
+from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.pipeline import DrivePipeline
 
 

@@ -7,7 +7,8 @@ the nodes (euler_angles publishes ``yaw_initial`` when it captures it; control2 
 """
 from typing import Optional
 
-from dynamic_drive.heading_control import ControlConfig, ControlOutput, StraightLineController
+from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.controller import ControlOutput, StraightLineController
 from dynamic_drive.orientation import EulerResult, OrientationConfig, OrientationFilter
 
 

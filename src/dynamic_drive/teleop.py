@@ -4,8 +4,8 @@ passed in (s). The ``constant_cmd_vel`` node publishes what :meth:`ConstantComma
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
+from dynamic_drive.control.config import CONTROL_MODES
 from dynamic_drive.geometry import Line, along_line, is_finite
-from dynamic_drive.heading_control import CONTROL_MODES
 from dynamic_drive.params import param
 
 TELEOP = "teleop"   # the one name of the uncontrolled baseline: sim.launch's driver, campaign rows, tables

@@ -4,7 +4,8 @@ import random
 
 import pytest
 
-from dynamic_drive.heading_control import ControlConfig, StraightLineController
+from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.simulation.kinematic import KinematicDisturbance, simulate
 
 SLIP = KinematicDisturbance(lateral_slip=0.01)   # 1 cm/s sideways: a cross slope

@@ -10,7 +10,7 @@ from dynamic_drive.campaign.grid import rates_text
 from dynamic_drive.campaign.results import RunSummary, atomic_write, finite_mean, load_summary
 from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS_TABLE
 from dynamic_drive.campaign.validation import plot_validation, validation_markdown, validation_rows
-from dynamic_drive.heading_control import CONTROL_MODES
+from dynamic_drive.control.config import CONTROL_MODES
 from dynamic_drive.teleop import TELEOP
 
 COLUMNS = CONTROL_MODES + (TELEOP,)   # the order of the drivers in every table and plot

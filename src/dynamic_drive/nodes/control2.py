@@ -8,11 +8,11 @@ to drive: action ``~drive`` (dynamic_drive/DriveStraight), service ``~enable`` (
 ``~stop_hold``, then nothing. For rviz, in odometry's frame: ``~line`` (visualization_msgs/Marker, latched: the
 line being driven, deleted when the drive ends) and ``~path`` (nav_msgs/Path: the positions driven along it,
 10 per metre at most). Health on /diagnostics; live changes through dynamic_reconfigure. All the logic is
-in :mod:`dynamic_drive.heading_control`.
+in :mod:`dynamic_drive.control`.
 """
 import math
 import threading
-from typing import Dict, Optional
+from typing import Optional
 
 import roslib.launcher
 import rospy
@@ -33,16 +33,12 @@ from std_srvs.srv import SetBool, SetBoolRequest, SetBoolResponse
 from visualization_msgs.msg import Marker
 
 from dynamic_drive.cfg import Control2Config
+from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
+from dynamic_drive.control.controller import ControlOutput, StraightLineController
+from dynamic_drive.control.drive import DriveRequest
+from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
+from dynamic_drive.control.states import CANCELLED, DISABLED, DRIVING, HOLDING, IDLE, PREEMPTED
 from dynamic_drive.geometry import yaw_from_quaternion
-from dynamic_drive.heading_control import (
-    DRIVING,
-    HOLDING,
-    LIVE_PARAMS,
-    ControlConfig,
-    ControlOutput,
-    DriveRequest,
-    StraightLineController,
-)
 from dynamic_drive.markers import PathDecimator, line_points
 from dynamic_drive.msg import (
     ControllerState,
@@ -77,7 +73,6 @@ class Control2Node:
         self.lock = threading.Lock()
         self.last_stop_reason = ""
         self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
-        self.input_time: Dict[str, Optional[float]] = {"euler_angles": None, "odom": None}
         cfg = self.core.config
         synchronous = load_config(PublishConfig).synchronous_publish
         self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
@@ -131,9 +126,8 @@ class Control2Node:
         now = self._arrival(msg.header.stamp)
         with self.lock:
             self.core.on_euler(msg.roll, msg.pitch, msg.yaw, now)
-            self.input_time["euler_angles"] = now
         if self.lockstep is not None:
-            self.lockstep.heard("euler_angles", now)
+            self.lockstep.heard(EULER_ANGLES, now)
 
     def _on_odom(self, msg: Odometry) -> None:
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -141,13 +135,12 @@ class Control2Node:
         yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w) if (q.x, q.y, q.z, q.w) != (0.0, 0.0, 0.0, 0.0) else None
         with self.lock:
             self.core.on_odom(p.x, p.y, now, yaw)
-            self.input_time["odom"] = now
             self.odom_frame = msg.header.frame_id or self.odom_frame
             self.odom_z = p.z if math.isfinite(p.z) else 0.0
             if self.drawn_line is not None and self.path.add(p.x, p.y, p.z):
                 self.path_changed = True
         if self.lockstep is not None:
-            self.lockstep.heard("odom", now)
+            self.lockstep.heard(ODOM, now)
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:
@@ -188,7 +181,7 @@ class Control2Node:
         with self.lock:
             if self.goal is None or goal_handle.get_goal_id().id != self.goal.get_goal_id().id:
                 return
-            self.core.stop("cancelled", rospy.get_time())
+            self.core.stop(CANCELLED, rospy.get_time())
 
     def _on_enable(self, request: SetBoolRequest) -> SetBoolResponse:
         with self.lock:
@@ -200,7 +193,7 @@ class Control2Node:
                 previous = self._take_over(None)
             else:
                 previous = None
-                self.core.stop("disabled", rospy.get_time())
+                self.core.stop(DISABLED, rospy.get_time())
         self._preempt(previous, "preempted by ~enable")
         return SetBoolResponse(success=True, message="driving" if request.data else "stopped")
 
@@ -214,13 +207,13 @@ class Control2Node:
     @staticmethod
     def _preempt(goal_handle: Optional[actionlib.ServerGoalHandle], why: str) -> None:
         if goal_handle is not None:
-            goal_handle.set_canceled(DriveStraightResult(stop_reason="preempted"), why)
+            goal_handle.set_canceled(DriveStraightResult(stop_reason=PREEMPTED), why)
 
     # -- each tick -----------------------------------------------------------------------------------------
     def _on_timer(self, _event: Optional[rospy.timer.TimerEvent]) -> None:
         now = rospy.get_time()
         if self.lockstep is not None:
-            self.lockstep.wait(now, ("euler_angles", "odom"))
+            self.lockstep.wait(now, (EULER_ANGLES, ODOM))
         with self.lock:
             out = self.core.step(now)
             rejected = self.core.rejected_inputs
@@ -242,7 +235,7 @@ class Control2Node:
                                              stop_reason=end.stop_reason)
                 if end.succeeded:
                     goal.set_succeeded(result)
-                elif end.stop_reason == "cancelled":
+                elif end.stop_reason == CANCELLED:
                     goal.set_canceled(result)
                 else:
                     goal.set_aborted(result, end.stop_reason)
@@ -307,11 +300,9 @@ class Control2Node:
         now = rospy.get_time()
         with self.lock:
             core, cfg, goal = self.core, self.core.config, self.goal
-            ages: Dict[str, Optional[float]] = {name: (None if t is None else now - t)
-                                                for name, t in self.input_time.items()}
+            ages = core.inputs.ages(now)
+            stale = core.stale_inputs(now)
             state, reason = core.state, self.last_stop_reason
-        needed = ["euler_angles"] + (["odom"] if cfg.mode == "line" else [])
-        stale = [name for name in needed if not _fresh(ages[name], cfg.sensor_timeout)]
         level = diagnostic_msgs.msg.DiagnosticStatus
         if state == DRIVING and stale:
             stat.summary(level.ERROR, "driving on stale input: " + ", ".join(stale))
@@ -332,13 +323,9 @@ class Control2Node:
     def _on_shutdown(self) -> None:
         self.timer.shutdown()
         with self.lock:
-            moving = self.core.state != "IDLE" or self.core.config.autostart
+            moving = self.core.state != IDLE or self.core.config.autostart
         if moving:
             self.cmd_pub.publish(Twist())   # the last word to the motors is "stop"; an idle node says nothing
-
-
-def _fresh(age: Optional[float], timeout: float) -> bool:
-    return age is not None and 0.0 <= age <= timeout
 
 
 def main() -> None:

@@ -19,7 +19,7 @@ import time
 from typing import IO, Any, Callable, Dict, List, Optional
 
 from dynamic_drive import params
-from dynamic_drive.heading_control import CONTROL_MODES
+from dynamic_drive.control.config import CONTROL_MODES
 from dynamic_drive.replay.bagread import FLAGS, BagError, InputBag, open_inputs
 from dynamic_drive.replay.compare import Tolerances, compare_outputs
 from dynamic_drive.replay.events import Event

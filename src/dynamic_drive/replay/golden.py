@@ -10,8 +10,8 @@ from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
 from dynamic_drive import params
+from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.frames import ImuMount
-from dynamic_drive.heading_control import ControlConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.replay.bagio import write_events
 from dynamic_drive.replay.events import Event, hostile_events

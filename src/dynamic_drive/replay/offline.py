@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 
 from dynamic_drive import params
+from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.frames import ImuMount, MountConfig
 from dynamic_drive.geometry import is_finite, yaw_from_quaternion
-from dynamic_drive.heading_control import ControlConfig
 from dynamic_drive.orientation import NO_TRANSFORM, NON_FINITE, OrientationConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.replay.events import Event

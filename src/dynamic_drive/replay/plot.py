@@ -1,10 +1,10 @@
 """replay.png: what a replay's nodes did over time (matplotlib, no display needed). ROS-free."""
 from typing import List, Sequence, Tuple
 
+from dynamic_drive.control.states import PHASES
 from dynamic_drive.replay.offline import Series
 
 MAX_POINTS = 4000   # per line: a long bag's curve is thinned to this many points (extremes kept by the stride)
-PHASES = ("IDLE", "STOPPED", "STRAIGHT", "DEVIATION", "RECOVERING", "REALIGNING", "TRACKING")
 
 
 def _thin(times: Sequence[float], values: Sequence, limit: int = MAX_POINTS) -> Tuple[List[float], List]:

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any, List, Optional
 
 from dynamic_drive import params
-from dynamic_drive.heading_control import ControlConfig
+from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.teleop import DRIVERS, TELEOP
 

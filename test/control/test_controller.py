@@ -1,4 +1,4 @@
-"""The control core (heading_control): safety stops, inputs, parameters, and property tests."""
+"""The control core (control.controller): safety stops, inputs, parameters, and property tests."""
 import math
 
 import pytest
@@ -6,7 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from dynamic_drive import params
-from dynamic_drive.heading_control import AB, HEADING, ControlConfig, DriveRequest, StraightLineController
+from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.controller import StraightLineController
+from dynamic_drive.control.drive import AB, HEADING, DriveRequest
 from dynamic_drive.params import ParameterError
 
 ANY_FLOAT = st.floats(allow_nan=True, allow_infinity=True, width=64)
@@ -220,7 +222,7 @@ def test_listing_takes_the_cosine_of_the_yaw_in_degrees():
     ctrl.set_yaw_initial(1.5786)
     tick(ctrl, 1.5786, 0.0)
     tick(ctrl, 1.5796, 0.3)
-    assert ctrl._listing_deviation == pytest.approx(math.cos(1.5796 * 180.0 / math.pi) * 0.5 * 0.3)
+    assert ctrl.law.deviation == pytest.approx(math.cos(1.5796 * 180.0 / math.pi) * 0.5 * 0.3)
 
 
 def idle_controller(**overrides):
@@ -325,7 +327,8 @@ def test_an_unlimited_drive_is_for_enable_only():
 
 
 def test_the_drawn_line_is_the_drives_from_its_start_and_none_when_idle():
-    from dynamic_drive.heading_control import DriveRequest, StraightLineController
+    from dynamic_drive.control.controller import StraightLineController
+    from dynamic_drive.control.drive import DriveRequest
 
     core = StraightLineController()
     assert core.line() is None
@@ -342,7 +345,7 @@ def test_thesis_mode_recovers_along_the_heading_from_which_its_turn_back_lands_o
     # Off the line by more than tolerance, thesis mode heads back at sqrt(2 gain |offset|) (below
     # max_recovery_heading), approached at 1 / THESIS_HEADING_TIME_CONSTANT: with a yaw error near that heading
     # the command shows the heading itself, unclamped by the turn rate gain x speed.
-    from dynamic_drive.heading_control import THESIS_HEADING_TIME_CONSTANT
+    from dynamic_drive.control.laws import THESIS_HEADING_TIME_CONSTANT
 
     gain, speed = 0.2, 0.5
     ctrl = active_controller(gain=gain, max_angular_accel=1000.0)

@@ -1,0 +1,51 @@
+"""The parameters of control2's core: one declaration each (name, default, meaning, range), from which the
+node's ~params, cfg/Control2.cfg and the README's table derive."""
+from dataclasses import dataclass
+
+from dynamic_drive.params import param
+
+CONTROL_MODES = ("thesis", "pid", "line", "listing")
+
+
+@dataclass(frozen=True)
+class ControlConfig:
+    """Parameters of the control core (the control2 node's ``~speed`` ...)."""
+
+    speed: float = param(0.5, "forward speed, m/s (replaces the listing's input()); negative drives in reverse",
+                         -5.0, 5.0)
+    mode: str = param("thesis", "control law", choices=CONTROL_MODES)
+    gain: float = param(0.2, "thesis mode: recovery |angular| = gain x |linear| (rad/m; 0.2 chosen in thesis "
+                             "5.2.1)", 0.0, 5.0, min_exclusive=True)
+    tolerance: float = param(0.1, "thesis mode: lateral offset (m) that starts a recovery", 0.0, 10.0,
+                             min_exclusive=True)
+    max_recovery_heading: float = param(0.35, "thesis mode: largest heading off the line while recovering, rad",
+                                        0.0, 1.5, min_exclusive=True)
+    max_angular: float = param(1.0, "limit of |angular.z|, rad/s", 0.0, 10.0, min_exclusive=True)
+    max_angular_accel: float = param(4.0, "rate limit of angular.z, rad/s^2", 0.0, 1000.0, min_exclusive=True)
+    distance: float = param(0.0, "stop with a zero Twist after travelling this far along the line, m; "
+                                 "0 = unlimited", 0.0)
+    rate: float = param(50.0, "control rate, Hz (rospy.Timer)", 0.0, 1000.0, min_exclusive=True)
+    sensor_timeout: float = param(0.2, "zero Twist when euler_angles (or odom in line mode) is older than this, s",
+                                  0.0, 60.0, min_exclusive=True)
+    kp: float = param(1.5, "pid mode: proportional gain, (rad/s)/rad", 0.0, 100.0)
+    ki: float = param(0.3, "pid mode: integral gain, (rad/s)/(rad s)", 0.0, 100.0)
+    kd: float = param(0.05, "pid mode: derivative gain, (rad/s)/(rad/s)", 0.0, 100.0)
+    integral_limit: float = param(0.5, "pid and line modes: anti-windup bound of the integral term's output, "
+                                       "rad/s", 0.0, 10.0)
+    k_cross: float = param(1.0, "line mode: Stanley cross-track gain, 1/s", 0.0, 100.0)
+    k_soft: float = param(0.3, "line mode: Stanley softening speed, m/s", 0.0, 10.0, min_exclusive=True)
+    k_heading: float = param(2.0, "line mode: heading gain, (rad/s)/rad", 0.0, 100.0, min_exclusive=True)
+    ki_cross: float = param(0.1, "line mode: integral of the cross-track error, rad/(m s)", 0.0, 100.0)
+    k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll)",
+                          0.0, 10.0)
+    autostart: bool = param(False, "drive along yaw_initial as soon as it arrives, for ~distance, with no goal "
+                                   "(the thesis's behaviour; sim.launch and the campaign set it); false: idle, "
+                                   "silent, until the ~drive action or the ~enable service asks")
+    stop_hold: float = param(0.5, "after every stop of a drive, publish zero Twists this long (s), then nothing",
+                             0.0, 60.0)
+
+
+# What dynamic_reconfigure may change while running (everything else needs a restart); cfg/Control2.cfg
+# offers exactly these.
+LIVE_PARAMS = ("speed", "gain", "tolerance", "max_recovery_heading", "kp", "ki", "kd", "k_cross", "k_soft",
+               "k_heading", "ki_cross", "k_roll")

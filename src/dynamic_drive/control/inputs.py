@@ -1,0 +1,47 @@
+"""The latest of each input control2's core has (orientation from euler_angles, position from odometry), when
+each arrived, and whether it is fresh. ROS-free; time (s) is passed in."""
+from typing import Dict, Optional, Tuple
+
+from dynamic_drive.geometry import is_finite
+
+EULER_ANGLES, ODOM = "euler_angles", "odom"   # the inputs, by the topic they come on
+
+
+class LatestInputs:
+    """The newest finite value of each input; a NaN/inf one is counted in ``rejected`` and ignored."""
+
+    def __init__(self) -> None:
+        self.euler: Optional[Tuple[float, float, float]] = None   # (roll, pitch, yaw), rad
+        self.odom_xy: Optional[Tuple[float, float]] = None         # m, odom frame
+        self.odom_yaw: Optional[float] = None                      # rad, odom frame, if odometry has one
+        self.arrived: Dict[str, Optional[float]] = {EULER_ANGLES: None, ODOM: None}   # s
+        self.rejected = 0
+
+    def on_euler(self, roll: float, pitch: float, yaw: float, now: float) -> None:
+        if not is_finite(roll, pitch, yaw):
+            self.rejected += 1
+            return
+        self.euler = (roll, pitch, yaw)
+        self.arrived[EULER_ANGLES] = now
+
+    def on_odom(self, x: float, y: float, now: float, yaw: Optional[float]) -> None:
+        if not is_finite(x, y) or (yaw is not None and not is_finite(yaw)):
+            self.rejected += 1
+            return
+        self.odom_xy = (x, y)
+        self.odom_yaw = yaw
+        self.arrived[ODOM] = now
+
+    def fresh(self, name: str, now: float, timeout: float) -> bool:
+        """Whether input ``name`` arrived within ``timeout`` s before ``now`` (not "after" it: see forget)."""
+        arrived = self.arrived[name]
+        return arrived is not None and 0.0 <= now - arrived <= timeout
+
+    def ages(self, now: float) -> Dict[str, Optional[float]]:
+        """How old each input is at ``now``, s (None: never arrived, or forgotten)."""
+        return {name: (None if arrived is None else now - arrived) for name, arrived in self.arrived.items()}
+
+    def forget_arrivals(self) -> None:
+        """The clock went backwards (bag loop, sim reset): what arrived "later" than now is stale; wait for new."""
+        for name in self.arrived:
+            self.arrived[name] = None

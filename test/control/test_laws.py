@@ -1,0 +1,79 @@
+"""Each control law on its own: its command for one tick, and the state it owns (reset, halt)."""
+import math
+
+import pytest
+
+from dynamic_drive import params
+from dynamic_drive.control.config import CONTROL_MODES, ControlConfig
+from dynamic_drive.control.laws import (
+    LAWS,
+    LINE_MAX_HEADING,
+    LawInputs,
+    LineLaw,
+    ListingLaw,
+    PidLaw,
+    ThesisLaw,
+)
+from dynamic_drive.control.states import DEVIATION, RECOVERING, STRAIGHT, TRACKING
+
+CFG = ControlConfig(speed=0.5)
+
+
+def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0):
+    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral)
+
+
+def test_every_mode_has_its_law():
+    (mode,) = [spec for spec in params.specs(ControlConfig) if spec.name == "mode"]
+    assert set(LAWS) == set(mode.choices) == set(CONTROL_MODES)
+
+
+def test_pid_integral_is_its_own_and_reset_clears_it():
+    law = PidLaw()
+    for k in range(50):
+        law.command(tick(now=0.02 * k, yaw=0.1), CFG)
+    assert law.integral > 0.0
+    law.halt()
+    assert law.integral > 0.0   # a stale tick keeps what it learnt
+    law.reset()
+    assert (law.integral, law.yaw_rate_filtered) == (0.0, 0.0) and math.isnan(law.previous_yaw_error)
+    assert law.phase == TRACKING
+
+
+def test_line_integral_is_of_the_offset_and_reset_clears_it():
+    law = LineLaw()
+    for _ in range(10):
+        law.command(tick(lateral=0.2), CFG)
+    assert law.integral == pytest.approx(10 * 0.2 * 0.02)
+    law.reset()
+    assert law.integral == 0.0
+
+
+def test_line_heading_is_clamped_far_off_the_line():
+    cfg = ControlConfig(speed=0.5, k_heading=1.0, ki_cross=0.0, k_roll=0.0)
+    linear, angular = LineLaw().command(tick(lateral=1e6), cfg)
+    assert (linear, angular) == (0.5, pytest.approx(-LINE_MAX_HEADING))
+
+
+def test_thesis_law_turns_back_at_gain_times_speed_and_recovers_beyond_tolerance():
+    law = ThesisLaw()
+    _, angular = law.command(tick(yaw=0.3), CFG)
+    assert law.phase == DEVIATION and angular == pytest.approx(-CFG.gain * 0.5)
+    law.command(tick(yaw=0.0), CFG)
+    assert law.phase == STRAIGHT
+    law.command(tick(lateral=2.0 * CFG.tolerance), CFG)
+    assert law.phase == RECOVERING
+    law.reset()
+    assert law.phase == STRAIGHT
+
+
+def test_listing_halt_forgets_its_loops_but_not_its_phase():
+    law = ListingLaw()
+    law.command(tick(now=0.0, yaw=0.0), CFG)          # straight: its kept Twist is (speed, 0)
+    law.command(tick(now=100.0, yaw=0.01), CFG)       # a deviation at a large clock: into its recovery loop
+    assert law.recovering and law.phase == RECOVERING
+    law.halt()
+    assert (law.command_kept, law.recovering, law.deviation) == ((0.0, 0.0), False, 0.0)
+    assert law.phase == RECOVERING
+    law.reset()
+    assert law.phase == STRAIGHT
