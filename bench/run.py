@@ -25,6 +25,7 @@ from typing import Callable, Dict, List, Tuple
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES
+from dynamic_drive.files import atomic_write
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results.json")
@@ -438,11 +439,9 @@ def main() -> None:
 
 
 def write_atomically(path: str, text: str) -> None:
-    """``path`` appears complete or not at all (written beside it, then renamed)."""
-    partial = path + ".partial"
-    with open(partial, "w") as handle:
+    """``path`` appears complete or not at all (files.atomic_write)."""
+    with atomic_write(path) as handle:
         handle.write(text)
-    os.replace(partial, path)
 
 
 def document(results: Dict[str, object]) -> str:

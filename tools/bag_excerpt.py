@@ -6,8 +6,8 @@
 Made test/bags/jackal_excerpt.bag from shared/reference/bags/jackal_imu_odom.bag (test/bags/README.md).
 """
 import argparse
-import os
 
+from dynamic_drive.files import atomic_path
 from dynamic_drive.replay.bag1 import Bag1Reader, Bag1Writer
 
 
@@ -22,15 +22,15 @@ def main() -> None:
     reader = Bag1Reader(args.source)
     connections = [c for c in reader.connections if not args.topic or c.topic in args.topic]
     begin = reader.start + int(round(args.start * 1e9))
-    writer = Bag1Writer(args.target + ".partial", compress=True)
-    ids = {c.id: writer.add_connection(c.topic, c.msgtype, c.msgdef, c.md5sum, c.latching) for c in connections}
     count = 0
-    for connection, time, data in reader.messages(list(ids), begin, begin + int(round(args.duration * 1e9))):
-        writer.write(ids[connection], time, data)
-        count += 1
-    writer.close()
+    with atomic_path(args.target) as partial:
+        writer = Bag1Writer(partial, compress=True)
+        ids = {c.id: writer.add_connection(c.topic, c.msgtype, c.msgdef, c.md5sum, c.latching) for c in connections}
+        for connection, time, data in reader.messages(list(ids), begin, begin + int(round(args.duration * 1e9))):
+            writer.write(ids[connection], time, data)
+            count += 1
+        writer.close()
     reader.close()
-    os.replace(args.target + ".partial", args.target)
     print("{}: {} messages".format(args.target, count))
 
 

@@ -12,6 +12,7 @@ import re
 import sys
 
 from dynamic_drive import params
+from dynamic_drive.files import atomic_write
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Where each node's table is kept, in the order the tables stand in that file.
@@ -55,9 +56,8 @@ def write() -> None:
                                                                         ", ".join(nodes)))
         for block, node in reversed(list(zip(blocks, nodes))):
             text = text[:block.start()] + table(node) + "\n" + text[block.end():]
-        with open(path + ".partial", "w") as handle:
+        with atomic_write(path) as handle:
             handle.write(text)
-        os.replace(path + ".partial", path)
 
 
 if __name__ == "__main__":

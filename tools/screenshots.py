@@ -16,6 +16,7 @@ import time
 from typing import Dict, List, Sequence
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env
+from dynamic_drive.files import atomic_path
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # One run for both: the Husky on Clearpath's inspection slopes in line mode (thesis location 4).
@@ -55,9 +56,8 @@ def screenshot(view: str, path: str, settle: float = SETTLE_S, extra: Sequence[s
             if launch.poll() is not None:
                 with open(os.path.join(home, "launch.log")) as read:
                     raise RuntimeError("sim.launch ended early:\n" + read.read()[-3000:])
-            partial = path + ".partial.png"
-            subprocess.run(["scrot", "--overwrite", partial], env=env, check=True, timeout=30)
-            os.replace(partial, path)
+            with atomic_path(path) as partial:
+                subprocess.run(["scrot", "--overwrite", partial], env=env, check=True, timeout=30)
     finally:
         if launch is not None and launch.poll() is None:
             os.killpg(launch.pid, signal.SIGINT)

@@ -116,7 +116,7 @@ def group(config_class: type, prefix: str = "") -> Any:
     return dataclasses.field(default_factory=config_class, metadata={_GROUP: prefix})
 
 
-def _fields(config_class: type) -> List[Tuple[dataclasses.Field, type]]:
+def _typed_fields(config_class: type) -> List[Tuple[dataclasses.Field, type]]:
     hints = typing.get_type_hints(config_class)
     return [(f, hints[f.name]) for f in dataclasses.fields(config_class)]
 
@@ -130,7 +130,7 @@ def _spec(f: dataclasses.Field, kind: type, prefix: str) -> ParamSpec:
 def specs(config_class: type, prefix: str = "") -> List[ParamSpec]:
     """The parameters of a config dataclass (and of its groups), in declaration order."""
     found: List[ParamSpec] = []
-    for f, kind in _fields(config_class):
+    for f, kind in _typed_fields(config_class):
         if _GROUP in f.metadata:
             found.extend(specs(kind, prefix + f.metadata[_GROUP]))
         elif _PARAM in f.metadata:
@@ -142,7 +142,7 @@ def load(config_class: Type[Config], raw: Mapping[str, Any], prefix: str = "") -
     """A validated config from ``raw`` ({parameter name: value}; a missing name takes its default, an unknown
     one is ignored). Raises ParameterError naming the first bad parameter."""
     values: Dict[str, Any] = {}
-    for f, kind in _fields(config_class):
+    for f, kind in _typed_fields(config_class):
         if _GROUP in f.metadata:
             values[f.name] = load(kind, raw, prefix + f.metadata[_GROUP])
         elif _PARAM in f.metadata:
@@ -154,7 +154,7 @@ def load(config_class: Type[Config], raw: Mapping[str, Any], prefix: str = "") -
 def replace(config: Config, **changes: Any) -> Config:
     """``config`` with ``changes`` to its own parameters (not its groups'), each validated: ParameterError on a
     bad value or an unknown name, and ``config`` itself is never changed."""
-    own = {f.name: _spec(f, kind, "") for f, kind in _fields(type(config)) if _PARAM in f.metadata}
+    own = {f.name: _spec(f, kind, "") for f, kind in _typed_fields(type(config)) if _PARAM in f.metadata}
     unknown = sorted(set(changes) - set(own))
     if unknown:
         raise ParameterError("unknown parameter(s): " + ", ".join(unknown))

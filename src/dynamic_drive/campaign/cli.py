@@ -19,8 +19,9 @@ from dynamic_drive.campaign import montecarlo
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, RunSpec, grid, rates_text
 from dynamic_drive.campaign.montecarlo import with_seeds
 from dynamic_drive.campaign.report import write_report
-from dynamic_drive.campaign.results import RunSummary, atomic_write, write_summary
+from dynamic_drive.campaign.results import RunSummary, write_summary
 from dynamic_drive.campaign.runner import Runner
+from dynamic_drive.files import atomic_write
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.teleop import DRIVERS
 

@@ -12,8 +12,9 @@ import statistics
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.campaign.grid import RunSpec
-from dynamic_drive.campaign.results import RunSummary, atomic_write
+from dynamic_drive.campaign.results import RunSummary
 from dynamic_drive.campaign.thesis import THESIS_START, column_of
+from dynamic_drive.files import atomic_path, atomic_write
 
 FIGURES = (("final_lateral_m", "final lateral deviation, m"), ("rms_lateral_m", "RMS lateral deviation, m"),
            ("max_lateral_m", "largest lateral deviation, m"), ("distance_m", "distance driven along the line, m"))
@@ -121,7 +122,6 @@ def write(runs: Sequence[RunSummary], out_dir: str) -> None:
 
 def plot(runs: Sequence[RunSummary], path: str) -> None:
     """The final lateral deviations of each cell's seeds, one panel per mode, a column of points per cell."""
-    import os
 
     import matplotlib
     matplotlib.use("Agg")
@@ -145,7 +145,6 @@ def plot(runs: Sequence[RunSummary], path: str) -> None:
         axis.grid(alpha=0.3)
     axes[0][0].set_ylabel("final lateral deviation, m (mean ± 95 % CI beside)")
     figure.tight_layout()
-    partial = path + ".partial.png"
-    figure.savefig(partial, dpi=90)
+    with atomic_path(path) as partial:
+        figure.savefig(partial, dpi=90)
     plt.close(figure)
-    os.replace(partial, path)

@@ -7,10 +7,11 @@ import os
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.campaign.grid import rates_text
-from dynamic_drive.campaign.results import RunSummary, atomic_write, finite_mean, load_summary
+from dynamic_drive.campaign.results import RunSummary, finite_mean, load_summary
 from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS_TABLE
 from dynamic_drive.campaign.validation import plot_validation, validation_markdown, validation_rows
 from dynamic_drive.control.config import CONTROL_MODES
+from dynamic_drive.files import atomic_write
 from dynamic_drive.teleop import TELEOP
 
 COLUMNS = CONTROL_MODES + (TELEOP,)   # the order of the drivers in every table and plot

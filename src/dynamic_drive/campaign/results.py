@@ -4,17 +4,16 @@
 World frame (x, y) in m, yaw in rad. The intended line passes through the start position along the start yaw
 (``yaw_initial``); the lateral deviation is positive to the left of it, looking along the start yaw.
 """
-import contextlib
 import csv
 import json
 import math
 import os
-import tempfile
 import typing
 from dataclasses import asdict, dataclass, field
-from typing import Any, Dict, Iterator, List, Optional, Sequence, TextIO, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dynamic_drive.campaign.thesis import expected_by_dead_reckoning, expected_by_line_equation
+from dynamic_drive.files import atomic_write
 from dynamic_drive.geometry import Line, along_line, lateral_offset
 
 
@@ -83,21 +82,6 @@ def finite_mean(values: Sequence[float]) -> Optional[float]:
     """The mean of the values that are not NaN (a failed run's figures), None if there are none."""
     kept = [v for v in values if not math.isnan(v)]
     return sum(kept) / len(kept) if kept else None
-
-
-@contextlib.contextmanager
-def atomic_write(path: str) -> Iterator[TextIO]:
-    """Open ``path`` for writing text so that it appears only complete: written to a temporary file beside it,
-    renamed over it on success, removed on error (a reader never sees half a file, an old one survives)."""
-    descriptor, temporary = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)), prefix=".tmp-",
-                                             suffix=os.path.basename(path))
-    try:
-        with os.fdopen(descriptor, "w", newline="") as handle:
-            yield handle
-        os.replace(temporary, path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
 
 
 def write_summary(runs: Sequence[RunSummary], out_dir: str) -> None:

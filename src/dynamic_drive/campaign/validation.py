@@ -15,7 +15,6 @@ y only (the runs are "approximately 50 meters" along x), so its distance between
 expected" was computed as ``tan(yaw)`` with the yaw taken in degrees, which both readings below show.
 """
 import math
-import os
 import statistics
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
@@ -33,6 +32,7 @@ from dynamic_drive.campaign.thesis import (
     column_of,
     thesis_along,
 )
+from dynamic_drive.files import atomic_path
 from dynamic_drive.geometry import Line, along_line, lateral_offset
 from dynamic_drive.teleop import TELEOP
 
@@ -302,7 +302,6 @@ def plot_validation(cells: Sequence[Cell], path: str) -> None:
     axis.grid(alpha=0.3)
     axis.legend(fontsize=8, loc="upper left")
     figure.tight_layout()
-    partial = path + ".partial.png"
-    figure.savefig(partial, dpi=90)
+    with atomic_path(path) as partial:
+        figure.savefig(partial, dpi=90)
     plt.close(figure)
-    os.replace(partial, path)

@@ -14,7 +14,6 @@ The stepping loop below is the clock source of the whole graph (nothing can wait
 ``~real_time_factor`` > 0 it sleeps on the wall clock to pace itself, with 0 it runs flat out.
 """
 import math
-import os
 import random
 import struct
 import sys
@@ -31,6 +30,7 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
+from dynamic_drive.files import atomic_write
 from dynamic_drive.frames import odom_in_world
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.markers import terrain_triangles
@@ -91,7 +91,7 @@ def _parse_wanted_subscribers(text: str) -> Dict[str, int]:
     return wanted
 
 
-def _stamp(seconds: float) -> rospy.Time:
+def _ros_time(seconds: float) -> rospy.Time:
     return rospy.Time.from_sec(seconds)
 
 
@@ -190,7 +190,7 @@ class PybulletSimNode:
                 if not hello:
                     missing.append("cmd_vel_stamped (the driving node's first word: lockstep)")
             # Published after the check as well: a subscriber that has just connected gets the t = 0 messages.
-            self.clock_pub.publish(Clock(clock=_stamp(0.0)))
+            self.clock_pub.publish(Clock(clock=_ros_time(0.0)))
             self.imu_pub.publish(imu)
             self._publish_odometry(0.0)
             if not missing:
@@ -222,8 +222,8 @@ class PybulletSimNode:
                 if not behind or remaining <= 0.0:
                     break
                 self.input_arrived.wait(remaining)
-        self.clock_pub.publish(Clock(clock=_stamp(now)))
-        wanted = _stamp(now).to_nsec() - TickCounter.SLACK_NS   # the node's stamp went through a float
+        self.clock_pub.publish(Clock(clock=_ros_time(now)))
+        wanted = _ros_time(now).to_nsec() - TickCounter.SLACK_NS   # the node's stamp went through a float
         with self.input_arrived:
             while True:
                 ready = [stamp for stamp in self.stamped_cmds if stamp >= wanted]
@@ -340,7 +340,7 @@ class PybulletSimNode:
         rtf = pacing.real_time_factor
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
-        self.clock_pub.publish(Clock(clock=_stamp(0.0)))
+        self.clock_pub.publish(Clock(clock=_ros_time(0.0)))
         self._hold_until_connected()
         wall_start = time.monotonic()
         lockstep = self.lockstep.lockstep
@@ -358,12 +358,12 @@ class PybulletSimNode:
             sim.step()
             now = sim.time
             whole = int(now)
-            now_ns = whole * 1000000000 + int((now - whole) * 1e9)   # _stamp(now) in ns, without the object
+            now_ns = whole * 1000000000 + int((now - whole) * 1e9)   # _ros_time(now) in ns, without the object
             # In lockstep the sensors of an instant go out before its /clock (the node ticking on that clock
             # must find them); free running, /clock first, so that a message is never stamped ahead of it.
             clock_due = due["clock"].due(now_ns)
             if clock_due and not lockstep:
-                self.clock_pub.publish(Clock(clock=_stamp(now)))
+                self.clock_pub.publish(Clock(clock=_ros_time(now)))
             published_imu = due["imu"].due(now_ns)
             if published_imu:
                 self._publish_imu(now)
@@ -373,7 +373,7 @@ class PybulletSimNode:
                 if ticks.due(now_ns):
                     self._lockstep_tick(now, published_imu)
                 elif clock_due:
-                    self.clock_pub.publish(Clock(clock=_stamp(now)))
+                    self.clock_pub.publish(Clock(clock=_ros_time(now)))
             if due["navsat"].due(now_ns):
                 self._publish_navsat(now)
             if pacing.duration and now >= pacing.duration:
@@ -409,13 +409,11 @@ class PybulletSimNode:
     def _write_trajectory(self, path: str) -> None:
         """~trajectory_file: the start pose's row (t = nan), then one row per odometry sample, written complete
         or not at all (a temporary file renamed)."""
-        partial = path + ".partial"
-        with open(partial, "w") as handle:
+        with atomic_write(path) as handle:
             handle.write("t,x,y,yaw\n")
             handle.write("nan,{!r},{!r},{!r}\n".format(*self.start_pose))
             for row in self.trajectory:
                 handle.write(",".join(repr(v) for v in row) + "\n")
-        os.replace(partial, path)
 
     def _publish_imu(self, now: float) -> None:
         self.imu_pub.publish(self._imu_message(now))
@@ -423,7 +421,7 @@ class PybulletSimNode:
     def _imu_message(self, now: float) -> Imu:
         reading = self.sim.imu()
         msg = Imu()
-        msg.header.stamp, msg.header.frame_id = _stamp(now), self.outputs.imu_frame
+        msg.header.stamp, msg.header.frame_id = _ros_time(now), self.outputs.imu_frame
         o = msg.orientation
         o.x, o.y, o.z, o.w = reading.orientation
         msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = reading.angular_velocity
@@ -436,7 +434,7 @@ class PybulletSimNode:
 
     def _odometry(self, now: float, child: str) -> Odometry:
         msg = Odometry()
-        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _stamp(now), self.outputs.odom_frame, child
+        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _ros_time(now), self.outputs.odom_frame, child
         return msg
 
     def _publish_odometry(self, now: float) -> None:
@@ -491,7 +489,7 @@ class PybulletSimNode:
             x += self.rng_navsat.gauss(0.0, sigma)
             y += self.rng_navsat.gauss(0.0, sigma)
         msg = NavSatFix()
-        msg.header.stamp, msg.header.frame_id = _stamp(now), "navsat_link"
+        msg.header.stamp, msg.header.frame_id = _ros_time(now), "navsat_link"
         msg.status.status, msg.status.service = NavSatStatus.STATUS_FIX, NavSatStatus.SERVICE_GPS
         msg.latitude, msg.longitude, msg.altitude = navsat_from_xyz(x, y, z)
         variance = max(sigma, 0.01) ** 2

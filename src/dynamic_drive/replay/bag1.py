@@ -40,7 +40,7 @@ class Connection(NamedTuple):
     msgcount: int
 
 
-def _fields(fields: Sequence[Tuple[str, bytes]]) -> bytes:
+def _header_bytes(fields: Sequence[Tuple[str, bytes]]) -> bytes:
     return b"".join(_U32.pack(len(name) + 1 + len(value)) + name.encode() + b"=" + value for name, value in fields)
 
 
@@ -90,7 +90,7 @@ class Bag1Writer:
         self._new_chunk()
 
     def _write_bag_header(self, index_pos: int, connections: int, chunks: int) -> None:
-        header = _fields([("op", b"\x03"), ("index_pos", struct.pack("<Q", index_pos)),
+        header = _header_bytes([("op", b"\x03"), ("index_pos", struct.pack("<Q", index_pos)),
                                ("conn_count", _U32.pack(connections)), ("chunk_count", _U32.pack(chunks))])
         self._file.write(_record(header, b" " * (4096 - 8 - len(header))))
 
@@ -101,9 +101,9 @@ class Bag1Writer:
                   ("message_definition", msgdef.encode())]
         if latching:
             fields.append(("latching", b"1"))
-        record = _fields([("op", b"\x07"), ("conn", _U32.pack(index)), ("topic", topic.encode())])
-        self._connections.append((record, _fields(fields)))
-        self._prefix.append(_U32.pack(38) + _fields([("op", b"\x02"), ("conn", _U32.pack(index))])
+        record = _header_bytes([("op", b"\x07"), ("conn", _U32.pack(index)), ("topic", topic.encode())])
+        self._connections.append((record, _header_bytes(fields)))
+        self._prefix.append(_U32.pack(38) + _header_bytes([("op", b"\x02"), ("conn", _U32.pack(index))])
                             + _U32.pack(13) + b"time=")
         self._chunk.append(_record(*self._connections[index]))
         self._chunk_size += len(self._chunk[-1])
@@ -141,14 +141,14 @@ class Bag1Writer:
         data = b"".join(self._chunk)
         stored = bz2.compress(data) if self._compress else data
         position = self._file.tell()
-        header = _fields([("op", b"\x05"), ("compression", b"bz2" if self._compress else b"none"),
+        header = _header_bytes([("op", b"\x05"), ("compression", b"bz2" if self._compress else b"none"),
                                ("size", _U32.pack(len(data)))])
         self._file.write(_record(header, stored))
         counts = {}
         for connection in sorted(self._chunk_index):
             entries = self._chunk_index[connection]
             counts[connection] = len(entries)
-            header = _fields([("op", b"\x04"), ("ver", _U32.pack(1)), ("conn", _U32.pack(connection)),
+            header = _header_bytes([("op", b"\x04"), ("ver", _U32.pack(1)), ("conn", _U32.pack(connection)),
                                    ("count", _U32.pack(len(entries)))])
             body = b"".join(_TIME_LENGTH.pack(*divmod(t, 1000000000), offset) for t, offset in entries)
             self._file.write(_record(header, body))
@@ -162,7 +162,7 @@ class Bag1Writer:
         for record, connection_header in self._connections:
             self._file.write(_record(record, connection_header))
         for position, start, end, counts in self._chunks:
-            header = _fields([("op", b"\x06"), ("ver", _U32.pack(1)), ("chunk_pos", struct.pack("<Q", position)),
+            header = _header_bytes([("op", b"\x06"), ("ver", _U32.pack(1)), ("chunk_pos", struct.pack("<Q", position)),
                                    ("start_time", _TIME.pack(*divmod(start, 1000000000))),
                                    ("end_time", _TIME.pack(*divmod(end, 1000000000))),
                                    ("count", _U32.pack(len(counts)))])

@@ -43,7 +43,7 @@ _D = {n: struct.Struct("<" + "d" * n) for n in (1, 3, 5, 6, 7, 13)}
 _ZEROS = {n: bytes(8 * n) for n in (3, 9, 36)}
 
 
-def _stamp(event: Event) -> Tuple[int, int]:
+def _event_stamp(event: Event) -> Tuple[int, int]:
     """(secs, nsecs) of an event's header stamp: its stamp, else its receive time (exact where known, else the
     seconds rounded to ns)."""
     nanoseconds = event.stamp_ns
@@ -70,7 +70,7 @@ def _string(text: str) -> bytes:
 
 
 def _header(event: Event, frame: str) -> bytes:
-    secs, nsecs = _stamp(event)
+    secs, nsecs = _event_stamp(event)
     return _HEADER.pack(0, secs, nsecs) + _string(frame)
 
 
@@ -104,7 +104,7 @@ def _odom(event: Event) -> bytes:
 
 def _tf_static(event: Event) -> bytes:
     transform = TransformStamped()
-    transform.header.stamp = genpy.Time(*_stamp(event))
+    transform.header.stamp = genpy.Time(*_event_stamp(event))
     transform.header.frame_id, transform.child_frame_id = event.text, event.frame
     t, r = transform.transform.translation, transform.transform.rotation
     t.x, t.y, t.z, r.x, r.y, r.z, r.w = event.values

@@ -2,8 +2,8 @@
 the loop a flat-out simulator may run. ROS-free.
 
 Stepping as fast as it can, the simulator would outrun the Python nodes it feeds: their outputs arrive late
-in sim time, and a controller that sees its input as stale stops the robot (at 15x real time, a 0.2 s sensor
-timeout is 13 ms of wall time: one scheduling delay). So the simulator follows its
+in sim time, and a controller that sees its input as stale stops the robot (at 20x real time, a 0.2 s sensor
+timeout is 10 ms of wall time: one scheduling delay). So the simulator follows its
 inputs: for each one it knows the sim time its newest message reflects (the arrival time for ``cmd_vel``,
 which has no stamp; the header stamp for stamped topics such as ``euler_angles``, which carries the stamp of
 the IMU message it was computed from), and it waits while any of them is more than ``max_lag`` behind.
