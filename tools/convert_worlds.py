@@ -26,7 +26,9 @@ from typing import Dict, List, Tuple
 
 import numpy as np
 
-from dynamic_drive.simulation.collada import rasterize, read_triangles
+from dynamic_drive.files import atomic_path
+from dynamic_drive.simulation.collada import read_triangles
+from dynamic_drive.simulation.heightmap import rasterize
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -56,11 +58,10 @@ def convert(source: str, name: str, out_dir: str) -> str:
         with open(path, "rb") as handle:
             digests.append(hashlib.sha256(handle.read()).hexdigest())
     path = os.path.join(out_dir, name + ".npz")
-    partial = path + ".partial.npz"
-    np.savez_compressed(partial, vertices=vertices, indices=indices, raster_x0=xs[0], raster_y0=ys[0],
-                        raster_cell=RASTER_CELL, raster=heights.astype(np.float32),
-                        sources=np.array(WORLDS[name]), sha256=np.array(digests))
-    os.replace(partial, path)
+    with atomic_path(path) as partial:
+        np.savez_compressed(partial, vertices=vertices, indices=indices, raster_x0=xs[0], raster_y0=ys[0],
+                            raster_cell=RASTER_CELL, raster=heights.astype(np.float32),
+                            sources=np.array(WORLDS[name]), sha256=np.array(digests))
     return path
 
 

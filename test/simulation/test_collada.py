@@ -5,7 +5,8 @@ import numpy as np
 import pybullet
 import pytest
 
-from dynamic_drive.simulation.collada import ColladaError, heights_under, rasterize, read_triangles
+from dynamic_drive.simulation.collada import ColladaError, read_triangles
+from dynamic_drive.simulation.heightmap import heights_under, rasterize
 from dynamic_drive.simulation.terrain import WorldFileError, load_world
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
@@ -22,7 +23,9 @@ SQUARE = """<?xml version="1.0"?>
   <asset><unit name="centimetre" meter="0.01"/><up_axis>Z_UP</up_axis></asset>
   <library_geometries><geometry id="g"><mesh>
     <source id="p"><float_array id="pa" count="12">0 0 0 100 0 0 100 100 50 0 100 50</float_array>
-      <technique_common><accessor source="#pa" count="4" stride="3"/></technique_common></source>
+      <technique_common><accessor source="#pa" count="4" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
     <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
     <polylist count="1"><input semantic="VERTEX" source="#v" offset="0"/><vcount>4</vcount><p>0 1 2 3</p></polylist>
   </mesh></geometry></library_geometries>
@@ -30,6 +33,7 @@ SQUARE = """<?xml version="1.0"?>
     <node name="outer"><translate>1000 0 0</translate>
       <node name="inner"><rotate>0 0 1 90</rotate><instance_geometry url="#g"/></node></node>
   </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
 </COLLADA>
 """
 

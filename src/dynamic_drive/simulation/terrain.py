@@ -34,7 +34,7 @@ from typing import Any, Dict, List, Optional, Tuple
 import numpy as np
 import yaml
 
-from dynamic_drive.simulation.collada import heights_under
+from dynamic_drive.simulation.heightmap import heights_under
 
 FEATURE_TYPES = ("plane", "hill", "ridge", "ramp", "roughness")
 
