@@ -55,6 +55,8 @@
   <test_depend>rosunit</test_depend>
   <test_depend>xvfb</test_depend>
   <test_depend>scrot</test_depend>
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-collada</test_depend>
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest-xdist</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>
 

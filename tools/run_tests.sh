@@ -29,4 +29,7 @@ echo "lint: ok"
 [ "${1:-}" = "--lint-only" ] && exit 0
 
 echo "== tests"
-python -m pytest -q -p no:cacheprovider test "$@"
+# pytest-xdist: one worker per core (each rostest runs on its own master and port; more workers than cores
+# starve the timed parts of the rostests and the screenshots).
+workers=${DD_TEST_WORKERS:-$(nproc)}
+python -m pytest -q -p no:cacheprovider -n "$workers" test "$@"

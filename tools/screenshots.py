@@ -22,7 +22,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # One run for both: the Husky on Clearpath's inspection slopes in line mode (thesis location 4).
 SCENE = ["world:=inspection", "location:=location4", "mode:=line", "speed:=0.8"]
 VIEWS: Dict[str, List[str]] = {"rviz": ["rviz:=true"], "pybullet": ["gui:=true"]}
-SETTLE_S = 25.0   # wall s from launch to the screenshot: rviz and the window start, the robot drives a while
+SIM_SECONDS = 15.0   # sim s driven before the screenshot: rviz and the window are up, the robot has driven a while
+REDRAW_S = 3.0       # wall s after that for the window and rviz to draw the last frames
+START_TIMEOUT_S = 150.0   # wall s allowed to get there (a loaded machine starts rviz and the window slowly)
 
 
 def free_display() -> int:
@@ -34,9 +36,18 @@ def free_display() -> int:
     raise RuntimeError("no free X display between :90 and :199")
 
 
-def screenshot(view: str, path: str, settle: float = SETTLE_S, extra: Sequence[str] = ()) -> None:
-    """Launch sim.launch with ``view``'s args on a private master and a virtual display, wait ``settle`` s,
-    and save the screen as PNG ``path``. Raises RuntimeError when a part does not start."""
+def sim_time(env: Dict[str, str]) -> float:
+    """The graph's /clock now, s (0 before the simulator publishes it)."""
+    echo = subprocess.run(["rostopic", "echo", "-n", "1", "-p", "/clock"], env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.DEVNULL, text=True, timeout=30)
+    rows = [line for line in echo.stdout.splitlines() if line and not line.startswith("%")]
+    return int(rows[-1].split(",")[1]) / 1e9 if rows else 0.0
+
+
+def screenshot(view: str, path: str, extra: Sequence[str] = ()) -> None:
+    """Launch sim.launch with ``view``'s args on a private master and a virtual display, wait until the
+    simulation has run SIM_SECONDS, and save the screen as PNG ``path``. Raises RuntimeError when a part does
+    not start."""
     display = ":{}".format(free_display())
     home = tempfile.mkdtemp(prefix="dd_shot_")
     port = free_port()
@@ -52,10 +63,20 @@ def screenshot(view: str, path: str, settle: float = SETTLE_S, extra: Sequence[s
             launch = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", *SCENE,
                                        *VIEWS[view], *extra], env=env, stdout=log, stderr=subprocess.STDOUT,
                                       start_new_session=True)
-            time.sleep(settle)
-            if launch.poll() is not None:
+            deadline = time.monotonic() + START_TIMEOUT_S
+            while launch.poll() is None and time.monotonic() < deadline:
+                try:
+                    if sim_time(env) >= SIM_SECONDS:
+                        break
+                except subprocess.TimeoutExpired:
+                    pass
+                time.sleep(1.0)
+            else:
                 with open(os.path.join(home, "launch.log")) as read:
-                    raise RuntimeError("sim.launch ended early:\n" + read.read()[-3000:])
+                    why = ("ended early" if launch.poll() is not None else
+                           "did not reach {} s of sim time in {} s".format(SIM_SECONDS, START_TIMEOUT_S))
+                    raise RuntimeError("sim.launch {}:\n{}".format(why, read.read()[-3000:]))
+            time.sleep(REDRAW_S)
             with atomic_path(path) as partial:
                 subprocess.run(["scrot", "--overwrite", partial], env=env, check=True, timeout=30)
     finally:

@@ -1,6 +1,8 @@
 """``experiments --scheduler``: the runs as tasks of a Dask distributed cluster (a local scheduler and two
 workers here), each with its private ROS master: in lockstep the results equal the local run's, the committed
-test/campaign/lockstep/summary.json."""
+test/campaign/lockstep/summary.json. Two of its five runs, one on each worker (the listing, whose arithmetic
+uses the clock, and the Teleop): what is tested here is the way through the cluster; test_lockstep.py runs
+all five locally."""
 import json
 import os
 import socket
@@ -12,6 +14,7 @@ import pytest
 from test_lockstep import COMMITTED, NOT_COMPARED, same
 
 pytest.importorskip("distributed")
+DRIVERS = ("listing", "teleop")
 
 
 def free_port():
@@ -36,8 +39,8 @@ def test_a_campaign_through_a_scheduler_and_two_workers_equals_the_local_one(tmp
         time.sleep(5.0)
         out = str(tmp_path / "campaign")
         done = subprocess.run(["rosrun", "dynamic_drive", "experiments", "--quick", "--only", "location1",
-                               "--scheduler", address, "--out", out], stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT, text=True, timeout=900)
+                               "--drivers", ",".join(DRIVERS), "--scheduler", address, "--out", out],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=900)
         assert done.returncode == 0, done.stdout[-3000:]
     finally:
         for process in reversed(cluster):
@@ -48,9 +51,10 @@ def test_a_campaign_through_a_scheduler_and_two_workers_equals_the_local_one(tmp
     with open(os.path.join(out, "summary.json")) as handle:
         remote = json.load(handle)
     with open(COMMITTED) as handle:
-        local = json.load(handle)
-    assert len(remote) == len(local)
-    for new, old in zip(remote, local):
+        local = [run for run in json.load(handle) if run["mode"] in DRIVERS]
+    assert sorted(run["mode"] for run in remote) == sorted(DRIVERS) and len(local) == len(DRIVERS)
+    local.sort(key=lambda run: run["mode"])
+    for new, old in zip(sorted(remote, key=lambda run: run["mode"]), local):
         assert not new["error"], new["error"]
         for key in old:
             if key not in NOT_COMPARED:
