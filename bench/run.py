@@ -292,7 +292,7 @@ def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> Dict[str, float]
     import io
 
     from dynamic_drive.replay import cli
-    from dynamic_drive.replay.bagio import write_events
+    from dynamic_drive.replay.event_bags import write_events
     from dynamic_drive.replay.events import Event
 
     folder = tempfile.mkdtemp(prefix="dd_bench_")

@@ -8,7 +8,7 @@ Made test/bags/jackal_excerpt.bag from shared/reference/bags/jackal_imu_odom.bag
 import argparse
 
 from dynamic_drive.files import atomic_path
-from dynamic_drive.replay.bag1 import Bag1Reader, Bag1Writer
+from dynamic_drive.replay.ros1_bag import Bag1Reader, Bag1Writer
 
 
 def main() -> None:

@@ -22,9 +22,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # One run for both: the Husky on Clearpath's inspection slopes in line mode (thesis location 4).
 SCENE = ["world:=inspection", "location:=location4", "mode:=line", "speed:=0.8"]
 VIEWS: Dict[str, List[str]] = {"rviz": ["rviz:=true"], "pybullet": ["gui:=true"]}
-SIM_SECONDS = 15.0   # sim s driven before the screenshot: rviz and the window are up, the robot has driven a while
+SIM_SECONDS = 8.0   # sim s driven before the screenshot: rviz and the window are up, the robot has driven a while
 REDRAW_S = 3.0       # wall s after that for the window and rviz to draw the last frames
-START_TIMEOUT_S = 150.0   # wall s allowed to get there (a loaded machine starts rviz and the window slowly)
+START_TIMEOUT_S = 300.0   # wall s allowed to get there (a loaded machine starts rviz and the window slowly)
 
 
 def free_display() -> int:

@@ -1,5 +1,5 @@
-"""``replay_bag`` as a user runs it (replay.cli, replay.bagread, replay.bag1): a real robot's recording (the Jackal
-excerpt), ROS 2 bags, the outputs and the summary, --compare, and bad input."""
+"""``replay_bag`` as a user runs it (replay.cli, replay.robot_inputs, replay.wire, replay.ros1_bag): a real
+robot's recording (the Jackal excerpt), ROS 2 bags, the outputs and the summary, --compare, and bad input."""
 import json
 import os
 import shutil
@@ -10,10 +10,10 @@ import pytest
 from rosbags.rosbag1 import Reader
 
 from dynamic_drive.replay import cli
-from dynamic_drive.replay.bag1 import Bag1Reader, Bag1Writer
-from dynamic_drive.replay.bagio import EventWriter, read_events
-from dynamic_drive.replay.bagread import open_inputs
+from dynamic_drive.replay.event_bags import EventWriter, read_events
 from dynamic_drive.replay.events import Event
+from dynamic_drive.replay.robot_inputs import open_inputs
+from dynamic_drive.replay.ros1_bag import Bag1Reader, Bag1Writer
 
 BAGS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags")
 JACKAL = os.path.join(BAGS, "jackal_excerpt.bag")
@@ -127,6 +127,33 @@ def test_the_hand_decoders_read_what_rosbags_deserialises(tmp_path):
                 p, q = msg.pose.pose.position, msg.pose.pose.orientation
                 expected.append(("odom", time, stamp, msg.header.frame_id, (p.x, p.y, q.x, q.y, q.z, q.w)))
         assert decoded == sorted(expected)
+
+
+def test_lz4_chunks_are_read_as_rosbags_reads_them(tmp_path):
+    # rosbag record --lz4 writes them; the package's one ROS 1 reader reads them too (not rosbags behind it).
+    from rosbags.rosbag1 import Writer
+
+    source, path = Bag1Reader(os.path.join(BAGS, "jackal_excerpt.bag")), tmp_path / "lz4.bag"
+    by_id = {c.id: c for c in source.connections}
+    messages = [(by_id[c].topic, by_id[c].msgtype.replace("/", "/msg/"), by_id[c].msgdef, by_id[c].md5sum, t, raw)
+                for c, t, raw in source.messages(list(by_id))]
+    source.close()
+    writer = Writer(path)
+    writer.set_compression(Writer.CompressionFormat.LZ4)
+    with writer:
+        connections = {}
+        for topic, msgtype, msgdef, md5sum, time, raw in messages:
+            if topic not in connections:
+                connections[topic] = writer.add_connection(topic, msgtype, msgdef=msgdef, md5sum=md5sum)
+            writer.write(connections[topic], time, raw)
+    mine_reader = Bag1Reader(str(path))
+    topics = {c.id: c.topic for c in mine_reader.connections}
+    mine = [(topics[c], t, raw) for c, t, raw in mine_reader.messages(list(topics))]
+    mine_reader.close()
+    assert mine == [(topic, time, raw) for topic, _, _, _, time, raw in messages] and len(mine) == 2000
+    bag = open_inputs([str(path)])
+    assert len(list(bag.messages())) == 2000
+    bag.close()
 
 
 def test_bag1_reads_what_rosbags_reads_and_writes_what_it_reads():
@@ -324,7 +351,7 @@ def _golden_without(tmp_path, name, keep_tf_static):
     """flat_thesis.bag's inputs (IMU in imu_link) with no /tf_static, or with one for another frame only."""
     import dataclasses
 
-    from dynamic_drive.replay.bagio import write_events
+    from dynamic_drive.replay.event_bags import write_events
     events = [e for e in read_events(os.path.join(BAGS, "flat_thesis.bag"), ["imu", "odom", "tf_static"])]
     if keep_tf_static:
         events = [dataclasses.replace(e, frame="camera_link") if e.kind == "tf_static" else e for e in events]
@@ -360,8 +387,8 @@ def test_a_bag_with_transforms_but_not_the_imus_is_refused_by_name_and_exits_3(t
 def test_a_silence_longer_than_max_gap_is_not_ticked_through():
     # A corrupt receive time a year ahead (or a recording paused for hours): control2's timer resumes at the
     # next input instead of ticking 50 times a second through the silence.
-    from dynamic_drive.replay.bagread import InputMessage
     from dynamic_drive.replay.offline import MAX_GAP, BagReplay, ReplayConfig
+    from dynamic_drive.replay.robot_inputs import InputMessage
 
     outputs = []
     replay = BagReplay(ReplayConfig(), outputs.append)

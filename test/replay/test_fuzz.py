@@ -13,7 +13,7 @@ import pytest
 from test_cli import to_ros2
 
 from dynamic_drive.replay import cli
-from dynamic_drive.replay.bagio import read_events, write_events
+from dynamic_drive.replay.event_bags import read_events, write_events
 
 BAGS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags")
 CASES_PER_BAG = 100   # 300 in all

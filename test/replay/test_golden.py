@@ -1,4 +1,4 @@
-"""The golden bags (replay.golden) replayed offline the way ``replay_bag`` replays a user's bag (bagread ->
+"""The golden bags (replay.golden) replayed offline the way ``replay_bag`` replays a user's bag (robot_inputs ->
 offline -> compare; no master): the cores must reproduce what the bags recorded, and each branch a bag
 exercises must notice a 5 % change of the parameters it depends on."""
 import math
@@ -9,13 +9,13 @@ import pytest
 
 from dynamic_drive import params
 from dynamic_drive.orientation import OrientationConfig, OrientationFilter
-from dynamic_drive.replay.bagio import read_events, write_events
-from dynamic_drive.replay.bagread import open_inputs
 from dynamic_drive.replay.cli import OUTPUT_KINDS, replay_inputs
 from dynamic_drive.replay.compare import Tolerances, compare_outputs
+from dynamic_drive.replay.event_bags import read_events, write_events
 from dynamic_drive.replay.events import hostile_events
 from dynamic_drive.replay.golden import BRANCHES, GOLDEN, lockstep_run
 from dynamic_drive.replay.offline import ReplayConfig
+from dynamic_drive.replay.robot_inputs import open_inputs
 
 BAGS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags")
 CONTROLLED = [name for name, run in GOLDEN.items() if run.control() is not None]

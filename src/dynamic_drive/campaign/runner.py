@@ -38,20 +38,29 @@ def read_trajectory_file(path: str) -> Tuple[List[Tuple[float, float, float, flo
 
 
 def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
-    """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag."""
-    import rosbag  # ROS's own reader: the bags are written by rosbag record
+    """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag (rosbag record's)."""
+    from geometry_msgs.msg import PoseStamped
+    from nav_msgs.msg import Odometry
+
+    from dynamic_drive.replay.ros1_bag import Bag1Reader
 
     samples = []
     start = None
-    with rosbag.Bag(path) as bag:
-        for topic, msg, _ in bag.read_messages(["/odometry/ground_truth", "/pybullet_sim/start_pose"]):
-            q = msg.pose.pose.orientation if topic == "/odometry/ground_truth" else msg.pose.orientation
-            p = msg.pose.pose.position if topic == "/odometry/ground_truth" else msg.pose.position
-            yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w)
-            if topic == "/pybullet_sim/start_pose":
-                start = (p.x, p.y, yaw)
+    reader = Bag1Reader(path)
+    try:
+        topics = {c.id: c.topic for c in reader.connections
+                  if c.topic in ("/odometry/ground_truth", "/pybullet_sim/start_pose")}
+        for connection, _, raw in reader.messages(list(topics)):
+            if topics[connection] == "/pybullet_sim/start_pose":
+                pose = PoseStamped().deserialize(raw).pose
+                q = pose.orientation
+                start = (pose.position.x, pose.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
             else:
-                samples.append((msg.header.stamp.to_sec(), p.x, p.y, yaw))
+                odometry = Odometry().deserialize(raw)
+                p, q = odometry.pose.pose.position, odometry.pose.pose.orientation
+                samples.append((odometry.header.stamp.to_sec(), p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w)))
+    finally:
+        reader.close()
     return samples, start
 
 

@@ -13,7 +13,7 @@ from dynamic_drive import params
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.frames import ImuMount
 from dynamic_drive.pipeline import DrivePipeline
-from dynamic_drive.replay.bagio import write_events
+from dynamic_drive.replay.event_bags import write_events
 from dynamic_drive.replay.events import Event, hostile_events
 from dynamic_drive.teleop import TELEOP
 

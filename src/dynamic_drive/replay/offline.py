@@ -1,5 +1,5 @@
 """A recording run through the nodes' cores, offline: what euler_angles and control2 would have published.
-ROS-free (no rospy, no rosbags): the inputs come as :class:`~dynamic_drive.replay.bagread.InputMessage` s in
+ROS-free (no rospy, no rosbags): the inputs come as :class:`~dynamic_drive.replay.robot_inputs.InputMessage` s in
 record-time order, the outputs go out as :class:`~dynamic_drive.replay.events.Event` s.
 
 As ``rosbag play --clock`` would run the nodes: the clock is the bag's record time; euler_angles handles each

@@ -1,11 +1,10 @@
-"""A robot's own recording read as the nodes' inputs: ROS 1 bags and ROS 2 bags (sqlite3 and mcap), with rosbags.
-No master, no rospy.
+"""A robot's own recording read as the nodes' inputs: ROS 1 bags (by :mod:`.ros1_bag`) and ROS 2 bags (sqlite3
+and mcap, by rosbags). No master, no rospy.
 
 :func:`open_inputs` finds the input topics (by message type when there is one of each, else by the name given)
-and :meth:`InputBag.messages` yields them in time order as :class:`InputMessage` s, decoded by hand from
-the serialised bytes: only the fields the nodes read, in ROS 1's and in CDR's layout, an order of magnitude
-faster than a full deserialisation (the tests check both against rosbags' own). A message that does not
-decode is counted, never passed on; a bag that cannot be read raises :class:`BagError` naming it.
+and :meth:`InputBag.messages` yields them in time order as :class:`InputMessage` s, decoded by :mod:`.wire`
+(only the fields the nodes read). A message that does not decode is counted, never passed on; a bag that
+cannot be read raises :class:`BagError` naming it.
 """
 import heapq
 import math
@@ -13,20 +12,21 @@ import os
 import struct
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Dict, Iterator, List, NamedTuple, Optional, Sequence, Tuple
+from typing import Any, Dict, Iterator, List, NamedTuple, Optional, Sequence, Tuple
 
 from rosbags.highlevel import AnyReader
 
-from dynamic_drive.replay.bag1 import MAGIC, Bag1Error, Bag1Reader
+from dynamic_drive.replay import wire
+from dynamic_drive.replay.ros1_bag import MAGIC, Bag1Error, Bag1Reader
 
 IMU, ODOM, CMD, E_STOP = "imu", "odom", "cmd", "e_stop"
 INPUTS = (IMU, ODOM, CMD, E_STOP)
 # The message types of each input; the first is the one a ROS 1 robot records.
 TYPES: Dict[str, Tuple[str, ...]] = {
-    IMU: ("sensor_msgs/msg/Imu",),
-    ODOM: ("nav_msgs/msg/Odometry",),
-    CMD: ("geometry_msgs/msg/Twist", "geometry_msgs/msg/TwistStamped"),
-    E_STOP: ("std_msgs/msg/Bool",),
+    IMU: (wire.IMU_TYPE,),
+    ODOM: (wire.ODOMETRY_TYPE,),
+    CMD: (wire.TWIST_TYPE, wire.TWIST_STAMPED_TYPE),
+    E_STOP: (wire.BOOL_TYPE,),
 }
 REQUIRED = (IMU,)
 FLAGS = {IMU: "--imu", ODOM: "--odom", CMD: "--cmd", E_STOP: "--e-stop"}
@@ -70,7 +70,7 @@ class Channel(NamedTuple):
 
 
 class _Ros1Bags:
-    """ROS 1 bags read by :mod:`dynamic_drive.replay.bag1` (several merged by receive time)."""
+    """ROS 1 bags read by :mod:`dynamic_drive.replay.ros1_bag` (several merged by receive time)."""
 
     ros2 = False
 
@@ -104,7 +104,7 @@ class _Ros1Bags:
 
 
 class _AnyBags:
-    """ROS 2 bags (and what bag1 does not read, e.g. lz4 chunks) read by rosbags."""
+    """ROS 2 bags read by rosbags."""
 
     def __init__(self, paths: Sequence[str]) -> None:
         self.reader = _any_reader([_bag_path(p) for p in paths])
@@ -141,7 +141,7 @@ class InputBag:
     frames: List[Tuple[str, str, Tuple[float, float, float, float]]] = field(default_factory=list)
     undecodable: Dict[str, int] = field(default_factory=dict)   # input kind -> messages that did not decode
     _source: Any = None
-    _decoders: Dict[str, "Decoder"] = field(default_factory=dict)
+    _decoders: Dict[str, wire.Decoder] = field(default_factory=dict)
     _kinds: Dict[Any, str] = field(default_factory=dict)        # channel key -> input kind
 
     @property
@@ -177,7 +177,7 @@ class InputBag:
                 pending.append(message)
         except BagError:
             raise
-        except Exception as error:   # rosbags' and bag1's errors, and struct/bz2 errors on corrupt data
+        except Exception as error:   # rosbags' and ros1_bag's errors, struct/bz2/lz4 errors on corrupt data
             raise BagError("{}: cannot read past {:.3f} s: {}".format(
                 ", ".join(self.paths), (pending[-1].time_ns - self.start_ns) / 1e9 if pending else 0.0,
                 error)) from error
@@ -202,18 +202,21 @@ def open_inputs(paths: Sequence[str], chosen: Optional[Dict[str, str]] = None) -
         if not os.path.exists(path):
             raise BagError("{}: no such bag".format(path))
     source: Any = None
-    if all(_is_ros1(p) for p in paths):
+    ros1 = [_is_ros1(p) for p in paths]
+    if any(ros1) and not all(ros1):
+        raise BagError("{}: ROS 1 and ROS 2 bags together; replay one kind at a time".format(", ".join(paths)))
+    if all(ros1):
         try:
             source = _Ros1Bags(paths)
-        except Bag1Error:
-            source = None   # e.g. lz4 chunks: rosbags reads those (an unreadable bag fails there too)
+        except Bag1Error as error:
+            raise BagError(str(error)) from error
         except (OSError, struct.error, ValueError) as error:
             raise BagError("{}: not a readable ROS 1 bag: {}".format(", ".join(paths), error)) from error
-    if source is None:
+    else:
         try:
             source = _AnyBags(paths)
         except Exception as error:
-            raise BagError("{}: not a readable ROS 1 or ROS 2 bag: {}".format(", ".join(paths), error)) from error
+            raise BagError("{}: not a readable ROS 2 bag: {}".format(", ".join(paths), error)) from error
     try:
         return _choose(source, list(paths), chosen)
     except BaseException:
@@ -229,7 +232,7 @@ def _is_ros1(path: str) -> bool:
 
 
 def _any_reader(paths: List[Path]) -> Any:
-    """rosbags' reader of ROS 1 and ROS 2 bags, with ROS 2's standard types for bags that do not carry their
+    """rosbags' reader of ROS 2 bags, with ROS 2's standard types for bags that do not carry their
     message definitions (rosbags < 0.10, for Python 3.8, has them built in)."""
     try:
         from rosbags.typesys import Stores, get_typestore
@@ -277,7 +280,7 @@ def _choose(source: Any, paths: List[str], chosen: Dict[str, str]) -> InputBag:
         topics[kind] = topic
     bag = InputBag(paths, topics, source.start_ns, source.end_ns, source.ros2, _source=source)
     for kind, topic in topics.items():
-        bag._decoders[kind] = _decoder(kind, types[topic], source.ros2)
+        bag._decoders[kind] = wire.decoder(types[topic], source.ros2)
         for channel in by_topic[topic]:
             bag._kinds[channel.key] = kind
     if TF_STATIC in by_topic:
@@ -295,131 +298,7 @@ def _static_frames(source: Any, channels: List[Channel], name: str
     found = []
     try:
         for _, _, raw in source.messages([c.key for c in channels], None, None):
-            cursor = _Cursor(raw, source.ros2)
-            (count,) = cursor.uint32s(1)
-            for _ in range(count):
-                _, parent = cursor.header()
-                child = cursor.string()
-                cursor.doubles(3)   # translation: an orientation does not need it
-                qx, qy, qz, qw = cursor.doubles(4)
-                found.append((parent, child, (qx, qy, qz, qw)))
+            found.extend(wire.static_rotations(raw, source.ros2))
     except Exception as error:
         raise BagError("{}: cannot read {}: {}".format(name, TF_STATIC, error)) from error
     return found
-
-
-# -- decoding by hand ------------------------------------------------------------------------------------------
-# ROS 1: little-endian, packed. Header = uint32 seq, uint32 secs, uint32 nsecs, string frame_id (uint32 length,
-# bytes). CDR (ROS 2): a 4-byte encapsulation header (byte 1: 1 little-endian, 0 big-endian), then every
-# primitive aligned to its size counted from after that header; Header = int32 sec, uint32 nanosec, string
-# (uint32 length including a terminating NUL, bytes).
-
-class _Cursor:
-    """Reads primitives from one serialised message."""
-
-    def __init__(self, raw: bytes, cdr: bool) -> None:
-        self.raw = memoryview(raw)
-        self.cdr = cdr
-        self.little = True
-        self.pos = 0
-        if cdr:
-            if len(raw) < 4:
-                raise ValueError("shorter than a CDR header")
-            self.little = raw[1] == 1
-            self.pos = 4
-
-    def _align(self, size: int) -> None:
-        if self.cdr:
-            self.pos += (-(self.pos - 4)) % size
-
-    def doubles(self, count: int) -> Tuple[float, ...]:
-        self._align(8)
-        values = struct.unpack_from(("<" if self.little else ">") + "d" * count, self.raw, self.pos)
-        self.pos += 8 * count
-        return values
-
-    def uint32s(self, count: int) -> Tuple[int, ...]:
-        self._align(4)
-        values = struct.unpack_from(("<" if self.little else ">") + "I" * count, self.raw, self.pos)
-        self.pos += 4 * count
-        return values
-
-    def string(self) -> str:
-        (length,) = self.uint32s(1)
-        if length > len(self.raw) - self.pos:
-            raise ValueError("string runs past the message")
-        text = bytes(self.raw[self.pos:self.pos + length])
-        self.pos += length
-        return (text[:-1] if self.cdr and text.endswith(b"\0") else text).decode("utf-8")
-
-    def header(self) -> Tuple[int, str]:
-        """(stamp ns, frame_id)."""
-        if self.cdr:
-            self._align(4)
-            sec, nanosec = struct.unpack_from("<iI" if self.little else ">iI", self.raw, self.pos)
-            self.pos += 8
-        else:
-            _seq, sec, nanosec = self.uint32s(3)
-        return sec * 1000000000 + nanosec, self.string()
-
-    def boolean(self) -> float:
-        value = self.raw[self.pos]
-        self.pos += 1
-        return 1.0 if value else 0.0
-
-
-Decoder = Callable[[bytes], Tuple[Tuple[float, ...], Optional[int], str]]
-
-
-def _decoder(kind: str, msgtype: str, cdr: bool) -> Decoder:
-    """A function raw bytes -> (values, stamp ns or None, frame) for ``kind`` of ``msgtype``."""
-    if kind == IMU and not cdr:
-        return _imu_ros1
-    if kind == CMD and not cdr and msgtype == "geometry_msgs/msg/Twist":
-        return _twist_ros1
-    if kind == IMU:
-        def imu(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
-            c = _Cursor(raw, cdr)
-            stamp, frame = c.header()
-            values = c.doubles(5)   # orientation x y z w, then orientation_covariance[0]
-            return values, stamp, frame
-        return imu
-    if kind == ODOM:
-        def odom(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
-            c = _Cursor(raw, cdr)
-            stamp, frame = c.header()
-            c.string()              # child_frame_id
-            x, y, _z, qx, qy, qz, qw = c.doubles(7)
-            return (x, y, qx, qy, qz, qw), stamp, frame
-        return odom
-    if kind == CMD:
-        stamped = msgtype.endswith("TwistStamped")
-
-        def cmd(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
-            c = _Cursor(raw, cdr)
-            stamp, frame = c.header() if stamped else (None, "")
-            linear_x, _, _, _, _, angular_z = c.doubles(6)
-            return (linear_x, angular_z), stamp, frame
-        return cmd
-
-    def e_stop(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
-        return (_Cursor(raw, cdr).boolean(),), None, ""
-    return e_stop
-
-
-# The two ROS 1 messages a replay reads most, unpacked in one go (the general path above gives the same).
-_ROS1_HEADER = struct.Struct("<IIII")   # seq, secs, nsecs, frame_id length
-_FIVE = struct.Struct("<5d")
-_TWIST = struct.Struct("<6d")
-
-
-def _imu_ros1(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
-    _, secs, nsecs, length = _ROS1_HEADER.unpack_from(raw)
-    if 16 + length > len(raw):
-        raise ValueError("frame_id runs past the message")
-    return _FIVE.unpack_from(raw, 16 + length), secs * 1000000000 + nsecs, raw[16:16 + length].decode("utf-8")
-
-
-def _twist_ros1(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
-    linear_x, _, _, _, _, angular_z = _TWIST.unpack(raw)
-    return (linear_x, angular_z), None, ""

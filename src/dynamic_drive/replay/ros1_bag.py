@@ -1,15 +1,15 @@
 """ROS 1 bags (format 2.0) read and written directly: the records of the ROS wiki's Bags/Format/2.0, parsed
-and built with :mod:`struct`. ROS-free.
+and built with :mod:`struct`; chunks uncompressed, bz2 or lz4 (read; written: none or bz2). ROS-free. The
+package's one ROS 1 bag reader (ROS 2 bags are rosbags').
 
-rosbags reads and writes these too, at several times the cost per message; a replay handles tens of
-thousands of them, so the replay's ROS 1 path uses these, and rosbags for everything else (ROS 2 bags, lz4
-chunks). The tests read what :class:`Bag1Writer` writes with rosbag, rosbags and rostopic, and check that
-:class:`Bag1Reader` yields what rosbags yields.
+rosbags reads and writes these too, at several times the cost per message, and a replay handles tens of
+thousands of them (why the package keeps its own). The tests read what :class:`Bag1Writer` writes with rosbag,
+rosbags and rostopic, and check that :class:`Bag1Reader` yields what rosbags yields.
 """
 import bz2
 import heapq
 import struct
-from typing import BinaryIO, Dict, Iterator, List, NamedTuple, Optional, Sequence, Set, Tuple
+from typing import BinaryIO, Callable, Dict, Iterator, List, NamedTuple, Optional, Sequence, Set, Tuple
 
 MAGIC = b"#ROSBAG V2.0\n"
 OP_MESSAGE, OP_BAG_HEADER, OP_INDEX, OP_CHUNK, OP_CHUNK_INFO, OP_CONNECTION = 2, 3, 4, 5, 6, 7
@@ -23,7 +23,7 @@ _TIME_FIELD = b"\x0d\x00\x00\x00time="
 
 
 class Bag1Error(Exception):
-    """Not a ROS 1 bag this module reads (not 2.0, unindexed, a chunk compression other than none or bz2,
+    """Not a ROS 1 bag this module reads (not 2.0, unindexed, a chunk compression other than none, bz2 or lz4,
     or corrupt)."""
 
 
@@ -253,20 +253,17 @@ class Bag1Reader:
             self._file.seek(self.chunks[0].position)
             (length,) = _U32.unpack(self._file.read(4))
             compression = parse_header(self._file.read(length)).get("compression", b"none")
-            if compression not in (b"none", b"bz2"):
-                raise Bag1Error("{}: chunks compressed with {}".format(self.path, compression.decode()))
+            if compression not in _DECOMPRESSORS:
+                raise Bag1Error("{}: chunks compressed with {}".format(self.path, _text(compression)))
 
     def _chunk_messages(self, chunk: _ChunkInfo, wanted: Set[int]) -> List[Tuple[int, int, int, bytes]]:
         """(time ns, chunk order, connection, data) of the wanted messages of one chunk, sorted by time."""
         self._file.seek(chunk.position)
         header, stored = self._read_record()
-        compression = header.get("compression", b"none")
-        if compression == b"none":
-            data = stored
-        elif compression == b"bz2":
-            data = bz2.decompress(stored)
-        else:
-            raise Bag1Error("{}: chunks compressed with {}".format(self.path, compression.decode()))
+        decompress = _DECOMPRESSORS.get(header.get("compression", b"none"))
+        if decompress is None:
+            raise Bag1Error("{}: chunks compressed with {}".format(self.path, _text(header["compression"])))
+        data = decompress(stored)
         found = []
         position, end, view = 0, len(data), memoryview(data)
         base = chunk.position << 32   # orders equal times by chunk, then by position in it
@@ -328,6 +325,16 @@ class Bag1Reader:
 
     def close(self) -> None:
         self._file.close()
+
+
+def _lz4(data: bytes) -> bytes:
+    # rosbag's lz4 chunks are LZ4 frames (roslz4); the lz4 module comes with rosbags.
+    import lz4.frame
+
+    return lz4.frame.decompress(data)
+
+
+_DECOMPRESSORS: Dict[bytes, Callable[[bytes], bytes]] = {b"none": bytes, b"bz2": bz2.decompress, b"lz4": _lz4}
 
 
 def _time(raw: bytes) -> int:

@@ -1,12 +1,13 @@
-"""Bags <-> Events (replay.bagio): the hand-packed messages are byte for byte genpy's."""
+"""Bags <-> Events (replay.event_bags, replay.wire): the hand-packed messages are byte for byte genpy's."""
 import io
 import math
 
 import genpy
 import pytest
 
-from dynamic_drive.replay.bagio import TOPICS, from_message, read_events, serialize, write_events
+from dynamic_drive.replay.event_bags import TOPICS, from_message, read_events, write_events
 from dynamic_drive.replay.events import Event
+from dynamic_drive.replay.wire import encode
 
 EVENTS = [
     Event(12.5, "imu", (0.01, -0.02, 0.3, 0.95, 2.6e-7), stamp=12.49, frame="imu_link"),
@@ -52,7 +53,7 @@ def genpy_bytes(event: Event, mode: str) -> bytes:
     elif event.kind == "e_stop":
         msg.data = bool(v[0])
     else:
-        return serialize(event)   # tf_static is serialised by genpy itself
+        return encode(event)   # tf_static is serialised by genpy itself
     buffer = io.BytesIO()
     msg.serialize(buffer)
     return buffer.getvalue()
@@ -60,19 +61,19 @@ def genpy_bytes(event: Event, mode: str) -> bytes:
 
 @pytest.mark.parametrize("event", EVENTS, ids=lambda e: e.kind)
 def test_every_kind_is_packed_as_genpy_serialises_it(event):
-    assert serialize(event, "thesis") == genpy_bytes(event, "thesis")
+    assert encode(event, "thesis") == genpy_bytes(event, "thesis")
 
 
 @pytest.mark.parametrize("event", EVENTS, ids=lambda e: e.kind)
 def test_every_kind_reads_back(event):
-    msg = TOPICS[event.kind][1]().deserialize(serialize(event))
+    msg = TOPICS[event.kind][1]().deserialize(encode(event))
     back = from_message(event.kind, msg, event.time)
     assert back.values == pytest.approx(event.values, abs=1e-15) and back.text == event.text
     assert back.reason == event.reason
 
 
 def test_an_exact_stamp_survives_where_a_float_would_not():
-    msg = TOPICS["euler"][1]().deserialize(serialize(EVENTS[2]))
+    msg = TOPICS["euler"][1]().deserialize(encode(EVENTS[2]))
     assert (msg.header.stamp.secs, msg.header.stamp.nsecs) == (1700000000, 123456789)
     assert int(round(math.fsum([1700000000.123456789]) * 1e9)) != 1700000000123456789   # why stamp_ns exists
 
