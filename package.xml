@@ -44,6 +44,7 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-tqdm</exec_depend>
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-pymap3d</exec_depend>
   <exec_depend>roslib</exec_depend>
   <exec_depend>rospkg</exec_depend>
   <!-- pip packages by their rosdep keys (rosdep install uses pip for them); requirements.txt lists them too. -->

@@ -5,6 +5,10 @@
   <arg name="cmd_vel_topic" default="cmd_vel" doc="where control2 publishes its command"/>
   <arg name="cmd_vel_watch_topic" default="$(arg cmd_vel_topic)" doc="the command the base receives (twist_mux's output), for euler_angles' stand-still hold"/>
   <arg name="odom_topic" default="odom"/>
+  <arg name="fix_topic" default="fix" doc="sensor_msgs/NavSatFix, with pose_source gnss"/>
+  <arg name="pose_source" default="odom" doc="odom | gnss: where line mode's position comes from (docs/pose_sources.md)"/>
+  <arg name="gnss_tilt_correction" default="true" doc="pose_source gnss: the antenna's lever arm taken out with roll and pitch too"/>
+  <arg name="gnss_max_sigma" default="0.5" doc="pose_source gnss: fixes with a larger horizontal sigma (m) are refused"/>
   <arg name="e_stop_topic" default="e_stop"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
@@ -45,7 +49,11 @@
     <rosparam command="load" file="$(arg config)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="fix" to="$(arg fix_topic)"/>
     <remap from="e_stop" to="$(arg e_stop_topic)"/>
+    <param name="pose_source" value="$(arg pose_source)"/>
+    <param name="gnss_tilt_correction" value="$(arg gnss_tilt_correction)"/>
+    <param name="gnss_max_sigma" value="$(arg gnss_max_sigma)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="gain" value="$(arg gain)"/>

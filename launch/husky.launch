@@ -20,6 +20,8 @@
   <arg name="autostart" default="false"/>
   <arg name="imu_topic" default="/imu/data"/>
   <arg name="odom_topic" default="/odometry/filtered"/>
+  <arg name="fix_topic" default="/navsat/fix" doc="the Husky's navsat driver's fix (pose_source gnss)"/>
+  <arg name="pose_source" default="odom" doc="odom | gnss (docs/pose_sources.md)"/>
   <arg name="cmd_vel_topic" default="/cmd_vel" doc="twist_mux's external input"/>
   <arg name="cmd_vel_watch_topic" default="/husky_velocity_controller/cmd_vel" doc="twist_mux's output"/>
   <arg name="e_stop_topic" default="/e_stop" doc="twist_mux's lock"/>
@@ -37,6 +39,8 @@
     <arg name="autostart" value="$(arg autostart)"/>
     <arg name="imu_topic" value="$(arg imu_topic)"/>
     <arg name="odom_topic" value="$(arg odom_topic)"/>
+    <arg name="fix_topic" value="$(arg fix_topic)"/>
+    <arg name="pose_source" value="$(arg pose_source)"/>
     <arg name="cmd_vel_topic" value="$(arg cmd_vel_topic)"/>
     <arg name="cmd_vel_watch_topic" value="$(arg cmd_vel_watch_topic)"/>
     <arg name="e_stop_topic" value="$(arg e_stop_topic)"/>

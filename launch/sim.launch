@@ -20,6 +20,10 @@
   <arg name="teleop_duration" default="0.0" doc="Teleop: sim s to drive, then zero Twists (0 = forever)"/>
   <arg name="max_linear" default="0.0" doc="drive controller limit, m/s; 0 = the robot's own (husky_control: 1.0)"/>
   <arg name="seed" default="0"/>
+  <arg name="pose_source" default="odom" doc="control2's position: odom (odometry/filtered, the Husky's EKF), gnss (navsat/fix from the gnss receiver, odometry/filtered between fixes) or ground_truth (odometry/ground_truth: no robot has it; for comparison only)"/>
+  <arg name="gnss_tilt_correction" default="true" doc="control2 with pose_source gnss: the mast's lean taken out with roll and pitch"/>
+  <arg name="gnss_max_sigma" default="0.5" doc="control2 with pose_source gnss: fixes with a larger horizontal sigma (m) are refused (sps's is 1.27 m)"/>
+  <arg name="gnss" default="rtk" doc="navsat/fix's receiver: rtk | float | sps (a u-blox F9P's solutions) | none (docs/pose_sources.md)"/>
   <arg name="clock_rate" default="100.0" doc="/clock messages per sim second"/>
   <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
   <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
@@ -72,11 +76,15 @@
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_rate" value="$(arg control_rate)"/>
     <param name="trajectory_file" value="$(arg trajectory_file)"/>
-    <!-- imu/data: euler_angles; ground truth: control2, or the Teleop node when it drives a distance; each plus
-         rosbag record if recording -->
-    <param name="wait_for_subscribers" value="$(eval 'imu/data:{},odometry/ground_truth:{}'.format(
-        1 + (1 if arg('record') else 0),
-        (1 if arg('mode') != 'teleop' or float(arg('distance')) > 0 else 0) + (1 if arg('record') else 0)
+    <param name="gnss" value="$(arg gnss)"/>
+    <!-- imu/data: euler_angles; control2's odometry (ground truth with pose_source ground_truth), or ground
+         truth for the Teleop node when it drives a distance; each plus rosbag record if recording -->
+    <param name="wait_for_subscribers" value="$(eval (
+        'imu/data:{},odometry/ground_truth:{}'.format(1 + (1 if arg('record') else 0),
+            (1 if arg('mode') == 'teleop' and float(arg('distance')) > 0 else 0)
+            + (1 if arg('mode') != 'teleop' and arg('pose_source') == 'ground_truth' else 0)
+            + (1 if arg('record') else 0))
+        + (',odometry/filtered:1' if arg('mode') != 'teleop' and arg('pose_source') != 'ground_truth' else '')
         ).replace(',odometry/ground_truth:0', ''))"/>
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
@@ -94,7 +102,11 @@
     <arg name="distance" value="$(arg distance)"/>
     <arg name="autostart" value="true"/>
     <arg name="expected_imu_rate" value="$(arg imu_rate)"/>
-    <arg name="odom_topic" value="odometry/ground_truth"/>
+    <arg name="odom_topic" value="$(eval 'odometry/ground_truth' if arg('pose_source') == 'ground_truth' else 'odometry/filtered')"/>
+    <arg name="fix_topic" value="navsat/fix"/>
+    <arg name="gnss_tilt_correction" value="$(arg gnss_tilt_correction)"/>
+    <arg name="gnss_max_sigma" value="$(arg gnss_max_sigma)"/>
+    <arg name="pose_source" value="$(eval 'gnss' if arg('pose_source') == 'gnss' else 'odom')"/>
     <arg name="rate" value="$(arg control_rate)"/>
     <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <arg name="synchronous_publish" value="true"/>
@@ -132,5 +144,5 @@
 
   <node if="$(eval arg('record') != '')" pkg="rosbag" type="record" name="record" output="log"
         launch-prefix="$(arg node_launch_prefix)"
-        args="-O $(arg record) /imu/data /cmd_vel /euler_angles /yaw_initial /control2/state /odometry/ground_truth /pybullet_sim/start_pose"/>
+        args="-O $(arg record) /imu/data /cmd_vel /euler_angles /yaw_initial /control2/state /odometry/ground_truth /odometry/filtered /navsat/fix /pybullet_sim/start_pose"/>
 </launch>

@@ -54,3 +54,19 @@ def test_world_to_odom_makes_world_odom_base_the_true_pose():
     composed_xyz = [t + r for t, r in zip(translation, rotate(rotation, (odom_x, odom_y, 0.0)))]
     assert composed_xyz == pytest.approx(truth_xyz, abs=1e-12)
     assert euler_from_quaternion(composed_q) == pytest.approx(euler_from_quaternion(truth_q), abs=1e-12)
+
+
+def test_a_frames_origin_in_the_base_goes_through_its_chain_of_mounts():
+    # The GNSS antenna's lever arm: a mast on a plate that is turned by 90 deg about z on the base.
+    import math
+
+    from dynamic_drive.frames import StaticFrames
+
+    frames = StaticFrames()
+    assert frames.add("base_link", "plate", (0.0, 0.0, math.sin(math.pi / 4), math.cos(math.pi / 4)), (0.1, 0.0, 0.2))
+    assert frames.add("plate", "navsat_link", (0.0, 0.0, 0.0, 1.0), (0.3, 0.0, 0.5))
+    x, y, z = frames.position("base_link", "navsat_link")
+    assert (round(x, 9), round(y, 9), round(z, 9)) == (0.1, 0.3, 0.7)
+    assert frames.position("base_link", "base_link") == (0.0, 0.0, 0.0)
+    assert frames.position("base_link", "elsewhere") is None
+    assert not frames.add("base_link", "bad", (0.0, 0.0, 0.0, 1.0), (float("nan"), 0.0, 0.0))

@@ -156,3 +156,28 @@ def test_setup_py_installs_every_python_package():
     found = [os.path.relpath(os.path.dirname(init), source).replace(os.sep, ".")
              for init in glob.glob(os.path.join(source, "dynamic_drive", "**", "__init__.py"), recursive=True)]
     assert sorted(listed) == sorted(found)
+
+
+def _sim_launch(monkeypatch, *args):
+    import roslaunch.config
+
+    monkeypatch.setattr("sys.argv", ["roslaunch"] + list(args))
+    return roslaunch.config.load_config_default([os.path.join(ROOT, "launch", "sim.launch")], None)
+
+
+@pytest.mark.parametrize("pose_source, odom, source", [("odom", "odometry/filtered", "odom"),
+                                                       ("gnss", "odometry/filtered", "gnss"),
+                                                       ("ground_truth", "odometry/ground_truth", "odom")])
+def test_sim_launch_feeds_control2_the_pose_a_robot_has_unless_ground_truth_is_asked(monkeypatch, pose_source, odom,
+                                                                                     source):
+    config = _sim_launch(monkeypatch, "mode:=line", "pose_source:=" + pose_source, "gnss_tilt_correction:=false",
+                         "gnss:=float")
+    control2 = next(node for node in config.nodes if node.name == "control2")
+    remaps = dict(control2.remap_args)
+    assert remaps["odom"] == odom and remaps["fix"] == "navsat/fix"
+    params = {name: p.value for name, p in config.params.items()}
+    assert params["/control2/pose_source"] == source
+    assert params["/control2/gnss_tilt_correction"] is False   # the campaign's untilted runs reach the node
+    assert params["/pybullet_sim/gnss"] == "float"
+    wanted = params["/pybullet_sim/wait_for_subscribers"]
+    assert (odom + ":1") in wanted and ("odometry/ground_truth" in wanted) == (pose_source == "ground_truth")

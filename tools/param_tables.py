@@ -18,13 +18,16 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Where each node's table is kept, in the order the tables stand in that file.
 TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
-               "docs/replay.md": ("replay_bag_tolerances",)}
+               "docs/replay.md": ("replay_bag_tolerances",),
+               "docs/pose_sources.md": ("control2_gnss",)}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
                    ("dynamic_drive.simulation.pacing", "LockstepConfig"))
+# control2's GNSS pose source parameters: in docs/pose_sources.md, not the README's control2 table.
+CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynamic_drive.frames", "MountConfig"))
 # Tables of what is not a node: name -> (module, config class) pairs.
 OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
-                "simulation_only": SIMULATION_ONLY}
+                "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
 
@@ -35,8 +38,9 @@ def table(node_type: str) -> str:
         configs = [_config(module, name) for module, name in OTHER_TABLES[node_type]]
     else:
         simulation_only = {_config(module, name) for module, name in SIMULATION_ONLY}
+        elsewhere = {_config(module, name) for module, name in CONTROL2_GNSS} if node_type == "control2" else set()
         configs = [c for c in importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS
-                   if c not in simulation_only or node_type == "pybullet_sim"]
+                   if (c not in simulation_only or node_type == "pybullet_sim") and c not in elsewhere]
     return params.markdown_table([spec for config in configs for spec in params.specs(config)])
 
 

@@ -1,14 +1,15 @@
 """The static frames a sensor is mounted by (what /tf_static says), and an IMU's orientation turned into the
 robot's. ROS-free.
 
-A transform parent -> child is the child frame's rotation in the parent (quaternion x, y, z, w), as
-geometry_msgs/TransformStamped gives it; translations do not matter to an orientation.
+A transform parent -> child is the child frame's rotation in the parent (quaternion x, y, z, w) and its origin
+in the parent (m), as geometry_msgs/TransformStamped gives them; an orientation needs only the rotations, a
+GNSS antenna's lever arm the translations too.
 """
 import math
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
-from dynamic_drive.geometry import Quat, quat_conjugate, quat_multiply, rotate
+from dynamic_drive.geometry import Quat, Vec, quat_conjugate, quat_multiply, rotate
 from dynamic_drive.params import param
 
 MAX_DEPTH = 32   # frames between a sensor and the base; a longer chain is taken for a loop
@@ -19,15 +20,36 @@ class StaticFrames:
 
     def __init__(self) -> None:
         self._parent: Dict[str, Tuple[str, Quat]] = {}
+        self._origin: Dict[str, Vec] = {}
 
-    def add(self, parent: str, child: str, rotation: Quat) -> bool:
-        """A transform parent -> child; False (ignored) when the rotation is not a finite non-zero quaternion."""
+    def add(self, parent: str, child: str, rotation: Quat, translation: Vec = (0.0, 0.0, 0.0)) -> bool:
+        """A transform parent -> child; False (ignored) when the rotation is not a finite non-zero quaternion or
+        the translation not finite."""
         norm = math.sqrt(sum(c * c for c in rotation))
         if not (math.isfinite(norm) and norm > 1e-9) or not parent or not child:
             return False
+        if not all(math.isfinite(c) for c in translation):
+            return False
         x, y, z, w = (c / norm for c in rotation)
         self._parent[child.lstrip("/")] = (parent.lstrip("/"), (x, y, z, w))
+        self._origin[child.lstrip("/")] = (float(translation[0]), float(translation[1]), float(translation[2]))
         return True
+
+    def position(self, base: str, frame: str) -> Optional[Vec]:
+        """``frame``'s origin in ``base`` (m) through its chain of parents; None when base is not among them."""
+        base, frame = base.lstrip("/"), frame.lstrip("/")
+        point: Vec = (0.0, 0.0, 0.0)
+        for _ in range(MAX_DEPTH):
+            if frame == base:
+                return point
+            link = self._parent.get(frame)
+            if link is None:
+                return None
+            offset = self._origin[frame]
+            frame, step = link
+            moved = rotate(step, point)
+            point = (moved[0] + offset[0], moved[1] + offset[1], moved[2] + offset[2])
+        return None
 
     def rotation(self, base: str, frame: str) -> Optional[Quat]:
         """``frame``'s rotation in ``base`` through its chain of parents; None when base is not among them."""
@@ -53,10 +75,12 @@ def imu_to_base(imu_in_world: Quat, imu_in_base: Quat) -> Quat:
 
 @dataclass(frozen=True)
 class MountConfig:
-    """Which frame the robot's attitude is given in."""
+    """Which frame the robot's attitude and position are given in."""
 
-    base_frame: str = param("base_link", "the robot's frame: an IMU message in another frame is turned into it by "
-                                         "the static transform on /tf_static, and dropped without one")
+    base_frame: str = param("base_link", "the robot's frame: a sensor's message in another frame is turned into it "
+                                         "by the static transforms on /tf_static (euler_angles: the IMU's "
+                                         "orientation; control2 with gnss: the antenna's lever arm), and dropped "
+                                         "without one")
 
 
 class ImuMount:

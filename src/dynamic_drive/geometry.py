@@ -39,6 +39,16 @@ def rotate(q: Quat, v: Vec) -> Vec:
     return x, y, z
 
 
+def quat_from_euler(roll: float, pitch: float, yaw: float) -> Quat:
+    """The unit quaternion (x, y, z, w) of REP-103 roll, pitch, yaw (rad; tf's sxyz: about x, then y, then z,
+    all fixed axes)."""
+    cr, sr = math.cos(roll / 2.0), math.sin(roll / 2.0)
+    cp, sp = math.cos(pitch / 2.0), math.sin(pitch / 2.0)
+    cy, sy = math.cos(yaw / 2.0), math.sin(yaw / 2.0)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+            cr * cp * cy + sr * sp * sy)
+
+
 def angle_diff(a: float, b: float) -> float:
     """Shortest signed angle from ``b`` to ``a`` (a - b), in [-pi, pi], rad.
 

@@ -11,7 +11,7 @@ def test_full_campaign_runs_the_thesis_speeds_and_repeats_and_the_sweeps_are_sep
     assert len(full) == 82 and not any(run.sweep for run in full)
     assert len(sweeps) == 32 and all(run.sweep for run in sweeps)
     assert {r.driver for r in sweeps} == {"listing", "thesis"}
-    assert len(grid("all", "", 0)) == len(full) + len(grid("thesis", "", 0)) + len(sweeps)
+    assert len(grid("all", "", 0)) == len(full) + len(grid("thesis", "", 0)) + len(grid("poses", "", 0)) + len(sweeps)
     # Table 6's grid: 3 speeds x 3 repeats x (Code, Teleop) on the empty world, with the Turtlebot
     empty = [r for r in full if r.location == "location1" and r.driver in ("thesis", "teleop")]
     assert sorted({r.speed for r in empty}) == [0.11, 0.15, 0.25] and len(empty) == 18
@@ -31,3 +31,28 @@ def test_the_thesis_grid_is_its_columns_with_their_own_start_poses():
     assert next(r for r in teleop if r.location == "location3").start[2] > 0.0   # Teleop's column: at +yaw
     ours = [r for r in runs if r.driver in ("thesis", "pid", "line")]
     assert len(ours) == 3 * 12 and all(r.start == THESIS_START[r.location][abs(r.speed)]["code"] for r in ours)
+
+
+def test_the_pose_campaign_runs_line_mode_with_every_pose_source_on_the_slopes():
+    from dynamic_drive.campaign.grid import POSE_SOURCES
+
+    runs = grid("poses", "", 0)
+    assert len(runs) == 3 * len(POSE_SOURCES) == 18
+    assert {r.driver for r in runs} == {"line"}
+    assert {r.location for r in runs} == {"location2", "location3", "location4"}
+    assert {r.pose_source for r in runs} == set(POSE_SOURCES)
+    assert len({r.name for r in runs}) == len(runs)   # each its own bag
+    # Every other campaign's control2 runs use the robot's own odometry; Teleop has no pose source.
+    quick = grid("quick", "", 0)
+    assert {r.pose_source for r in quick if r.driver != "teleop"} == {"odom"}
+    assert {r.pose_source for r in quick if r.driver == "teleop"} == {""}
+
+
+def test_a_runs_pose_source_reaches_sim_launch(tmp_path):
+    from dynamic_drive.campaign.runner import Runner
+
+    runs = {r.pose_source: r for r in grid("poses", "", 0) if r.location == "location4"}
+    runner = Runner(str(tmp_path), 0.0)
+    args = set(runner.launch_args(runs["gnss-rtk-untilted"], "b.bag", "t.csv", 10.0))
+    assert {"pose_source:=gnss", "gnss:=rtk", "gnss_tilt_correction:=false", "mode:=line"} <= args
+    assert "pose_source:=ground_truth" in runner.launch_args(runs["ground_truth"], "b.bag", "t.csv", 10.0)

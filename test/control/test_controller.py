@@ -376,3 +376,56 @@ def test_line_mode_never_heads_more_than_1_2_rad_off_its_line():
     out = ctrl.step(0.02)
     assert out.lateral_offset == pytest.approx(100.0)
     assert out.angular == pytest.approx(-2.0 * 1.2)
+
+
+def gnss_controller(**overrides):
+    from dynamic_drive.geodesy import LocalEnu
+
+    datum = LocalEnu(40.2069, -8.4254, 60.0)
+    from dynamic_drive.control.gnss_pose import GnssPoseConfig
+
+    ctrl = StraightLineController(ControlConfig(autostart=True, mode="line", speed=0.5, pose_source="gnss",
+                                                sensor_timeout=0.2), GnssPoseConfig(**overrides))
+    ctrl.set_yaw_initial(0.0)
+
+    def fix(east, north, now):
+        from dynamic_drive.control.gnss_pose import FixInput
+
+        latitude, longitude, altitude = datum.to_geodetic(east, north, 0.755)
+        return ctrl.on_fix(FixInput(now, now, "navsat_link", 2, latitude, longitude, altitude, 1e-4, 1e-4, 2),
+                           (0.0, 0.0, 0.755))
+    return ctrl, fix
+
+
+def test_line_mode_on_gnss_holds_the_line_of_the_fixes_and_stops_when_they_stop():
+    from dynamic_drive.control.states import GNSS_STALE
+
+    ctrl, fix = gnss_controller()
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
+    assert ctrl.step(0.0).stop_reason == GNSS_STALE   # no fix yet
+    assert fix(0.0, 0.0, 0.05) == ""
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.06)
+    assert ctrl.step(0.06).linear == 0.5
+    # The fixes say it is 0.2 m left of its line (north of the east-pointing line): it steers right.
+    assert fix(0.05, 0.2, 0.1) == ""
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.1)
+    out = ctrl.step(0.1)
+    assert out.lateral_offset == pytest.approx(0.2, abs=1e-6) and out.angular < 0.0
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.4)
+    assert ctrl.step(0.4).stop_reason == GNSS_STALE   # 0.3 s without a fix
+    assert ctrl.stale_inputs(0.4) == ("fix",)
+
+
+def test_gnss_fallback_drives_on_odometry_from_the_last_fix():
+    ctrl, fix = gnss_controller(gnss_fallback="odom")
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
+    ctrl.on_odom(10.0, 10.0, 0.0)
+    assert fix(0.0, 0.0, 0.0) == ""
+    ctrl.step(0.0)
+    for k in range(1, 30):   # 0.58 s of odometry only, 0.5 m/s east
+        now = 0.02 * k
+        ctrl.on_euler(0.0, 0.0, 0.0, now)
+        ctrl.on_odom(10.0 + 0.5 * now, 10.0, now)
+        out = ctrl.step(now)
+    assert out.stop_reason == "" and out.distance == pytest.approx(0.5 * 0.58, abs=1e-6)
+    assert ctrl.stale_inputs(0.58) == ()

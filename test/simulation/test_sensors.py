@@ -6,15 +6,12 @@ import pytest
 from dynamic_drive.geometry import rotate
 from dynamic_drive.orientation import euler_from_quaternion
 from dynamic_drive.simulation.sensors import (
-    DATUM,
-    EARTH_RADIUS,
     GRAVITY,
     HUSKY_IMU,
     HectorError,
     ImuModel,
     ImuNoise,
     attitude_error,
-    navsat_from_xyz,
 )
 
 SILENT = ImuNoise(0, 0, 0, 0, 0, 0, 0)
@@ -67,6 +64,3 @@ def test_the_bias_drifts_as_hectors_sensor_model_writes_it():
         assert error(0.1) == pytest.approx(bias, abs=1e-15)
 
 
-def test_navsat_is_a_tangent_plane_around_the_datum():
-    lat, lon, alt = navsat_from_xyz(0.0, math.radians(0.001) * EARTH_RADIUS, 2.0)
-    assert lat == pytest.approx(DATUM[0] + 0.001, abs=1e-12) and lon == DATUM[1] and alt == DATUM[2] + 2.0

@@ -16,7 +16,7 @@ import time
 from typing import Callable, Dict, List, Optional, Tuple
 
 from dynamic_drive.campaign import montecarlo
-from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, RunSpec, grid, rates_text
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, POSE_SOURCES, RunSpec, grid, rates_text
 from dynamic_drive.campaign.montecarlo import with_seeds
 from dynamic_drive.campaign.report import write_report
 from dynamic_drive.campaign.results import RunSummary, write_summary
@@ -38,10 +38,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     kinds.add_argument("--thesis", action="store_const", dest="kind", const="thesis",
                        help="the thesis's grid exactly (each column's start pose, Code = listing, Teleop), plus our "
                             "modes on the same cells, and validation.md against Tables 6-9: 90 runs")
+    kinds.add_argument("--poses", action="store_const", dest="kind", const="poses",
+                       help="line mode with each pose source ({}) on locations 2-4: 18 runs".format(
+                           ", ".join(POSE_SOURCES)))
     kinds.add_argument("--sweeps", action="store_const", dest="kind", const="sweeps",
                        help="the gain (Fig 5.4) and deadband (Fig 5.5) sweeps in listing and thesis mode: 32 runs")
     kinds.add_argument("--all", action="store_const", dest="kind", const="all",
-                       help="--full, --thesis and --sweeps together")
+                       help="--full, --thesis, --poses and --sweeps together")
     kinds.add_argument("--report", metavar="DIR",
                        help="run nothing: rewrite DIR's tables and plots from its summary.json (after changing the "
                             "analysis)")

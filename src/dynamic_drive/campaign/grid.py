@@ -17,7 +17,21 @@ from dynamic_drive.teleop import DRIVERS, TELEOP
 # the two sets.
 CAMPAIGN_RATES = {"imu_rate": 25.0, "control_rate": 25.0, "odom_rate": 25.0, "clock_rate": 25.0}
 NODE_DEFAULT_RATES = {"imu_rate": 50.0, "control_rate": 50.0, "odom_rate": 50.0, "clock_rate": 100.0}
-CAMPAIGN_KINDS = ("quick", "full", "thesis", "sweeps", "all")
+CAMPAIGN_KINDS = ("quick", "full", "thesis", "sweeps", "poses", "all")
+# Where control2's position comes from in a run (sim.launch's args for each): the Husky's EKF odometry, GNSS fixes
+# of a receiver (docs/pose_sources.md), RTK without the mast's tilt correction, and the simulator's ground truth
+# (no robot has it: for comparison only). A Teleop run has none ("").
+POSE_SOURCES: Dict[str, Dict[str, str]] = {
+    "odom": {"pose_source": "odom"},
+    "gnss-rtk": {"pose_source": "gnss", "gnss": "rtk"},
+    "gnss-rtk-untilted": {"pose_source": "gnss", "gnss": "rtk", "gnss_tilt_correction": "false"},
+    "gnss-float": {"pose_source": "gnss", "gnss": "float"},
+    # sps's sigma (1.27 m) is above control2's default ~gnss_max_sigma: accepted here, to show what it gives.
+    "gnss-sps": {"pose_source": "gnss", "gnss": "sps", "gnss_max_sigma": "5.0"},
+    "ground_truth": {"pose_source": "ground_truth"},
+}
+DEFAULT_POSE_SOURCE = "odom"
+POSE_LOCATIONS = ("location2", "location3", "location4")   # --poses: the slopes
 SWEEP_GAINS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7)        # thesis Fig 5.4
 SWEEP_DEADBANDS = tuple(10.0 ** -exponent for exponent in range(2, 10))   # thesis Fig 5.5: 1e-2 .. 1e-9
 SWEEP_MODES = ("listing", "thesis")   # the sweeps run what Annex B did, and our reading of chapter 4
@@ -40,10 +54,17 @@ class RunSpec:
     params: Dict[str, float] = field(default_factory=dict)   # node parameters that differ from their defaults
     sweep: str = ""       # the parameter a tuning sweep varies ("gain", "deadband"); "" for the grid
     start: Optional[Line] = None   # (x, y, yaw) instead of the location's pose: the thesis's column's
+    pose_source: str = DEFAULT_POSE_SOURCE   # a key of POSE_SOURCES ("" for Teleop, which has no controller)
+
+    def __post_init__(self) -> None:
+        if self.driver == TELEOP:
+            object.__setattr__(self, "pose_source", "")
 
     @property
     def name(self) -> str:
         extra = "_{}_{:g}".format(self.sweep, self.sweep_value) if self.sweep else ""
+        if self.pose_source not in ("", DEFAULT_POSE_SOURCE):
+            extra += "_" + self.pose_source
         return "{}_{}_{}_{}_{:.4f}_r{}{}".format(self.world, self.location, self.robot, self.driver,
                                                 abs(self.speed), self.repeat, extra)
 
@@ -67,7 +88,7 @@ def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
     runs: List[RunSpec] = []
 
     def add(location: str, speeds: Sequence[float], repeats: int, drivers: Sequence[str], robot_name: str = "",
-            thesis_starts: bool = False) -> None:
+            thesis_starts: bool = False, pose_source: str = DEFAULT_POSE_SOURCE) -> None:
         world, thesis_robot, _, _ = THESIS_LOCATIONS[location]
         loc = load_world(world).locations[location]
         for speed in speeds:
@@ -79,7 +100,8 @@ def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
                     distance = (abs(thesis_along(location, speed, column)) + THESIS_READ_MARGIN if thesis_starts
                                 else loc.distance)
                     runs.append(RunSpec(world, location, robot_name or robot or thesis_robot, driver,
-                                        loc.sign * speed, repeat, seed + repeat, distance, start=start))
+                                        loc.sign * speed, repeat, seed + repeat, distance, start=start,
+                                        pose_source=pose_source))
 
     if kind == "quick":
         for location, speed in QUICK_SPEEDS.items():
@@ -96,6 +118,11 @@ def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
         for location, (_, _, speeds, repeats) in THESIS_LOCATIONS.items():
             add(location, speeds, repeats, ("listing", TELEOP), thesis_starts=True)
             add(location, speeds, 1, ("thesis", "pid", "line"), thesis_starts=True)
+    if kind in ("poses", "all"):
+        # line mode with each pose source on the slopes, from the thesis's Code start poses at its middle speed.
+        for location in POSE_LOCATIONS:
+            for source in POSE_SOURCES:
+                add(location, (1.0718,), 1, ("line",), thesis_starts=True, pose_source=source)
     if kind in ("sweeps", "all"):
         world, thesis_robot, _, _ = THESIS_LOCATIONS["location1"]
         loc = load_world(world).locations["location1"]

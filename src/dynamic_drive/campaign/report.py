@@ -6,7 +6,8 @@ import math
 import os
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
-from dynamic_drive.campaign.grid import rates_text
+from dynamic_drive.campaign.grid import DEFAULT_POSE_SOURCE, rates_text
+from dynamic_drive.campaign.pose_report import write_pose_report
 from dynamic_drive.campaign.results import RunSummary, finite_mean, load_summary
 from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS_TABLE
 from dynamic_drive.campaign.validation import plot_validation, validation_markdown, validation_rows
@@ -236,13 +237,18 @@ def write_report(out_dir: str, runs: Optional[List[RunSummary]] = None) -> str:
         header += " ({}, seed {}; {}; {} runs in {:.0f} s wall, {} jobs, {})".format(
             config["kind"], config["seed"], rates_text(config["rates"]), config["runs"], config["wall_s"],
             config["jobs"], config["date"])
-    tables = tables_markdown(runs)
+    # The thesis-shaped tables are of the runs on the robot's own odometry (and Teleop); pose_sources.md compares
+    # the pose sources where a campaign ran several.
+    on_odometry = [r for r in runs if r.pose_source in ("", DEFAULT_POSE_SOURCE)]
+    tables = tables_markdown(on_odometry)
+    write_pose_report(runs, out_dir, header)
     with atomic_write(os.path.join(out_dir, "tables.md")) as handle:
         handle.write("# {}\n\n{}".format(header, tables))
-    cells = validation_rows(runs)
+    cells = validation_rows(on_odometry)
     if cells:
         with atomic_write(os.path.join(out_dir, "validation.md")) as handle:
-            handle.write("# Against the thesis's Tables 6-9: {}\n\n{}\n".format(header, validation_markdown(runs)))
+            handle.write("# Against the thesis's Tables 6-9: {}\n\n{}\n".format(header,
+                                                                              validation_markdown(on_odometry)))
         plot_validation(cells, os.path.join(out_dir, "validation.png"))
-    plot_runs(runs, out_dir, load_world)
+    plot_runs(on_odometry, out_dir, load_world)
     return tables

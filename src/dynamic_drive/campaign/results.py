@@ -45,6 +45,7 @@ class RunSummary:
     trajectory: List[List[float]] = field(default_factory=list)   # [x, y] subsampled, for plots (not in CSV)
     # a run of a thesis cell: x, y where it is as far along the thesis's start line as the thesis's final
     thesis_reading: List[float] = field(default_factory=list)
+    pose_source: str = ""     # where control2's position came from (campaign.grid.POSE_SOURCES); "" for Teleop
 
 
 def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, float]],

@@ -13,12 +13,13 @@ import time
 from typing import Dict, List, Optional, TextIO, Tuple
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
-from dynamic_drive.campaign.grid import CAMPAIGN_RATES, RunSpec
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES, POSE_SOURCES, RunSpec
 from dynamic_drive.campaign.results import RunSummary, summarise
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.geometry import Line, yaw_from_quaternion
 
 SHORT_OF_DISTANCE = 0.5   # m: a run that ends this much short of its distance hit its cap: failed
+SHORT_RUN = "stopped "    # how such a run's error begins
 
 
 def read_trajectory_file(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
@@ -83,9 +84,23 @@ class Runner:
         self.lock = threading.Lock()
         self.interrupted = False
 
+    def launch_args(self, spec: RunSpec, bag: str, trajectory: str, sim_duration: float) -> List[str]:
+        """sim.launch's NAME:=VALUE args for a run."""
+        args = ["world:=" + spec.world, "location:=" + spec.location, "robot:=" + spec.robot,
+                "mode:=" + spec.driver, "speed:={:.6f}".format(spec.speed), "seed:={}".format(spec.seed),
+                "distance:={:.3f}".format(spec.distance), "end_distance:={:.3f}".format(spec.distance),
+                "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
+                "record:=" + bag, "lockstep:={}".format("true" if self.lockstep else "false"),
+                "trajectory_file:=" + trajectory]
+        if spec.start is not None:
+            args.append("start_pose:={:.6f},{:.6f},{:.6f}".format(*spec.start))
+        args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
+        args += ["{}:={}".format(name, value) for name, value in sorted(POSE_SOURCES.get(spec.pose_source, {}).items())]
+        return args + ["{}:={:g}".format(name, rate) for name, rate in sorted(self.rates.items())]
+
     def run(self, spec: RunSpec) -> RunSummary:
         summary = RunSummary(spec.world, spec.location, spec.robot, spec.driver, spec.speed, spec.repeat,
-                             spec.seed, sweep=spec.sweep, sweep_value=spec.sweep_value)
+                             spec.seed, sweep=spec.sweep, sweep_value=spec.sweep_value, pose_source=spec.pose_source)
         if self.interrupted:
             summary.error = "not run (interrupted)"
             return summary
@@ -101,17 +116,8 @@ class Runner:
         # The simulator ends the run 2 s after the robot is `distance` along its start line (control2 stops it
         # there; Teleop drives on); `duration` only caps a run that never gets there.
         sim_duration = 2.0 * spec.drive_time + 20.0
-        args = ["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch",
-                "world:=" + spec.world, "location:=" + spec.location, "robot:=" + spec.robot,
-                "mode:=" + spec.driver, "speed:={:.6f}".format(spec.speed), "seed:={}".format(spec.seed),
-                "distance:={:.3f}".format(spec.distance), "end_distance:={:.3f}".format(spec.distance),
-                "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
-                "record:=" + bag, "lockstep:={}".format("true" if self.lockstep else "false"),
-                "trajectory_file:=" + trajectory]
-        if spec.start is not None:
-            args.append("start_pose:={:.6f},{:.6f},{:.6f}".format(*spec.start))
-        args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
-        args += ["{}:={:g}".format(name, rate) for name, rate in sorted(self.rates.items())]
+        args = ["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch"] + self.launch_args(spec, bag, trajectory,
+                                                                                               sim_duration)
         log_path = os.path.join(self.log_dir, spec.name + ".log")
         started = time.monotonic()
         # Generous: the simulator runs several times faster than real time even on a loaded machine.
@@ -160,7 +166,7 @@ class Runner:
                 return summary
             summarise(summary, samples, start)
             if not summary.error and summary.distance_m < spec.distance - SHORT_OF_DISTANCE:
-                summary.error = "stopped {:.2f} m along of its {:.2f} m (the run's sim-time cap)".format(
+                summary.error = SHORT_RUN + "{:.2f} m along of its {:.2f} m (the run's sim-time cap)".format(
                     summary.distance_m, spec.distance)
             if spec.start is not None:   # a cell of the thesis's own grid: read it where the thesis's final is
                 reading = thesis_reading(spec.location, spec.speed, spec.driver, [(x, y) for _, x, y, _ in samples])

@@ -5,6 +5,7 @@ from dataclasses import dataclass
 from dynamic_drive.params import param
 
 CONTROL_MODES = ("thesis", "pid", "line", "listing")
+POSE_SOURCES = ("odom", "gnss")
 
 
 @dataclass(frozen=True)
@@ -25,8 +26,8 @@ class ControlConfig:
     distance: float = param(0.0, "stop with a zero Twist after travelling this far along the line, m; "
                                  "0 = unlimited", 0.0)
     rate: float = param(50.0, "control rate, Hz (rospy.Timer)", 0.0, 1000.0, min_exclusive=True)
-    sensor_timeout: float = param(0.2, "zero Twist when euler_angles (or odom in line mode) is older than this, s",
-                                  0.0, 60.0, min_exclusive=True)
+    sensor_timeout: float = param(0.2, "zero Twist when euler_angles (or, in line mode, odom or the last accepted "
+                                       "fix) is older than this, s", 0.0, 60.0, min_exclusive=True)
     kp: float = param(1.5, "pid mode: proportional gain, (rad/s)/rad", 0.0, 100.0)
     ki: float = param(0.3, "pid mode: integral gain, (rad/s)/(rad s)", 0.0, 100.0)
     kd: float = param(0.05, "pid mode: derivative gain, (rad/s)/(rad/s)", 0.0, 100.0)
@@ -43,6 +44,10 @@ class ControlConfig:
                                    "silent, until the ~drive action or the ~enable service asks")
     stop_hold: float = param(0.5, "after every stop of a drive, publish zero Twists this long (s), then nothing",
                              0.0, 60.0)
+    pose_source: str = param("odom", "where line mode's position and every mode's distance come from: odom "
+                                     "(nav_msgs/Odometry on odom) or gnss (sensor_msgs/NavSatFix on fix, odometry "
+                                     "between fixes; its parameters: docs/pose_sources.md)", choices=POSE_SOURCES)
+
 
 
 # What dynamic_reconfigure may change while running (everything else needs a restart); cfg/Control2.cfg

@@ -16,13 +16,15 @@ from typing import Any, Mapping, Optional, Tuple
 from dynamic_drive import params
 from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
 from dynamic_drive.control.drive import AB, HEADING_NOW, DriveEnd, DriveLifecycle, DriveRequest, check_request
-from dynamic_drive.control.inputs import EULER_ANGLES, ODOM, LatestInputs
+from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
+from dynamic_drive.control.inputs import EULER_ANGLES, FIX, ODOM, LatestInputs
 from dynamic_drive.control.laws import LAWS, LawInputs, clamp, sign
 from dynamic_drive.control.states import (
     DISTANCE_REACHED,
     DRIVING,
     E_STOP,
     EULER_ANGLES_STALE,
+    GNSS_STALE,
     HOLDING,
     IDLE,
     NO_YAW_INITIAL,
@@ -54,13 +56,17 @@ class ControlOutput:
 class StraightLineController:
     """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
 
-    def __init__(self, config: Optional[ControlConfig] = None) -> None:
+    def __init__(self, config: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None) -> None:
         self.config = config if config is not None else ControlConfig()
+        self.gnss_config = gnss if gnss is not None else GnssPoseConfig()
         self.e_stop = False
         self.clock_jumps_back = 0
         self.inputs = LatestInputs()
         self.drive = DriveLifecycle(self.config.autostart)
         self.law = LAWS[self.config.mode]()
+        self.gnss = GnssPose(self.gnss_config) if self.config.pose_source == "gnss" else None
+        if self.gnss is not None:
+            self.inputs.arrived[FIX] = None
         self._yaw_initial: Optional[float] = None
         self._origin: Optional[Tuple[float, float]] = None
         self._line_direction: Optional[float] = None
@@ -97,20 +103,56 @@ class StraightLineController:
     def on_euler(self, roll: float, pitch: float, yaw: float, now: float) -> None:
         """Orientation (rad) from euler_angles, received at ``now`` (s)."""
         self.inputs.on_euler(roll, pitch, yaw, now)
+        if self.gnss is not None and is_finite(roll, pitch, yaw):
+            self.gnss.on_attitude(roll, pitch, yaw)
 
     def on_odom(self, x: float, y: float, now: float, yaw: Optional[float] = None) -> None:
         """Position (m) and, if known, heading (rad) in the odom frame. A drive's line is kept in the odom frame
         from the odom heading at its start; without a heading, odom is taken to share the IMU's yaw reference
         (ground truth, or an EKF fusing that IMU's absolute yaw)."""
         self.inputs.on_odom(x, y, now, yaw)
+        if self.gnss is not None and is_finite(x, y) and (yaw is None or is_finite(yaw)):
+            self.gnss.on_odom(now, x, y, yaw)
+
+    def on_fix(self, fix: FixInput, lever: Optional[Tuple[float, float, float]]) -> str:
+        """A GNSS fix (``~pose_source:=gnss``), with the antenna's mount in the base (m; None: no transform).
+        Returns why it was refused ("" when accepted; always refused without gnss)."""
+        if self.gnss is None:
+            return "pose_source is not gnss"
+        reason = self.gnss.on_fix(fix, lever)
+        if not reason:
+            self.inputs.arrived[FIX] = fix.arrival
+        return reason
+
+    def _position(self) -> Optional[Tuple[float, float]]:
+        """The robot's position (m) in the pose source's frame: odom's, or GNSS's local ENU."""
+        return self.inputs.odom_xy if self.gnss is None else self.gnss.position()
+
+    def on_gnss_fallback(self, now: float) -> bool:
+        """Whether a gnss drive is going on odometry alone now (no fresh fix, ~gnss_fallback odom)."""
+        return self.gnss is not None and not self._fresh(FIX, now) and self._position_fresh(now)
+
+    def _position_fresh(self, now: float) -> bool:
+        """Whether the position is current: fresh odometry; with gnss a fresh fix, or with ~gnss_fallback odom
+        fresh odometry after a fix."""
+        if self.gnss is None:
+            return self._fresh(ODOM, now)
+        if self._fresh(FIX, now):
+            return True
+        return (self.gnss_config.gnss_fallback == "odom" and self.gnss.position() is not None
+                and self._fresh(ODOM, now))
 
     def needed_inputs(self) -> Tuple[str, ...]:
-        """The inputs a drive needs fresh: orientation, and odometry in line mode."""
-        return (EULER_ANGLES, ODOM) if self.config.mode == "line" else (EULER_ANGLES,)
+        """The inputs a drive needs fresh: orientation, and in line mode the position (odometry or fixes)."""
+        if self.config.mode != "line":
+            return (EULER_ANGLES,)
+        return (EULER_ANGLES, ODOM if self.gnss is None else FIX)
 
     def stale_inputs(self, now: float) -> Tuple[str, ...]:
-        """The needed inputs that are not fresh at ``now`` (missing, older than ~sensor_timeout)."""
-        return tuple(name for name in self.needed_inputs() if not self._fresh(name, now))
+        """The needed inputs that are not fresh at ``now`` (missing, older than ~sensor_timeout; fixes: also
+        covered by ~gnss_fallback's odometry)."""
+        return tuple(name for name in self.needed_inputs()
+                     if not (self._position_fresh(now) if name == FIX else self._fresh(name, now)))
 
     def _fresh(self, name: str, now: float) -> bool:
         return self.inputs.fresh(name, now, self.config.sensor_timeout)
@@ -131,16 +173,20 @@ class StraightLineController:
             reason = "e_stop is on"
         if not reason and (inputs.euler is None or not self._fresh(EULER_ANGLES, now)):
             reason = "no fresh orientation from euler_angles"
-        odom_fresh = inputs.odom_xy is not None and self._fresh(ODOM, now)
+        position = self._position()
+        odom_fresh = position is not None and self._position_fresh(now)
         if not reason and request.line == AB and not odom_fresh:
-            reason = "an AB line needs fresh odometry"
+            reason = "an AB line needs a fresh position ({})".format(
+                "odometry" if self.gnss is None else "a GNSS fix")
         if reason:
             return reason
         assert inputs.euler is not None
         imu_yaw = inputs.euler[2]
         # The IMU's and odom's headings may have different references: the line's direction in odom is the odom
-        # heading now, turned as far as the requested heading is from the IMU's heading now.
-        offset = (imu_yaw - inputs.odom_yaw) if (odom_fresh and inputs.odom_yaw is not None) else 0.0
+        # heading now, turned as far as the requested heading is from the IMU's heading now. GNSS's frame is
+        # ENU, as the IMU's heading is taken to be.
+        offset = (imu_yaw - inputs.odom_yaw) if (odom_fresh and self.gnss is None and inputs.odom_yaw is not None) \
+            else 0.0
         if request.line == AB:
             direction = math.atan2(request.b[1] - request.a[1], request.b[0] - request.a[0])
             heading = direction + offset
@@ -153,7 +199,7 @@ class StraightLineController:
         if request.line == AB:
             self._origin = request.a
         elif odom_fresh:
-            self._origin = inputs.odom_xy
+            self._origin = position
         self.drive.begin(request)
         return ""
 
@@ -184,7 +230,7 @@ class StraightLineController:
     def _progress(self, now: float) -> Tuple[Optional[Tuple[float, float]], float, float]:
         """(the odom line frame, or None without fresh odom; distance along, m; lateral offset, m) of the drive
         now: from odometry where it is fresh (the lateral offset only in line mode), else dead-reckoned."""
-        frame = self._line_frame() if self._fresh(ODOM, now) else None
+        frame = self._line_frame() if self._position_fresh(now) else None
         distance = abs(frame[0]) if frame is not None else abs(self._distance_dr)
         lateral = frame[1] if (frame is not None and self.config.mode == "line") else self._lateral_dr
         return frame, distance, lateral
@@ -219,9 +265,10 @@ class StraightLineController:
 
     def _line_frame(self) -> Optional[Tuple[float, float]]:
         """(along, lateral) of the odom position in the line frame, m, or None without odom/origin."""
-        if self.inputs.odom_xy is None or self._origin is None or self._yaw_initial is None:
+        position = self._position()
+        if position is None or self._origin is None or self._yaw_initial is None:
             return None
-        x, y = self.inputs.odom_xy
+        x, y = position
         direction = self._yaw_initial if self._line_direction is None else self._line_direction
         start = (self._origin[0], self._origin[1], direction)
         return along_line(x, y, start), lateral_offset(x, y, start)
@@ -256,6 +303,9 @@ class StraightLineController:
             self.clock_jumps_back += 1
             self.inputs.forget_arrivals()
             self._last_step = None
+            if self.gnss is not None:   # its fixes' stamps went back too: a new frame from the next fix
+                self.gnss.reset()
+                self._origin = None
         dt = 0.0 if self._last_step is None else now - self._last_step
         if dt > MAX_STEP:
             dt = 0.0
@@ -268,8 +318,8 @@ class StraightLineController:
         if dt > 0.0 and self._last_linear != 0.0:
             self._lateral_dr += self._last_linear * math.sin(yaw_error) * dt
             self._distance_dr += self._last_linear * math.cos(yaw_error) * dt
-        if self._origin is None and self.inputs.odom_xy is not None and self._yaw_initial is not None:
-            self._origin = self.inputs.odom_xy
+        if self._origin is None and self._yaw_initial is not None:
+            self._origin = self._position()
         frame, distance, lateral = self._progress(now)
 
         reason = self._stop_reason(frame, distance, now)
@@ -299,7 +349,7 @@ class StraightLineController:
         if not self._fresh(EULER_ANGLES, now):
             return EULER_ANGLES_STALE
         if self.config.mode == "line" and frame is None:
-            return ODOM_STALE
+            return ODOM_STALE if self.gnss is None else GNSS_STALE
         if self._speed() == 0.0:
             return SPEED_ZERO
         return ""

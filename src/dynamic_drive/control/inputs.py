@@ -4,7 +4,7 @@ from typing import Dict, Optional, Tuple
 
 from dynamic_drive.geometry import is_finite
 
-EULER_ANGLES, ODOM = "euler_angles", "odom"   # the inputs, by the topic they come on
+EULER_ANGLES, ODOM, FIX = "euler_angles", "odom", "fix"   # the inputs, by the topic they come on
 
 
 class LatestInputs:
@@ -14,7 +14,7 @@ class LatestInputs:
         self.euler: Optional[Tuple[float, float, float]] = None   # (roll, pitch, yaw), rad
         self.odom_xy: Optional[Tuple[float, float]] = None         # m, odom frame
         self.odom_yaw: Optional[float] = None                      # rad, odom frame, if odometry has one
-        self.arrived: Dict[str, Optional[float]] = {EULER_ANGLES: None, ODOM: None}   # s
+        self.arrived: Dict[str, Optional[float]] = {EULER_ANGLES: None, ODOM: None}   # s (FIX: with gnss)
         self.rejected = 0
 
     def on_euler(self, roll: float, pitch: float, yaw: float, now: float) -> None:

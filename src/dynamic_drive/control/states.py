@@ -20,12 +20,13 @@ E_STOP = "e_stop"
 NO_YAW_INITIAL = "no_yaw_initial"
 EULER_ANGLES_STALE = "euler_angles_stale"
 ODOM_STALE = "odom_stale"
+GNSS_STALE = "gnss_stale"    # pose_source gnss: no accepted fix for sensor_timeout
 SPEED_ZERO = "speed_zero"
 CANCELLED = "cancelled"      # the goal was cancelled
 DISABLED = "disabled"        # ~enable false
 PREEMPTED = "preempted"      # a new goal or ~enable replaced it
-STOP_REASONS = (DISTANCE_REACHED, E_STOP, NO_YAW_INITIAL, EULER_ANGLES_STALE, ODOM_STALE, SPEED_ZERO, CANCELLED,
-                DISABLED, PREEMPTED)
+STOP_REASONS = (DISTANCE_REACHED, E_STOP, NO_YAW_INITIAL, EULER_ANGLES_STALE, ODOM_STALE, GNSS_STALE, SPEED_ZERO,
+                CANCELLED, DISABLED, PREEMPTED)
 
 # A drive's states: IDLE (none; silent), DRIVING, HOLDING (zero Twists for ~stop_hold after a stop). With
 # ~autostart the controller is always DRIVING.

@@ -1,8 +1,9 @@
 """``control2`` node: straight-line control (thesis Annex B, cleaned up, and better modes).
 
 Subscribes ``euler_angles`` (dynamic_drive/EulerAngles), ``yaw_initial`` (std_msgs/Float64), ``odom``
-(nav_msgs/Odometry: line mode's line, the distance) and ``e_stop`` (std_msgs/Bool). Idle and silent until asked
-to drive: action ``~drive`` (dynamic_drive/DriveStraight), service ``~enable`` (std_srvs/SetBool), or
+(nav_msgs/Odometry: line mode's line, the distance), ``e_stop`` (std_msgs/Bool); with ``~pose_source:=gnss``
+also ``fix`` (sensor_msgs/NavSatFix) and ``/tf_static`` (the antenna's mount in ``~base_frame``). Idle and
+silent until asked to drive: action ``~drive`` (dynamic_drive/DriveStraight), service ``~enable`` (std_srvs/SetBool), or
 ``~autostart``. While driving it publishes ``cmd_vel`` (geometry_msgs/Twist) and ``~state``
 (dynamic_drive/ControllerState) on a rospy.Timer at ``~rate``; after every stop, zero Twists for
 ``~stop_hold``, then nothing. For rviz, in odometry's frame: ``~line`` (visualization_msgs/Marker, latched: the
@@ -12,7 +13,7 @@ in :mod:`dynamic_drive.control`.
 """
 import math
 import threading
-from typing import Optional
+from typing import List, Optional
 
 import roslib.launcher
 import rospy
@@ -28,16 +29,20 @@ import diagnostic_updater
 from dynamic_reconfigure.server import Server as ReconfigureServer  # after the lines above
 from geometry_msgs.msg import Point, PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
+from sensor_msgs.msg import NavSatFix
 from std_msgs.msg import Bool, Float64
 from std_srvs.srv import SetBool, SetBoolRequest, SetBoolResponse
+from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
 from dynamic_drive.cfg import Control2Config
 from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
 from dynamic_drive.control.controller import ControlOutput, StraightLineController
 from dynamic_drive.control.drive import DriveRequest
+from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
 from dynamic_drive.control.states import CANCELLED, DISABLED, DRIVING, HOLDING, IDLE, PREEMPTED
+from dynamic_drive.frames import MountConfig, StaticFrames
 from dynamic_drive.geometry import yaw_from_quaternion
 from dynamic_drive.markers import PathDecimator, line_points
 from dynamic_drive.msg import (
@@ -60,7 +65,9 @@ from dynamic_drive.nodes.common import (
 from dynamic_drive.params import ParameterError
 from dynamic_drive.simulation.pacing import LockstepConfig
 
-CONFIGS = (ControlConfig, PublishConfig, LockstepConfig)   # every ~parameter of the node, in table order
+# every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
+GNSS_CONFIGS = (GnssPoseConfig, MountConfig)
+CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (PublishConfig, LockstepConfig)
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
@@ -69,7 +76,7 @@ class Control2Node:
     under one lock."""
 
     def __init__(self) -> None:
-        self.core = StraightLineController(load_config(ControlConfig))
+        self.core = StraightLineController(load_config(ControlConfig), load_config(GnssPoseConfig))
         self.lock = threading.Lock()
         self.last_stop_reason = ""
         self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
@@ -93,6 +100,12 @@ class Control2Node:
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("e_stop", Bool, self._on_e_stop, queue_size=1)
+        self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
+        self.frames = StaticFrames()
+        self.pending_fixes: List[FixInput] = []   # lockstep: fixes waiting for the tick after their arrival
+        if cfg.pose_source == "gnss":
+            rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=5, tcp_nodelay=True)
+            rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
         self.reconfigure = ReconfigureServer(Control2Config, self._on_reconfigure)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("control2")
@@ -141,6 +154,41 @@ class Control2Node:
                 self.path_changed = True
         if self.lockstep is not None:
             self.lockstep.heard(ODOM, now)
+
+    def _on_tf_static(self, msg: TFMessage) -> None:
+        with self.lock:
+            for transform in msg.transforms:
+                t, r = transform.transform.translation, transform.transform.rotation
+                self.frames.add(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w),
+                                (t.x, t.y, t.z))
+
+    def _on_fix(self, msg: NavSatFix) -> None:
+        # A fix's arrival: now; in lockstep the sim time it was published at (the clock's, as the node has no
+        # stamp of its arrival), and it is taken at the first tick after it, whichever thread runs first.
+        now = rospy.get_time()
+        covariance = msg.position_covariance
+        fix = FixInput(msg.header.stamp.to_sec(), now, msg.header.frame_id, msg.status.status, msg.latitude,
+                       msg.longitude, msg.altitude, covariance[0], covariance[4], msg.position_covariance_type)
+        with self.lock:
+            if self.lockstep is not None:
+                self.pending_fixes.append(fix)
+                return
+            reason = self._take_fix(fix)
+        self._warn_refused(reason)
+
+    def _take_fix(self, fix: FixInput) -> str:
+        """Hand a fix to the core with its antenna's mount (under the lock); why it was refused."""
+        frame = fix.frame.lstrip("/")
+        lever = (0.0, 0.0, 0.0) if frame == self.base_frame else (
+            self.frames.position(self.base_frame, frame) if frame else None)
+        return self.core.on_fix(fix, lever)
+
+    @staticmethod
+    def _warn_refused(reason: str) -> None:
+        if reason:
+            rospy.logwarn_throttle(WARN_PERIOD, "control2: GNSS fix refused (%s)%s", reason,
+                                   "; publish navsat_link's mount on /tf_static or set ~base_frame"
+                                   if reason == "no_transform" else "")
 
     def _on_e_stop(self, msg: Bool) -> None:
         with self.lock:
@@ -215,6 +263,9 @@ class Control2Node:
         if self.lockstep is not None:
             self.lockstep.wait(now, (EULER_ANGLES, ODOM))
         with self.lock:
+            due = [fix for fix in self.pending_fixes if fix.arrival < now]
+            self.pending_fixes = [fix for fix in self.pending_fixes if fix.arrival >= now]
+            refused = [self._take_fix(fix) for fix in due]
             out = self.core.step(now)
             rejected = self.core.rejected_inputs
             end = self.core.take_end()
@@ -246,6 +297,8 @@ class Control2Node:
         self.last_stop_reason = out.stop_reason
         if rejected:
             rospy.logwarn_throttle(WARN_PERIOD, "control2: ignored %d inputs with NaN/inf", rejected)
+        for reason in refused:
+            self._warn_refused(reason)
 
     def _publish(self, out: ControlOutput) -> None:
         twist = Twist()
@@ -299,9 +352,11 @@ class Control2Node:
     def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
         now = rospy.get_time()
         with self.lock:
-            core, cfg, goal = self.core, self.core.config, self.goal
+            core, cfg, goal, gnss = self.core, self.core.config, self.goal, self.core.gnss
             ages = core.inputs.ages(now)
             stale = core.stale_inputs(now)
+            on_fallback = core.on_gnss_fallback(now)
+            gnss_counts = (gnss.accepted, dict(gnss.refused), gnss.last_sigma, gnss.last_status) if gnss else None
             state, reason = core.state, self.last_stop_reason
         level = diagnostic_msgs.msg.DiagnosticStatus
         if state == DRIVING and stale:
@@ -318,6 +373,16 @@ class Control2Node:
         for name, age in ages.items():
             stat.add("{} age (s)".format(name), "never" if age is None else "{:.3f}".format(age))
         stat.add("sensor_timeout (s)", str(cfg.sensor_timeout))
+        stat.add("pose source", cfg.pose_source)
+        if gnss_counts is not None:
+            accepted, refused, sigma, status = gnss_counts
+            stat.add("gnss fixes accepted", str(accepted))
+            for why, count in refused.items():
+                stat.add("gnss fixes refused: " + why, str(count))
+            stat.add("gnss sigma (m)", "none" if sigma is None else "{:.3f}".format(sigma))
+            stat.add("gnss status", "none" if status is None else str(status))
+            if state == DRIVING and on_fallback:
+                stat.summary(level.WARN, "driving on odometry from the last fix (~gnss_fallback odom)")
         return stat
 
     def _on_shutdown(self) -> None:

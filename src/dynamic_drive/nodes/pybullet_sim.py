@@ -1,9 +1,11 @@
 """``pybullet_sim`` node: the Gazebo + Husky stand-in. Owns ``/clock``; launch everything with use_sim_time.
 
 Publishes (relative names, as the real Husky's): ``imu/data`` (sensor_msgs/Imu), ``odometry/ground_truth``
-and ``husky_velocity_controller/odom`` (nav_msgs/Odometry), ``navsat/fix`` (sensor_msgs/NavSatFix), ``/tf``
-(world -> odom, so that world -> base_link is the true pose, and odom -> base_link from wheel odometry),
-``/tf_static`` (base_link -> imu_link and navsat_link, latched), ``/clock``; for rviz, ``~terrain``
+(for evaluation only: no robot has it), ``husky_velocity_controller/odom`` (wheel odometry) and
+``odometry/filtered`` (the Husky's EKF, :mod:`~dynamic_drive.simulation.fused_odometry`) (nav_msgs/Odometry),
+``navsat/fix`` (sensor_msgs/NavSatFix, ``~gnss``'s receiver at the antenna: :mod:`~dynamic_drive.simulation.gnss`),
+``/tf`` (world -> odom, so that world -> base_link is the true pose, and odom -> base_link from
+odometry/filtered), ``/tf_static`` (base_link -> imu_link and navsat_link, latched), ``/clock``; for rviz, ``~terrain``
 (visualization_msgs/Marker, latched, frame world: the ground the robot collides with, built when first
 subscribed);
 ``~start_pose`` (geometry_msgs/PoseStamped, latched).
@@ -14,7 +16,6 @@ The stepping loop below is the clock source of the whole graph (nothing can wait
 ``~real_time_factor`` > 0 it sleeps on the wall clock to pace itself, with 0 it runs flat out.
 """
 import math
-import random
 import struct
 import sys
 import threading
@@ -32,12 +33,14 @@ from visualization_msgs.msg import Marker
 
 from dynamic_drive.files import atomic_write
 from dynamic_drive.frames import odom_in_world
+from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.markers import terrain_triangles
 from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
+from dynamic_drive.simulation.fused_odometry import FusedOdometry
+from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
 from dynamic_drive.simulation.pacing import InputPacer, LockstepConfig, PacingConfig, TickCounter
-from dynamic_drive.simulation.sensors import navsat_from_xyz
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
@@ -48,8 +51,8 @@ class SimOutputConfig:
 
     imu_rate: float = param(50.0, "imu/data rate, Hz", 0.0, 2000.0, min_exclusive=True)
     odom_rate: float = param(50.0, "odometry and tf rate, Hz", 0.0, 2000.0, min_exclusive=True)
-    navsat_rate: float = param(5.0, "navsat/fix rate, Hz", 0.0, 100.0, min_exclusive=True)
-    navsat_noise: float = param(0.0, "navsat/fix horizontal noise, m (1 sigma)", 0.0, 100.0)
+    gnss: str = param("rtk", "navsat/fix's receiver (docs/pose_sources.md): rtk, float or sps (a u-blox F9P's "
+                             "solutions), none: no navsat/fix", choices=GNSS_CHOICES)
     odom_frame: str = param("odom", "frame of the odometry and tf parent")
     base_frame: str = param("base_link", "robot frame")
     imu_frame: str = param("imu_link", "frame_id of imu/data")
@@ -76,7 +79,8 @@ class _OnSubscribe(rospy.SubscribeListener):
 
 
 PUBLISHED_TOPICS = {"/clock": Clock, "imu/data": Imu, "odometry/ground_truth": Odometry,
-                    "husky_velocity_controller/odom": Odometry, "navsat/fix": NavSatFix, "/tf": TFMessage}
+                    "husky_velocity_controller/odom": Odometry, "odometry/filtered": Odometry,
+                    "navsat/fix": NavSatFix, "/tf": TFMessage}
 
 
 def _parse_wanted_subscribers(text: str) -> Dict[str, int]:
@@ -135,6 +139,7 @@ class PybulletSimNode:
         self.clock_pub, self.imu_pub = self.publishers["/clock"], self.publishers["imu/data"]
         self.truth_pub = self.publishers["odometry/ground_truth"]
         self.wheel_odom_pub = self.publishers["husky_velocity_controller/odom"]
+        self.filtered_pub = self.publishers["odometry/filtered"]
         self.navsat_pub, self.tf_pub = self.publishers["navsat/fix"], self.publishers["/tf"]
         self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
         self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
@@ -157,7 +162,11 @@ class PybulletSimNode:
             rospy.Subscriber(topic, rospy.AnyMsg, self._on_sync_message, callback_args=topic, queue_size=1,
                              tcp_nodelay=True)
         rospy.on_shutdown(self._on_shutdown)
-        self.rng_navsat = random.Random(config.seed + 2)
+        self.gnss = (None if self.outputs.gnss == "none" else
+                     GnssReceiver(RECEIVERS[self.outputs.gnss], LocalEnu(*WORLD_DATUM), seed=config.seed + 2))
+        self.fixes: List[Fix] = []   # measured, not yet arrived (the receiver's latency)
+        self.fused = FusedOdometry()
+        self.imu_heading = (0.0, 0.0)   # the last published IMU message's yaw (rad) and yaw rate (rad/s)
         self._publish_start_pose()
         loc = self.sim.location
         rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", config.robot,
@@ -289,10 +298,10 @@ class PybulletSimNode:
 
     def _publish_mounts(self) -> None:
         """/tf_static (latched): the IMU's mount on the robot, fixed and unrotated (what euler_angles needs to
-        turn an imu_link orientation into base_link's), and the navsat antenna's (its fix is the base's
-        position, so at the base's origin)."""
+        turn an imu_link orientation into base_link's), and the GNSS antenna's (its lever arm, for control2)."""
         mounts = []
-        for child, xyz in ((self.outputs.imu_frame, self.sim.robot.imu_xyz), ("navsat_link", (0.0, 0.0, 0.0))):
+        robot = self.sim.robot
+        for child, xyz in ((self.outputs.imu_frame, robot.imu_xyz), ("navsat_link", robot.antenna_xyz)):
             mount = TransformStamped()
             mount.header.stamp = rospy.Time(0)
             mount.header.frame_id, mount.child_frame_id = self.outputs.base_frame, child
@@ -336,7 +345,8 @@ class PybulletSimNode:
         # Each stream is due at the first step at or past each of its periods, counted in whole nanoseconds as
         # /clock carries time (TickCounter): the lockstep node counts its ticks the same way.
         due = {"clock": TickCounter(pacing.clock_rate), "imu": TickCounter(out.imu_rate),
-               "odom": TickCounter(out.odom_rate), "navsat": TickCounter(out.navsat_rate)}
+               "odom": TickCounter(out.odom_rate),
+               "navsat": TickCounter(self.gnss.receiver.rate if self.gnss is not None else 1.0)}
         rtf = pacing.real_time_factor
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
@@ -369,13 +379,16 @@ class PybulletSimNode:
                 self._publish_imu(now)
             if due["odom"].due(now_ns):
                 self._publish_odometry(now)
+            if self.gnss is not None:
+                if due["navsat"].due(now_ns):
+                    self._measure_fix(now)
+                if self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
+                    self._publish_fixes(now)
             if lockstep:
                 if ticks.due(now_ns):
                     self._lockstep_tick(now, published_imu)
                 elif clock_due:
                     self.clock_pub.publish(Clock(clock=_ros_time(now)))
-            if due["navsat"].due(now_ns):
-                self._publish_navsat(now)
             if pacing.duration and now >= pacing.duration:
                 rospy.loginfo("pybullet_sim: duration %.1f s reached", pacing.duration)
                 break
@@ -416,7 +429,10 @@ class PybulletSimNode:
                 handle.write(",".join(repr(v) for v in row) + "\n")
 
     def _publish_imu(self, now: float) -> None:
-        self.imu_pub.publish(self._imu_message(now))
+        msg = self._imu_message(now)
+        o = msg.orientation
+        self.imu_heading = (yaw_from_quaternion(o.x, o.y, o.z, o.w), msg.angular_velocity.z)
+        self.imu_pub.publish(msg)
 
     def _imu_message(self, now: float) -> Imu:
         reading = self.sim.imu()
@@ -455,8 +471,9 @@ class PybulletSimNode:
         t.linear.x, t.linear.y, t.linear.z = rotate(inverse, (vx, vy, vz))
         t.angular.x, t.angular.y, t.angular.z = rotate(inverse, (wx, wy, wz))
         self.truth_pub.publish(truth)
-        if not (self.wheel_odom_pub.get_num_connections() or self.tf_pub.get_num_connections()):
-            return   # nobody listens (the campaign's graph): building the messages costs the stepping loop
+        if not (self.wheel_odom_pub.get_num_connections() or self.tf_pub.get_num_connections()
+                or self.filtered_pub.get_num_connections()):
+            return   # nobody listens (the campaign's graph without them): building the messages costs the loop
 
         odom = sim.odometry
         wheel = self._odometry(now, base)
@@ -468,34 +485,52 @@ class PybulletSimNode:
         wheel.pose.covariance[35] = 1e-2
         self.wheel_odom_pub.publish(wheel)
 
+        fused = self.fused.update(now, (odom.x, odom.y, odom.yaw), self.imu_heading[0], odom.linear,
+                                  self.imu_heading[1])
+        filtered = self._odometry(now, base)
+        fp = filtered.pose.pose
+        fp.position.x, fp.position.y = fused.x, fused.y
+        fp.orientation.z, fp.orientation.w = math.sin(fused.yaw / 2.0), math.cos(fused.yaw / 2.0)
+        filtered.twist.twist.linear.x, filtered.twist.twist.angular.z = fused.linear, fused.angular
+        filtered.pose.covariance[0], filtered.pose.covariance[7], filtered.pose.covariance[35] = fused.variances
+        self.filtered_pub.publish(filtered)
+
+        # odom -> base_link from odometry/filtered (robot_localization publishes it on a Husky), world -> odom:
+        # the localisation the robot does not have, from ground truth (REP-105).
         transform = TransformStamped()
-        transform.header = wheel.header
+        transform.header = filtered.header
         transform.child_frame_id = base
-        transform.transform.translation.x, transform.transform.translation.y = odom.x, odom.y
-        transform.transform.rotation = wp.orientation
-        # world -> odom: the localisation the robot does not have, from ground truth (REP-105).
+        transform.transform.translation.x, transform.transform.translation.y = fused.x, fused.y
+        transform.transform.rotation = fp.orientation
         localisation = TransformStamped()
-        localisation.header.stamp, localisation.header.frame_id = wheel.header.stamp, "world"
+        localisation.header.stamp, localisation.header.frame_id = filtered.header.stamp, "world"
         localisation.child_frame_id = self.outputs.odom_frame
-        (tx, ty, tz), (qx, qy, qz, qw) = odom_in_world((x, y, z), q, odom.x, odom.y, odom.yaw)
+        (tx, ty, tz), (qx, qy, qz, qw) = odom_in_world((x, y, z), q, fused.x, fused.y, fused.yaw)
         lt, lq = localisation.transform.translation, localisation.transform.rotation
         lt.x, lt.y, lt.z, lq.x, lq.y, lq.z, lq.w = tx, ty, tz, qx, qy, qz, qw
         self.tf_pub.publish(TFMessage([localisation, transform]))
 
-    def _publish_navsat(self, now: float) -> None:
-        (x, y, z), _ = self.sim.pose()
-        sigma = self.outputs.navsat_noise
-        if sigma > 0.0:
-            x += self.rng_navsat.gauss(0.0, sigma)
-            y += self.rng_navsat.gauss(0.0, sigma)
-        msg = NavSatFix()
-        msg.header.stamp, msg.header.frame_id = _ros_time(now), "navsat_link"
-        msg.status.status, msg.status.service = NavSatStatus.STATUS_FIX, NavSatStatus.SERVICE_GPS
-        msg.latitude, msg.longitude, msg.altitude = navsat_from_xyz(x, y, z)
-        variance = max(sigma, 0.01) ** 2
-        msg.position_covariance = [variance, 0, 0, 0, variance, 0, 0, 0, 4 * variance]
-        msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
-        self.navsat_pub.publish(msg)
+    def _measure_fix(self, now: float) -> None:
+        """The receiver's fix of this instant, from the antenna's true position (it moves with roll and pitch),
+        kept until its latency has passed."""
+        (x, y, z), q = self.sim.pose()
+        arm = rotate(q, self.sim.robot.antenna_xyz)
+        assert self.gnss is not None
+        self.fixes.append(self.gnss.measure(now, x + arm[0], y + arm[1], z + arm[2]))
+
+    def _publish_fixes(self, now: float) -> None:
+        """navsat/fix: each fix whose latency has passed, stamped with the instant it measured, as a receiver's
+        driver stamps it."""
+        while self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
+            fix = self.fixes.pop(0)
+            msg = NavSatFix()
+            msg.header.stamp, msg.header.frame_id = _ros_time(fix.stamp), "navsat_link"
+            msg.status.status, msg.status.service = fix.status, NavSatStatus.SERVICE_GPS
+            msg.latitude, msg.longitude, msg.altitude = fix.latitude, fix.longitude, fix.altitude
+            east, north, up = fix.variances
+            msg.position_covariance = [east, 0.0, 0.0, 0.0, north, 0.0, 0.0, 0.0, up]
+            msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
+            self.navsat_pub.publish(msg)
 
 
 def main() -> None:

@@ -73,6 +73,8 @@ class RobotSpec:
     # rad/s of yaw rate from a speed-independent difference between the tracks; fitted, where a robot drifts
     # in the thesis without anything in its description to say why (docs/simulator.md)
     track_bias: float = 0.0
+    # navsat_link (the GNSS antenna) in base_link, m; the origin where the description mounts none.
+    antenna_xyz: Tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     @property
     def total_mass(self) -> float:
@@ -90,6 +92,10 @@ class RobotSpec:
 # husky_description's base_link is the middle of the bottom plate, its wheel axles 0.03282 m above it; ours is at
 # the axle height. turtlebot3's base_link is 0.010 m above base_footprint, its axles 0.023 m above that.
 HUSKY_AXLE = 0.03282
+# The GNSS antenna on Husky's 510 mm sensor arch (husky_description accessories/sensor_arch.urdf.xacro: the
+# arch's mount 0.51 m above its base), standing on the top plate (decorations.urdf.xacro: top_plate_joint at
+# 0.0812 0 0.245 from the description's base_link, which is HUSKY_AXLE below ours).
+HUSKY_ANTENNA = (0.0812, 0.0, 0.245 + 0.51 - HUSKY_AXLE)
 TURTLEBOT3_AXLE = 0.023
 
 ROBOTS: Dict[str, RobotSpec] = {
@@ -105,7 +111,7 @@ ROBOTS: Dict[str, RobotSpec] = {
         wheel_separation=0.5708, wheel_separation_multiplier=1.875, imu_xyz=(0.19, 0.0, 0.149),
         max_wheel_torque=math.inf, imu=HUSKY_IMU, chassis_com=(-0.00065, -0.085, 0.062 - HUSKY_AXLE),
         chassis_inertia=(0.6022, -0.02364, -0.1197, 1.7386, -0.001544, 2.0296), friction=1.0, wheel_kp=1e7,
-        wheel_kd=1.0),
+        wheel_kd=1.0, antenna_xyz=HUSKY_ANTENNA),
     # turtlebot3_description (urdf/turtlebot3_waffle_pi.urdf.xacro and .gazebo.xacro): base 1.3729 kg with the
     # LDS 0.114 kg, box 0.266 x 0.266 x 0.094 m centred 0.064 m behind base_link; wheels 0.0285 kg, r 0.033 m,
     # 0.018 m wide, 0.287 m apart (gazebo_ros_diff_drive: no multiplier, wheel acceleration 1 m/s^2, torque
@@ -127,12 +133,14 @@ ROBOTS: Dict[str, RobotSpec] = {
         casters=((-0.177, 0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045), (-0.177, -0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045)),
         friction=0.1, wheel_kp=5e5, wheel_kd=10.0, base_friction=0.1, base_kp=1e6, base_kd=100.0,
         cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
-    # Not from a description (none is published): the Husky's contacts and IMU, the machine's own drive.
+    # Not from a description (none is published): the Husky's contacts and IMU, the machine's own drive, and
+    # an antenna on a 1 m mast above base_link.
     "tracked": RobotSpec(
         name="tracked", chassis_size=(1.86, 0.95, 0.75), chassis_offset_z=0.30, chassis_mass=763.0,
         wheel_radius=0.15, wheel_width=0.30, wheel_mass=8.0, wheel_x=(0.72, 0.48, 0.24, 0.0, -0.24, -0.48, -0.72),
         wheel_separation=1.27, wheel_separation_multiplier=1.5, imu_xyz=(0.0, 0.0, 0.45),
-        max_wheel_torque=350.0, imu=HUSKY_IMU, max_linear=1.6, max_angular=1.0, wheel_kp=1e7),
+        max_wheel_torque=350.0, imu=HUSKY_IMU, max_linear=1.6, max_angular=1.0, wheel_kp=1e7,
+        antenna_xyz=(0.0, 0.0, 1.0)),
 }
 
 

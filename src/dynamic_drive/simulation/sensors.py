@@ -155,16 +155,3 @@ class ImuModel:
             angular_velocity_covariance=_diagonal([max(n.rate_noise, 1e-9) ** 2] * 3),
             linear_acceleration_covariance=_diagonal([max(n.accel_noise, 1e-9) ** 2] * 3),
         )
-
-
-# GNSS: a local tangent plane around a datum (Coimbra, where the thesis was written), WGS-84 sphere radius.
-EARTH_RADIUS = 6378137.0
-DATUM = (40.2069, -8.4254, 60.0)   # latitude deg, longitude deg, altitude m
-
-
-def navsat_from_xyz(x: float, y: float, z: float, datum: Tuple[float, float, float] = DATUM) -> Vec:
-    """(latitude deg, longitude deg, altitude m) of ENU (x east, y north, z up) m around ``datum``."""
-    lat0, lon0, alt0 = datum
-    lat = lat0 + math.degrees(y / EARTH_RADIUS)
-    lon = lon0 + math.degrees(x / (EARTH_RADIUS * math.cos(math.radians(lat0))))
-    return lat, lon, alt0 + z

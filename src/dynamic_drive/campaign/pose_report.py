@@ -1,0 +1,122 @@
+"""line mode's accuracy by pose source (``experiments --poses``): pose_sources.md and pose_sources.png of a
+campaign. ROS-free (matplotlib, no display needed).
+
+Every figure is of the base's true position (ground truth) against the run's line, whatever the controller was
+fed; the pose source is what control2 was given (campaign.grid.POSE_SOURCES)."""
+import os
+from typing import Dict, List, Optional, Sequence, Tuple
+
+from dynamic_drive.campaign.grid import POSE_SOURCES
+from dynamic_drive.campaign.results import RunSummary
+from dynamic_drive.campaign.runner import SHORT_OF_DISTANCE, SHORT_RUN
+from dynamic_drive.files import atomic_path, atomic_write
+
+# The targets of issue 27, checked in pose_sources.md: RTK with tilt correction, final lateral offset, m.
+RTK_TARGET = 0.10
+RTK_STRETCH = 0.05
+RTK_TARGET_LOCATIONS = ("location3", "location4")
+LABELS = {"odom": "EKF odometry (odometry/filtered)", "gnss-rtk": "GNSS RTK, tilt corrected",
+          "gnss-rtk-untilted": "GNSS RTK, no tilt correction", "gnss-float": "GNSS RTK float, tilt corrected",
+          "gnss-sps": "GNSS SPS, tilt corrected", "ground_truth": "ground truth (no robot has it)"}
+
+
+def pose_runs(runs: Sequence[RunSummary]) -> List[RunSummary]:
+    """The control2 runs of a campaign that ran more than one pose source (none otherwise)."""
+    controlled = [r for r in runs if r.pose_source and not r.sweep]
+    return controlled if len({r.pose_source for r in controlled}) > 1 else []
+
+
+def _cells(runs: Sequence[RunSummary]) -> Dict[Tuple[str, str], RunSummary]:
+    return {(r.location, r.pose_source): r for r in runs}
+
+
+def pose_markdown(runs: Sequence[RunSummary]) -> str:
+    """Per location and pose source: final, largest and RMS lateral offset of the base from its line (m), and
+    the RTK target's verdict."""
+    cells = _cells(runs)
+    locations = sorted({r.location for r in runs})
+    sources = [s for s in POSE_SOURCES if any(r.pose_source == s for r in runs)]
+    lines = ["| location | pose source | mode | speed m/s | final lateral m | largest lateral m | RMS lateral m |",
+             "|---|---|---|---|---|---|---|"]
+    failed, short = [], False
+    for location in locations:
+        for source in sources:
+            run = cells.get((location, source))
+            if run is None:
+                continue
+            # control2 ends a drive at its distance as its pose source measures it: where that is short of the
+            # true distance the simulator ran on to its cap. The run is still one of line mode on that source.
+            stopped_short = run.error.startswith(SHORT_RUN)
+            if run.error and not stopped_short:
+                failed.append("{} {}: {}".format(location, source, run.error))
+                continue
+            short = short or stopped_short
+            lines.append("| {} | {}{} | {} | {:g} | {:+.3f} | {:.3f} | {:.3f} |".format(
+                location, LABELS.get(source, source), " (a)" if stopped_short else "", run.mode, abs(run.speed),
+                run.final_lateral_m, run.max_lateral_m, run.rms_lateral_m))
+    verdicts = []
+    for location in RTK_TARGET_LOCATIONS:
+        run = cells.get((location, "gnss-rtk"))
+        if run is None or run.error:
+            verdicts.append("{}: no RTK run".format(location))
+            continue
+        final = abs(run.final_lateral_m)
+        verdict = ("met, stretch met" if final <= RTK_STRETCH else "met" if final <= RTK_TARGET else "NOT met")
+        verdicts.append("{}: |final| {:.3f} m, target {:.2f} m (stretch {:.2f}): {}".format(
+            location, final, RTK_TARGET, RTK_STRETCH, verdict))
+    out = "\n".join(lines) + "\n"
+    if short:
+        out += ("\n(a) ended its drive short of the true distance, by more than {} m: the distance its pose source "
+                "measured along the line reached the drive's first (the simulator then ran on to its sim-time "
+                "cap); its figures are where it stopped.\n".format(SHORT_OF_DISTANCE))
+    out += "\nRTK with tilt correction against the target: " + "; ".join(verdicts) + ".\n"
+    if failed:
+        out += "\nFailed runs, not in the table: " + "; ".join(failed) + "\n"
+    return out
+
+
+def plot_pose_sources(runs: Sequence[RunSummary], path: str) -> None:
+    """Final and largest lateral offset by pose source, a panel per location."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cells = _cells(runs)
+    locations = sorted({r.location for r in runs})
+    sources = [s for s in POSE_SOURCES if any(r.pose_source == s for r in runs)]
+    figure, axes = plt.subplots(1, len(locations), figsize=(4.2 * len(locations), 4.0), sharey=True, squeeze=False)
+    for axis, location in zip(axes[0], locations):
+        finals: List[float] = []
+        largest: List[float] = []
+        for source in sources:
+            run: Optional[RunSummary] = cells.get((location, source))
+            ok = run is not None and not run.error
+            finals.append(abs(run.final_lateral_m) if ok and run is not None else 0.0)
+            largest.append(run.max_lateral_m if ok and run is not None else 0.0)
+        positions = range(len(sources))
+        axis.bar([p - 0.2 for p in positions], largest, 0.4, label="largest", color="tab:gray")
+        axis.bar([p + 0.2 for p in positions], finals, 0.4, label="|final|", color="tab:purple")
+        axis.axhline(RTK_TARGET, color="tab:red", lw=0.8, ls="--", label="RTK target")
+        axis.set_xticks(list(positions))
+        axis.set_xticklabels([s.replace("gnss-", "") for s in sources], rotation=35, fontsize=8)
+        axis.set_yscale("log")
+        axis.set_title("{}: line mode, lateral offset of the base".format(location), fontsize=9)
+        axis.grid(alpha=0.3, axis="y")
+    axes[0][0].set_ylabel("m (ground truth against the run's line)")
+    axes[0][0].legend(fontsize=7)
+    figure.tight_layout()
+    with atomic_path(path) as partial:
+        figure.savefig(partial, dpi=90)
+    plt.close(figure)
+
+
+def write_pose_report(runs: Sequence[RunSummary], out_dir: str, header: str) -> bool:
+    """pose_sources.md and .png in ``out_dir`` when ``runs`` compare pose sources; whether it wrote them."""
+    chosen = pose_runs(runs)
+    if not chosen:
+        return False
+    with atomic_write(os.path.join(out_dir, "pose_sources.md")) as handle:
+        handle.write("# line mode by pose source: {}\n\n{}".format(header, pose_markdown(chosen)))
+    plot_pose_sources(chosen, os.path.join(out_dir, "pose_sources.png"))
+    return True
+

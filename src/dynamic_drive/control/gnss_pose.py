@@ -1,0 +1,207 @@
+"""control2's GNSS pose source (``~pose_source:=gnss``): the base's position in a local ENU frame from the fixes
+of an antenna on a mast, with odometry between fixes. ROS-free; time (s) is passed in.
+
+- The frame: east-north-up (m) about the first accepted fix (:mod:`dynamic_drive.geodesy`, WGS84).
+- The lever arm: the antenna sits at ``lever`` (m, navsat_link in base_link, from TF); the base is the antenna
+  minus that arm turned by the attitude at the fix (roll, pitch, yaw from euler_angles). With tilt correction
+  off only the yaw turns it: on a slope the mast's lean stays in the position (what an uncorrected receiver
+  on a mast reports).
+- The heading: euler_angles' yaw is taken as ENU-referenced (REP-145; navsat_transform_node assumes the same).
+- Between fixes, and for the latency of each fix, odometry's displacement since the fix's stamp (turned from
+  odometry's heading into the IMU's) moves the last fix on.
+- A fix is refused, and counted by reason, when: its position is not one on Earth, it has no frame or no
+  transform to the base, it has no fix (status), its covariance is unknown, invalid or beyond ``max_sigma``, its
+  stamp is not after the last accepted one, or it lies farther from the last accepted fix than the robot could
+  have moved (``max_speed`` over the time between them, plus three sigmas of both).
+"""
+import math
+from collections import deque
+from dataclasses import dataclass
+from typing import Deque, Dict, Optional, Tuple
+
+from dynamic_drive.geodesy import GeodesyError, LocalEnu, valid_position
+from dynamic_drive.geometry import angle_diff, quat_from_euler, rotate
+from dynamic_drive.params import param
+
+GNSS_FALLBACKS = ("none", "odom")
+
+
+@dataclass(frozen=True)
+class GnssPoseConfig:
+    """Parameters of control2's GNSS pose source (``~pose_source:=gnss``)."""
+
+    gnss_tilt_correction: bool = param(True, "take the antenna's lever arm (its mount on /tf_static) out with the "
+                                             "attitude's roll and pitch too; false: with the yaw only")
+    gnss_max_sigma: float = param(0.5, "refuse a fix whose covariance gives a horizontal sigma above this, m",
+                                  0.0, 1000.0, min_exclusive=True)
+    gnss_max_speed: float = param(3.0, "refuse a fix farther from the last accepted one than this speed allows "
+                                       "(plus 3 sigma of each), m/s", 0.0, 100.0, min_exclusive=True)
+    gnss_fallback: str = param("none", "no accepted fix for ~sensor_timeout: stop the drive (none: stop reason "
+                                       "gnss_stale) or drive on odometry from the last fix (odom)",
+                               choices=GNSS_FALLBACKS)
+
+
+STATUS_NO_FIX = -1   # sensor_msgs/NavSatStatus
+COVARIANCE_TYPE_UNKNOWN = 0
+ODOM_HISTORY = 5.0   # s of odometry kept to take a fix's latency back out
+
+# Why a fix was refused (diagnostics count them by these).
+INVALID_POSITION = "invalid_position"
+NO_FRAME = "no_frame"
+NO_TRANSFORM = "no_transform"
+NO_FIX = "no_fix"
+COVARIANCE_UNKNOWN = "covariance_unknown"
+BAD_COVARIANCE = "bad_covariance"
+SIGMA_TOO_LARGE = "sigma_too_large"
+NOT_NEWER = "stamp_not_newer"
+JUMP = "jump"
+REFUSALS = (INVALID_POSITION, NO_FRAME, NO_TRANSFORM, NO_FIX, COVARIANCE_UNKNOWN, BAD_COVARIANCE, SIGMA_TOO_LARGE,
+            NOT_NEWER, JUMP)
+
+
+@dataclass(frozen=True)
+class FixInput:
+    """A NavSatFix as received: stamp (s), arrival (s), frame_id, status, lat/lon (deg), altitude (m), the
+    covariance's east and north variances (m^2) and its type."""
+
+    stamp: float
+    arrival: float
+    frame: str
+    status: int
+    latitude: float
+    longitude: float
+    altitude: float
+    variance_east: float
+    variance_north: float
+    covariance_type: int
+
+
+@dataclass
+class _Anchor:
+    """The last accepted fix: the base there (ENU m), its stamp and arrival, its sigma (m), and odometry then."""
+
+    east: float
+    north: float
+    stamp: float
+    arrival: float
+    sigma: float
+    odom: Optional[Tuple[float, float, float]]   # odometry's (x, y, yaw) at the fix's stamp, if known
+
+
+class GnssPose:
+    """Accepts fixes (:meth:`on_fix`), attitude (:meth:`on_attitude`) and odometry (:meth:`on_odom`); gives the
+    base's ENU position (:meth:`position`)."""
+
+    def __init__(self, config: GnssPoseConfig) -> None:
+        self.max_sigma = config.gnss_max_sigma
+        self.max_speed = config.gnss_max_speed
+        self.tilt_correction = config.gnss_tilt_correction
+        self.frame: Optional[LocalEnu] = None
+        self.refused: Dict[str, int] = {reason: 0 for reason in REFUSALS}
+        self.accepted = 0
+        self.last_sigma: Optional[float] = None
+        self.last_status: Optional[int] = None
+        self._attitude: Optional[Tuple[float, float, float]] = None
+        self._odom: Deque[Tuple[float, float, float, float]] = deque()   # (time, x, y, yaw)
+        self._anchor: Optional[_Anchor] = None
+
+    def reset(self) -> None:
+        """A new drive: a new frame about its first fix."""
+        self.frame = None
+        self._anchor = None
+
+    def on_attitude(self, roll: float, pitch: float, yaw: float) -> None:
+        """euler_angles' base_link attitude (rad), the latest."""
+        self._attitude = (roll, pitch, yaw)
+
+    def on_odom(self, now: float, x: float, y: float, yaw: Optional[float]) -> None:
+        """Odometry's position (m) and heading (rad; None: it shares the IMU's heading) at ``now`` (s)."""
+        if self._odom and now < self._odom[-1][0]:
+            self._odom.clear()   # the clock went backwards
+        heading = yaw if yaw is not None else (self._attitude[2] if self._attitude is not None else 0.0)
+        self._odom.append((now, x, y, heading))
+        while self._odom and self._odom[0][0] < now - ODOM_HISTORY:
+            self._odom.popleft()
+
+    def on_fix(self, fix: FixInput, lever: Optional[Tuple[float, float, float]]) -> str:
+        """Take a fix; ``lever``: navsat_link in base_link (m), None when TF has no transform. Returns why it was
+        refused ("" when accepted)."""
+        reason = self._refusal(fix, lever)
+        if reason:
+            self.refused[reason] += 1
+            return reason
+        assert lever is not None and self._attitude is not None
+        if self.frame is None:
+            self.frame = LocalEnu(fix.latitude, fix.longitude, fix.altitude)
+        east, north, _ = self.frame.to_enu(fix.latitude, fix.longitude, fix.altitude)
+        roll, pitch, yaw = self._attitude if self.tilt_correction else (0.0, 0.0, self._attitude[2])
+        arm = rotate(quat_from_euler(roll, pitch, yaw), lever)
+        base = (east - arm[0], north - arm[1])
+        sigma = math.sqrt(max(fix.variance_east, fix.variance_north))
+        anchor = self._anchor
+        if anchor is not None:
+            reach = self.max_speed * (fix.stamp - anchor.stamp) + 3.0 * (sigma + anchor.sigma)
+            if math.hypot(base[0] - anchor.east, base[1] - anchor.north) > reach:
+                self.refused[JUMP] += 1
+                return JUMP
+        self._anchor = _Anchor(base[0], base[1], fix.stamp, fix.arrival, sigma, self._odom_at(fix.stamp))
+        self.accepted += 1
+        self.last_sigma, self.last_status = sigma, fix.status
+        return ""
+
+    def _refusal(self, fix: FixInput, lever: Optional[Tuple[float, float, float]]) -> str:
+        if not valid_position(fix.latitude, fix.longitude, fix.altitude) or not math.isfinite(fix.stamp):
+            return INVALID_POSITION
+        if not fix.frame:
+            return NO_FRAME
+        if lever is None or not all(math.isfinite(v) for v in lever) or self._attitude is None:
+            return NO_TRANSFORM
+        if fix.status <= STATUS_NO_FIX:
+            return NO_FIX
+        if fix.covariance_type == COVARIANCE_TYPE_UNKNOWN:
+            return COVARIANCE_UNKNOWN
+        variances = (fix.variance_east, fix.variance_north)
+        if not all(math.isfinite(v) and v >= 0.0 for v in variances):
+            return BAD_COVARIANCE
+        if math.sqrt(max(variances)) > self.max_sigma:
+            return SIGMA_TOO_LARGE
+        if self._anchor is not None and fix.stamp <= self._anchor.stamp:
+            return NOT_NEWER
+        if self.frame is not None:
+            try:
+                self.frame.to_enu(fix.latitude, fix.longitude, fix.altitude)
+            except GeodesyError:
+                return INVALID_POSITION
+        return ""
+
+    def _odom_at(self, stamp: float) -> Optional[Tuple[float, float, float]]:
+        """Odometry's (x, y, yaw) at ``stamp`` (linear between samples; the nearest end outside them)."""
+        if not self._odom:
+            return None
+        samples = self._odom
+        if stamp <= samples[0][0]:
+            return samples[0][1:]
+        for (t0, x0, y0, h0), (t1, x1, y1, h1) in zip(samples, list(samples)[1:]):
+            if t0 <= stamp <= t1:
+                share = 0.0 if t1 == t0 else (stamp - t0) / (t1 - t0)
+                return x0 + share * (x1 - x0), y0 + share * (y1 - y0), h0 + share * angle_diff(h1, h0)
+        return samples[-1][1:]
+
+    def last_fix_arrival(self) -> Optional[float]:
+        """When the last accepted fix arrived (s), None before the first."""
+        return None if self._anchor is None else self._anchor.arrival
+
+    def position(self) -> Optional[Tuple[float, float]]:
+        """The base now (east, north m): the last accepted fix moved on by odometry since its stamp; None before
+        the first."""
+        anchor = self._anchor
+        if anchor is None:
+            return None
+        if anchor.odom is None or not self._odom or self._attitude is None:
+            return anchor.east, anchor.north
+        _, x, y, heading = self._odom[-1]
+        x0, y0, _ = anchor.odom
+        turn = angle_diff(self._attitude[2], heading)   # odometry's heading into the IMU's (ENU) one
+        dx, dy = x - x0, y - y0
+        return (anchor.east + math.cos(turn) * dx - math.sin(turn) * dy,
+                anchor.north + math.sin(turn) * dx + math.cos(turn) * dy)
