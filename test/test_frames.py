@@ -42,18 +42,20 @@ def test_the_mount_turns_other_frames_and_passes_the_base_and_bad_input_on():
     assert mount.to_base("imu_link", nan) is nan                # the orientation core counts it
 
 
-def test_world_to_odom_makes_world_odom_base_the_true_pose():
-    from dynamic_drive.frames import odom_in_world
+def test_world_odom_base_is_the_true_pose_with_odom_level_and_the_base_at_odometrys_planar_pose():
+    from dynamic_drive.frames import odom_tree
     from dynamic_drive.geometry import quat_multiply, rotate
 
-    truth_xyz, truth_q = (12.0, -3.0, 0.4), tuple(quaternion_from_euler(0.05, -0.1, 1.2))
-    odom_x, odom_y, odom_yaw = 11.5, -2.0, 1.1           # wheel odometry has drifted
-    translation, rotation = odom_in_world(truth_xyz, truth_q, odom_x, odom_y, odom_yaw)
-    odom_q = tuple(quaternion_from_euler(0.0, 0.0, odom_yaw))
-    composed_q = quat_multiply(rotation, odom_q)
-    composed_xyz = [t + r for t, r in zip(translation, rotate(rotation, (odom_x, odom_y, 0.0)))]
+    truth_xyz, truth_q = (12.0, -3.0, 5.4), tuple(quaternion_from_euler(0.05, -0.1, 1.2))
+    odom_x, odom_y, odom_yaw = 11.5, -2.0, 1.1           # odometry has drifted
+    (to_odom, odom_q), (in_odom, base_q) = odom_tree(truth_xyz, truth_q, odom_x, odom_y, odom_yaw, 5.0)
+    composed_q = quat_multiply(odom_q, base_q)
+    composed_xyz = [t + r for t, r in zip(to_odom, rotate(odom_q, in_odom))]
     assert composed_xyz == pytest.approx(truth_xyz, abs=1e-12)
     assert euler_from_quaternion(composed_q) == pytest.approx(euler_from_quaternion(truth_q), abs=1e-12)
+    roll, pitch, _ = euler_from_quaternion(odom_q)
+    assert (roll, pitch, to_odom[2]) == pytest.approx((0.0, 0.0, 5.0), abs=1e-12)   # odom is level, at 5 m
+    assert in_odom[:2] == (odom_x, odom_y) and euler_from_quaternion(base_q)[2] == pytest.approx(odom_yaw)
 
 
 def test_a_frames_origin_in_the_base_goes_through_its_chain_of_mounts():

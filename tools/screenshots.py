@@ -22,7 +22,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # One run for both: the Husky on Clearpath's inspection slopes in line mode (thesis location 4).
 SCENE = ["world:=inspection", "location:=location4", "mode:=line", "speed:=0.8"]
 VIEWS: Dict[str, List[str]] = {"rviz": ["rviz:=true"], "pybullet": ["gui:=true"]}
-SIM_SECONDS = 8.0   # sim s driven before the screenshot: rviz and the window are up, the robot has driven a while
+SIM_SECONDS = 20.0   # sim s driven first: past the first crest, where the line (at the start's height) shows
+MIN_WALL_S = 25.0    # wall s from launch at least: rviz and the window take that long to start and draw
 REDRAW_S = 3.0       # wall s after that for the window and rviz to draw the last frames
 START_TIMEOUT_S = 300.0   # wall s allowed to get there (a loaded machine starts rviz and the window slowly)
 
@@ -63,10 +64,11 @@ def screenshot(view: str, path: str, extra: Sequence[str] = ()) -> None:
             launch = subprocess.Popen(["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch", *SCENE,
                                        *VIEWS[view], *extra], env=env, stdout=log, stderr=subprocess.STDOUT,
                                       start_new_session=True)
-            deadline = time.monotonic() + START_TIMEOUT_S
+            started = time.monotonic()
+            deadline = started + START_TIMEOUT_S
             while launch.poll() is None and time.monotonic() < deadline:
                 try:
-                    if sim_time(env) >= SIM_SECONDS:
+                    if time.monotonic() - started >= MIN_WALL_S and sim_time(env) >= SIM_SECONDS:
                         break
                 except subprocess.TimeoutExpired:
                     pass

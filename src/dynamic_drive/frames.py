@@ -107,11 +107,23 @@ class ImuMount:
         return imu_to_base(orientation, mount)
 
 
-def odom_in_world(base_xyz: Tuple[float, float, float], base_in_world: Quat, odom_x: float, odom_y: float,
-                  odom_yaw: float) -> Tuple[Tuple[float, float, float], Quat]:
-    """world -> odom (translation m, rotation) such that world -> odom -> base_link is the base's true pose,
-    given its pose in odom (planar wheel odometry): what a localisation publishes, as REP-105 has it."""
-    odom_rotation = (0.0, 0.0, math.sin(odom_yaw / 2.0), math.cos(odom_yaw / 2.0))
-    rotation = quat_multiply(base_in_world, quat_conjugate(odom_rotation))
-    offset = rotate(rotation, (odom_x, odom_y, 0.0))
-    return (base_xyz[0] - offset[0], base_xyz[1] - offset[1], base_xyz[2] - offset[2]), rotation
+Pose = Tuple[Vec, Quat]   # translation m, rotation
+
+
+def odom_tree(base_xyz: Vec, base_in_world: Quat, odom_x: float, odom_y: float, odom_yaw: float,
+              odom_height: float) -> Tuple[Pose, Pose]:
+    """(world -> odom, odom -> base_link) such that world -> odom -> base_link is the base's true pose, given
+    its planar pose in odom (odometry's x, y, yaw): what a localisation publishes, as REP-105 has it.
+
+    odom stays level (turned about z only, its origin at ``odom_height`` m in the world), so that what lives in
+    odom (control2's line, its path) is drawn level at that height whatever the robot's attitude; the base's
+    true height and its roll and pitch go into odom -> base_link, its x, y and yaw are odometry's."""
+    true_yaw = math.atan2(2.0 * (base_in_world[3] * base_in_world[2] + base_in_world[0] * base_in_world[1]),
+                          1.0 - 2.0 * (base_in_world[1] ** 2 + base_in_world[2] ** 2))
+    turn = true_yaw - odom_yaw
+    odom_rotation = (0.0, 0.0, math.sin(turn / 2.0), math.cos(turn / 2.0))
+    moved = rotate(odom_rotation, (odom_x, odom_y, 0.0))
+    world_to_odom = ((base_xyz[0] - moved[0], base_xyz[1] - moved[1], odom_height), odom_rotation)
+    odom_to_base = ((odom_x, odom_y, base_xyz[2] - odom_height), quat_multiply(quat_conjugate(odom_rotation),
+                                                                               base_in_world))
+    return world_to_odom, odom_to_base

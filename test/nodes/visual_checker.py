@@ -24,7 +24,7 @@ class Visual(unittest.TestCase):
         self.assertGreater(len(terrain.points), 3000)
         self.assertEqual(len(terrain.points) % 3, 0)
         line = rospy.wait_for_message("/control2/line", Marker, timeout=30.0)   # latched
-        self.assertEqual(line.header.frame_id, "world")   # sim.launch's control2 odometry: ground truth
+        self.assertEqual(line.header.frame_id, "odom")   # sim.launch's control2 odometry: odometry/filtered
         (a, b) = line.points
         self.assertAlmostEqual(math.hypot(b.x - a.x, b.y - a.y), 6.0, places=6)   # the drive's distance
         paths = []
@@ -36,7 +36,7 @@ class Visual(unittest.TestCase):
         gaps = [math.hypot(x1 - x0, y1 - y0) for (x0, y0), (x1, y1) in zip(poses, poses[1:])]
         self.assertGreaterEqual(min(gaps), 0.1 - 1e-9)   # at most 10 poses per metre
         self.assertLess(max(gaps), 0.3)
-        self.assertEqual(paths[-1].header.frame_id, "world")
+        self.assertEqual(paths[-1].header.frame_id, "odom")
         # the drive ends after its distance: the line is deleted
         deleted = rospy.wait_for_message("/control2/line", Marker, timeout=60.0)
         while deleted.action != Marker.DELETE and time.monotonic() < deadline + 30.0:

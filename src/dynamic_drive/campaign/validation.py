@@ -229,6 +229,13 @@ def _summary(cells: Sequence[Cell], column: str, locations: Tuple[str, ...], lat
     return "median {:.2f} m, max {:.2f} m (n = {})".format(statistics.median(values), max(values), len(values))
 
 
+def _pose_sources_text(runs: Sequence[RunSummary]) -> str:
+    """Where the control2 runs' position came from, in words (a campaign before runs recorded it: ground
+    truth, what sim.launch gave control2 then)."""
+    sources = sorted({r.pose_source or "ground_truth (then sim.launch's)" for r in runs if r.mode != TELEOP})
+    return ", ".join(sources) or "none"
+
+
 def validation_markdown(runs: Sequence[RunSummary]) -> str:
     """The tables of docs/validation.md: every cell, a summary, location 1's two readings, our other modes."""
     rows = validation_rows(runs)
@@ -265,7 +272,8 @@ def validation_markdown(runs: Sequence[RunSummary]) -> str:
     others = [(location, speed) for location, (_, _, speeds, _) in THESIS_LOCATIONS.items() for speed in speeds
               if any(_ours(runs, location, speed, mode) for mode in OTHER_MODES)]
     if others:
-        out += ["", "Our modes on the same cells (from the Code column's start pose), final lateral deviation m:", "",
+        out += ["", "Our modes on the same cells (from the Code column's start pose), final lateral deviation m; "
+                "control2's position from " + _pose_sources_text(runs) + ":", "",
                 "| location | speed m/s | listing | " + " | ".join(OTHER_MODES) + " | Teleop |",
                 "|---" * (4 + len(OTHER_MODES)) + "|"]
         for location, speed in others:

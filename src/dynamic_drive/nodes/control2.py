@@ -317,7 +317,9 @@ class Control2Node:
         now = rospy.get_time()
         if line != self.drawn_line:
             marker = Marker()
-            marker.header.stamp, marker.header.frame_id = rospy.Time.now(), self.odom_frame
+            # Stamp 0: drawn with the latest transform of its frame (the line is fixed in odometry's frame; at the
+            # stamp of its drawing, rviz may not have the transform yet and drops a latched marker for good).
+            marker.header.stamp, marker.header.frame_id = rospy.Time(0), self.odom_frame
             marker.ns, marker.id, marker.type = "control2_line", 0, Marker.LINE_STRIP
             if line is None:
                 marker.action = Marker.DELETE

@@ -32,7 +32,7 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
 from dynamic_drive.files import atomic_write
-from dynamic_drive.frames import odom_in_world
+from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.markers import terrain_triangles
@@ -338,6 +338,7 @@ class PybulletSimNode:
         o.x, o.y, o.z, o.w = q
         self.start_pub.publish(pose)
         self.start_pose = (pose.pose.position.x, pose.pose.position.y, yaw_from_quaternion(*q))
+        self.start_pose_z = pose.pose.position.z   # m: odom's height in the world
 
     def run(self) -> None:
         """Step until shutdown (or ~duration), publishing at each sensor's rate on the sim clock."""
@@ -495,19 +496,18 @@ class PybulletSimNode:
         filtered.pose.covariance[0], filtered.pose.covariance[7], filtered.pose.covariance[35] = fused.variances
         self.filtered_pub.publish(filtered)
 
-        # odom -> base_link from odometry/filtered (robot_localization publishes it on a Husky), world -> odom:
-        # the localisation the robot does not have, from ground truth (REP-105).
-        transform = TransformStamped()
-        transform.header = filtered.header
-        transform.child_frame_id = base
-        transform.transform.translation.x, transform.transform.translation.y = fused.x, fused.y
-        transform.transform.rotation = fp.orientation
-        localisation = TransformStamped()
+        # odom -> base_link at odometry/filtered's x, y, yaw (robot_localization publishes it on a Husky), with the
+        # true height, roll and pitch; world -> odom: the localisation the robot does not have, from ground truth
+        # (REP-105), odom level at the start's height (frames.odom_tree).
+        localisation, transform = TransformStamped(), TransformStamped()
         localisation.header.stamp, localisation.header.frame_id = filtered.header.stamp, "world"
         localisation.child_frame_id = self.outputs.odom_frame
-        (tx, ty, tz), (qx, qy, qz, qw) = odom_in_world((x, y, z), q, fused.x, fused.y, fused.yaw)
-        lt, lq = localisation.transform.translation, localisation.transform.rotation
-        lt.x, lt.y, lt.z, lq.x, lq.y, lq.z, lq.w = tx, ty, tz, qx, qy, qz, qw
+        transform.header, transform.child_frame_id = filtered.header, base
+        for message, (xyz, rotation) in zip((localisation, transform),
+                                            odom_tree((x, y, z), q, fused.x, fused.y, fused.yaw, self.start_pose_z)):
+            t, r = message.transform.translation, message.transform.rotation
+            t.x, t.y, t.z = xyz
+            r.x, r.y, r.z, r.w = rotation
         self.tf_pub.publish(TFMessage([localisation, transform]))
 
     def _measure_fix(self, now: float) -> None:
