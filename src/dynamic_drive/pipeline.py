@@ -9,6 +9,7 @@ from typing import Optional
 
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.control.controller import ControlOutput, StraightLineController
+from dynamic_drive.control.gnss_pose import GnssPoseConfig
 from dynamic_drive.orientation import EulerResult, OrientationConfig, OrientationFilter
 
 
@@ -17,9 +18,9 @@ class DrivePipeline:
     (sim.launch runs euler_angles in Teleop too) and :meth:`tick` must not be called."""
 
     def __init__(self, orientation: Optional[OrientationConfig] = None,
-                 control: Optional[ControlConfig] = None) -> None:
+                 control: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None) -> None:
         self.orientation = OrientationFilter(orientation)
-        self.controller = None if control is None else StraightLineController(control)
+        self.controller = None if control is None else StraightLineController(control, gnss)
 
     def on_cmd_vel(self, linear: float, angular: float, now: float) -> bool:
         """The command the base receives (m/s, rad/s) at ``now``: euler_angles' stand-still hold watches it.

@@ -26,3 +26,17 @@ def test_a_campaign_of_one_pose_source_gets_no_pose_report(tmp_path):
     teleop = RunSummary("empty", "location1", "turtlebot3", "teleop", 0.25, 0, 0, pose_source="")
     assert pose_runs([run("location1", "odom", 0.0), teleop]) == []
     assert not write_pose_report([run("location1", "odom", 0.0)], str(tmp_path), "test")
+
+
+def test_the_docs_pose_table_is_the_committed_pose_campaigns():
+    import os
+
+    from dynamic_drive.campaign.results import load_summary
+
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    committed = os.path.join(root, "docs", "pose_campaign")
+    table = pose_markdown(pose_runs(load_summary(committed)))
+    with open(os.path.join(committed, "pose_sources.md")) as handle:
+        assert table in handle.read()
+    with open(os.path.join(root, "docs", "pose_sources.md")) as handle:
+        assert table in handle.read(), "docs/pose_sources.md's results are not docs/pose_campaign's"

@@ -87,6 +87,11 @@ def test_a_bad_fix_is_refused_and_counted_by_its_reason(changes, lever, reason):
     assert gnss.refused[reason] == 1 and gnss.position() is None
 
 
+def test_a_fix_before_any_attitude_is_refused_as_such():
+    gnss = GnssPose(GnssPoseConfig())
+    assert gnss.on_fix(fix_at(0.0, 0.0), MAST) == "no_attitude"
+
+
 def test_time_going_backwards_and_a_jump_are_refused():
     gnss = pose()
     assert gnss.on_fix(fix_at(0.0, 0.0, MAST[2], stamp=10.0), MAST) == ""

@@ -399,3 +399,63 @@ def test_a_silence_longer_than_max_gap_is_not_ticked_through():
     assert replay.gaps_skipped == 1 and replay.summary()["gaps_skipped"] == 1
     ticks = [e for e in outputs if e.kind == "state"]
     assert len(ticks) < 2 * (MAX_GAP * 50 + 10)
+
+
+def _with_fixes(tmp_path, frame="base_link", every=5):
+    """inspection_line.bag's inputs, and a second bag of NavSatFix at its odometry's positions (10 Hz)."""
+    import io
+
+    from sensor_msgs.msg import NavSatFix
+
+    from dynamic_drive.geodesy import LocalEnu
+    from dynamic_drive.replay.event_bags import write_events
+    from dynamic_drive.simulation.gnss import WORLD_DATUM
+
+    events = read_events(os.path.join(BAGS, "inspection_line.bag"), ["imu", "odom", "tf_static", "cmd_vel"])
+    inputs = str(tmp_path / "inputs.bag")
+    write_events(inputs, events)
+    datum = LocalEnu(*WORLD_DATUM)
+    fixes = str(tmp_path / "fixes.bag")
+    writer = Bag1Writer(fixes)
+    connection = writer.add_connection("/navsat/fix", NavSatFix._type, NavSatFix._full_text, NavSatFix._md5sum, False)
+    for event in [e for e in events if e.kind == "odom"][::every]:
+        msg = NavSatFix()
+        msg.header.stamp.secs, msg.header.stamp.nsecs = divmod(event.time_ns, 10 ** 9)
+        msg.header.frame_id = frame
+        msg.status.status = 2
+        msg.latitude, msg.longitude, msg.altitude = datum.to_geodetic(event.values[0], event.values[1], 0.0)
+        msg.position_covariance = [1e-4, 0, 0, 0, 1e-4, 0, 0, 0, 4e-4]
+        msg.position_covariance_type = 2
+        buffer = io.BytesIO()
+        msg.serialize(buffer)
+        writer.write(connection, event.time_ns, buffer.getvalue())
+    writer.close()
+    return inputs, fixes
+
+
+def test_line_mode_replays_on_the_bags_fixes_as_on_its_odometry(tmp_path):
+    inputs, fixes = _with_fixes(tmp_path)
+    status, on_odom = run(tmp_path, inputs, fixes, "--mode", "line", "--no-plot", name="odom")
+    assert status == 0
+    status, on_gnss = run(tmp_path, inputs, fixes, "--mode", "line", "--param", "pose_source=gnss", "--no-plot",
+                          name="gnss")
+    assert status == 0
+    s = summary(on_gnss)
+    # All used but what came before the first orientation (the lever arm needs the attitude).
+    assert s["messages"]["gnss"]["read"] > 100 and s["messages"]["gnss"]["dropped"] == {"no_attitude": 1}
+    assert s["parameters"]["control2"]["pose_source"] == "gnss"
+    # The fixes are odometry's positions: the same line, within what 10 Hz fixes and odometry between them give.
+    lateral = {name: [e.values[3] for e in read_events(os.path.join(out, "outputs.bag"), ["state"])]
+               for name, out in (("odom", on_odom), ("gnss", on_gnss))}
+    assert len(lateral["gnss"]) == len(lateral["odom"]) > 700   # 15 s at 50 Hz
+    assert max(abs(a - b) for a, b in zip(lateral["odom"][100:], lateral["gnss"][100:])) < 0.02
+    assert summary(on_odom)["messages"]["gnss"]["dropped"] == {"pose_source_is_not_gnss":
+                                                                 s["messages"]["gnss"]["read"]}
+
+
+def test_fixes_in_a_frame_without_transform_are_refused_by_name(tmp_path):
+    inputs, fixes = _with_fixes(tmp_path, frame="gps_antenna")
+    status, out = run(tmp_path, inputs, fixes, "--mode", "line", "--param", "pose_source=gnss", "--no-plot")
+    assert status == 0
+    dropped = summary(out)["messages"]["gnss"]["dropped"]
+    assert dropped == {"no_transform": summary(out)["messages"]["gnss"]["read"]}

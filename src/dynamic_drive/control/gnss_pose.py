@@ -10,9 +10,10 @@ of an antenna on a mast, with odometry between fixes. ROS-free; time (s) is pass
 - Between fixes, and for the latency of each fix, odometry's displacement since the fix's stamp (turned from
   odometry's heading into the IMU's) moves the last fix on.
 - A fix is refused, and counted by reason, when: its position is not one on Earth, it has no frame or no
-  transform to the base, it has no fix (status), its covariance is unknown, invalid or beyond ``max_sigma``, its
-  stamp is not after the last accepted one, or it lies farther from the last accepted fix than the robot could
-  have moved (``max_speed`` over the time between them, plus three sigmas of both).
+  transform to the base, it comes before any attitude, it has no fix (status), its covariance is unknown,
+  invalid or beyond ``max_sigma``, its stamp is not after the last accepted one, or it lies farther from the
+  last accepted fix than the robot could have moved (``max_speed`` over the time between them, plus three
+  sigmas of both).
 """
 import math
 from collections import deque
@@ -49,14 +50,15 @@ ODOM_HISTORY = 5.0   # s of odometry kept to take a fix's latency back out
 INVALID_POSITION = "invalid_position"
 NO_FRAME = "no_frame"
 NO_TRANSFORM = "no_transform"
+NO_ATTITUDE = "no_attitude"   # before euler_angles' first orientation: the lever arm cannot be turned
 NO_FIX = "no_fix"
 COVARIANCE_UNKNOWN = "covariance_unknown"
 BAD_COVARIANCE = "bad_covariance"
 SIGMA_TOO_LARGE = "sigma_too_large"
 NOT_NEWER = "stamp_not_newer"
 JUMP = "jump"
-REFUSALS = (INVALID_POSITION, NO_FRAME, NO_TRANSFORM, NO_FIX, COVARIANCE_UNKNOWN, BAD_COVARIANCE, SIGMA_TOO_LARGE,
-            NOT_NEWER, JUMP)
+REFUSALS = (INVALID_POSITION, NO_FRAME, NO_TRANSFORM, NO_ATTITUDE, NO_FIX, COVARIANCE_UNKNOWN, BAD_COVARIANCE,
+            SIGMA_TOO_LARGE, NOT_NEWER, JUMP)
 
 
 @dataclass(frozen=True)
@@ -154,8 +156,10 @@ class GnssPose:
             return INVALID_POSITION
         if not fix.frame:
             return NO_FRAME
-        if lever is None or not all(math.isfinite(v) for v in lever) or self._attitude is None:
+        if lever is None or not all(math.isfinite(v) for v in lever):
             return NO_TRANSFORM
+        if self._attitude is None:
+            return NO_ATTITUDE
         if fix.status <= STATUS_NO_FIX:
             return NO_FIX
         if fix.covariance_type == COVARIANCE_TYPE_UNKNOWN:

@@ -58,6 +58,10 @@ def make_publisher(topic: str, msg_class: type, queue_size: Optional[int], synch
         return rospy.Publisher(topic, msg_class, queue_size=None, **kwargs)
 
 
+# Lockstep with a GNSS receiver: the simulator's count of fixes sent, at each tick (geometry_msgs/PointStamped, x).
+FIX_COUNT_TOPIC = "lockstep/fixes"
+
+
 class LockstepInputs:
     """A lockstep node's view of its stamped inputs: the newest header stamp of each (s), and a wait, at a
     tick, until each one it has heard of carries that tick's instant (simulation.pacing)."""

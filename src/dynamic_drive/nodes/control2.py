@@ -11,9 +11,11 @@ line being driven, deleted when the drive ends) and ``~path`` (nav_msgs/Path: th
 10 per metre at most). Health on /diagnostics; live changes through dynamic_reconfigure. All the logic is
 in :mod:`dynamic_drive.control`.
 """
+import dataclasses
 import math
 import threading
-from typing import List, Optional
+import time
+from typing import Dict, List, Optional
 
 import roslib.launcher
 import rospy
@@ -27,7 +29,7 @@ import actionlib
 import diagnostic_msgs.msg
 import diagnostic_updater
 from dynamic_reconfigure.server import Server as ReconfigureServer  # after the lines above
-from geometry_msgs.msg import Point, PoseStamped, Twist
+from geometry_msgs.msg import Point, PointStamped, PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
 from sensor_msgs.msg import NavSatFix
 from std_msgs.msg import Bool, Float64
@@ -53,6 +55,7 @@ from dynamic_drive.msg import (
     EulerAngles,
 )
 from dynamic_drive.nodes.common import (
+    FIX_COUNT_TOPIC,
     WARN_PERIOD,
     ClockTicks,
     LockstepInputs,
@@ -63,7 +66,7 @@ from dynamic_drive.nodes.common import (
     publish_stamped_command,
 )
 from dynamic_drive.params import ParameterError
-from dynamic_drive.simulation.pacing import LockstepConfig
+from dynamic_drive.simulation.pacing import LockstepConfig, TickCounter
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
 GNSS_CONFIGS = (GnssPoseConfig, MountConfig)
@@ -102,10 +105,16 @@ class Control2Node:
         rospy.Subscriber("e_stop", Bool, self._on_e_stop, queue_size=1)
         self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
         self.frames = StaticFrames()
-        self.pending_fixes: List[FixInput] = []   # lockstep: fixes waiting for the tick after their arrival
+        self.pending_fixes: List[FixInput] = []   # lockstep: fixes received, taken at the tick that counts them
+        self.fixes_due: Dict[int, int] = {}         # lockstep: tick stamp (ns) -> fixes the simulator had sent
+        self.fixes_taken = 0
+        self.fix_arrived = threading.Condition(self.lock)
         if cfg.pose_source == "gnss":
-            rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=5, tcp_nodelay=True)
+            rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=100, tcp_nodelay=True)
             rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
+            if self.lockstep is not None:
+                rospy.Subscriber(FIX_COUNT_TOPIC, PointStamped, self._on_fix_count, queue_size=100,
+                                 tcp_nodelay=True)
         self.reconfigure = ReconfigureServer(Control2Config, self._on_reconfigure)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("control2")
@@ -163,18 +172,46 @@ class Control2Node:
                                 (t.x, t.y, t.z))
 
     def _on_fix(self, msg: NavSatFix) -> None:
-        # A fix's arrival: now; in lockstep the sim time it was published at (the clock's, as the node has no
-        # stamp of its arrival), and it is taken at the first tick after it, whichever thread runs first.
-        now = rospy.get_time()
+        # A fix arrives now; in lockstep it is taken at the tick whose count includes it (its arrival: that tick).
         covariance = msg.position_covariance
-        fix = FixInput(msg.header.stamp.to_sec(), now, msg.header.frame_id, msg.status.status, msg.latitude,
-                       msg.longitude, msg.altitude, covariance[0], covariance[4], msg.position_covariance_type)
+        fix = FixInput(msg.header.stamp.to_sec(), rospy.get_time(), msg.header.frame_id, msg.status.status,
+                       msg.latitude, msg.longitude, msg.altitude, covariance[0], covariance[4],
+                       msg.position_covariance_type)
         with self.lock:
             if self.lockstep is not None:
                 self.pending_fixes.append(fix)
+                self.fix_arrived.notify_all()
                 return
             reason = self._take_fix(fix)
         self._warn_refused(reason)
+
+    def _on_fix_count(self, msg: PointStamped) -> None:
+        with self.lock:
+            self.fixes_due[msg.header.stamp.to_nsec()] = int(msg.point.x)
+            self.fix_arrived.notify_all()
+
+    def _due_fixes(self, now: float) -> List[FixInput]:
+        """Lockstep (under the lock): the fixes the simulator had sent by this tick, once all have arrived (at
+        most ~lockstep_timeout wall s), their arrival set to the tick."""
+        assert self.lockstep is not None
+        wanted = rospy.Time.from_sec(now).to_nsec()
+        deadline = time.monotonic() + self.lockstep.timeout
+        while not rospy.is_shutdown():
+            ready = [stamp for stamp in self.fixes_due if abs(stamp - wanted) <= TickCounter.SLACK_NS]
+            if ready and len(self.pending_fixes) + self.fixes_taken >= self.fixes_due[ready[0]]:
+                break
+            remaining = deadline - time.monotonic()
+            if remaining <= 0.0:
+                rospy.logwarn_throttle(WARN_PERIOD, "control2: lockstep: the fixes of %.3f s did not all arrive", now)
+                break
+            self.fix_arrived.wait(remaining)
+        count: Optional[int] = None
+        for stamp in sorted(s for s in self.fixes_due if s <= wanted + TickCounter.SLACK_NS):
+            count = self.fixes_due.pop(stamp)
+        due_count = (count - self.fixes_taken) if count is not None else len(self.pending_fixes)
+        due, self.pending_fixes = self.pending_fixes[:due_count], self.pending_fixes[due_count:]
+        self.fixes_taken += len(due)
+        return [dataclasses.replace(fix, arrival=now) for fix in due]
 
     def _take_fix(self, fix: FixInput) -> str:
         """Hand a fix to the core with its antenna's mount (under the lock); why it was refused."""
@@ -263,8 +300,7 @@ class Control2Node:
         if self.lockstep is not None:
             self.lockstep.wait(now, (EULER_ANGLES, ODOM))
         with self.lock:
-            due = [fix for fix in self.pending_fixes if fix.arrival < now]
-            self.pending_fixes = [fix for fix in self.pending_fixes if fix.arrival >= now]
+            due = self._due_fixes(now) if self.lockstep is not None and self.core.gnss is not None else []
             refused = [self._take_fix(fix) for fix in due]
             out = self.core.step(now)
             rejected = self.core.rejected_inputs

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from typing import Callable, Dict, List, Optional, Tuple
 
 import rospy
-from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Twist, TwistStamped
+from geometry_msgs.msg import Point, PointStamped, PoseStamped, TransformStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
@@ -36,7 +36,7 @@ from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.markers import terrain_triangles
-from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
+from dynamic_drive.nodes.common import FIX_COUNT_TOPIC, WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
@@ -165,6 +165,11 @@ class PybulletSimNode:
         self.gnss = (None if self.outputs.gnss == "none" else
                      GnssReceiver(RECEIVERS[self.outputs.gnss], LocalEnu(*WORLD_DATUM), seed=config.seed + 2))
         self.fixes: List[Fix] = []   # measured, not yet arrived (the receiver's latency)
+        self.fixes_published = 0
+        # Lockstep: at each tick, how many fixes have gone out (x), stamped with the tick, so that control2 takes
+        # the same fixes at the same tick in every run (a fix's own topic races the tick's inputs).
+        self.fix_count_pub = (rospy.Publisher(FIX_COUNT_TOPIC, PointStamped, queue_size=100, tcp_nodelay=True)
+                              if self.gnss is not None and self.lockstep.lockstep else None)
         self.fused = FusedOdometry()
         self.imu_heading = (0.0, 0.0)   # the last published IMU message's yaw (rad) and yaw rate (rad/s)
         self._publish_start_pose()
@@ -231,6 +236,10 @@ class PybulletSimNode:
                 if not behind or remaining <= 0.0:
                     break
                 self.input_arrived.wait(remaining)
+        if self.fix_count_pub is not None:
+            count = PointStamped()
+            count.header.stamp, count.point.x = _ros_time(now), float(self.fixes_published)
+            self.fix_count_pub.publish(count)
         self.clock_pub.publish(Clock(clock=_ros_time(now)))
         wanted = _ros_time(now).to_nsec() - TickCounter.SLACK_NS   # the node's stamp went through a float
         with self.input_arrived:
@@ -531,6 +540,7 @@ class PybulletSimNode:
             msg.position_covariance = [east, 0.0, 0.0, 0.0, north, 0.0, 0.0, 0.0, up]
             msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
             self.navsat_pub.publish(msg)
+            self.fixes_published += 1
 
 
 def main() -> None:

@@ -9,6 +9,7 @@ in a temporary folder beside it and moved into place complete. Exit status: 0 do
 run within the tolerances), 1 different beyond them, 2 bad input (the message names it).
 """
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -65,6 +66,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--cmd", help="geometry_msgs/Twist(Stamped) topic of the commands the base received: "
                                  "euler_angles' stand-still hold watches it (default: the bag's only one, if any)")
     p.add_argument("--e-stop", dest="e_stop", help="std_msgs/Bool e-stop topic (default: the bag's only one, if any)")
+    p.add_argument("--gnss", help="sensor_msgs/NavSatFix topic, for --param pose_source=gnss (default: the bag's only "
+                                  "one, if any)")
     p.add_argument("--mode", choices=CONTROL_MODES, help="control2's ~mode (default: its ~mode's default)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="an euler_angles or control2 ~parameter, repeatable (e.g. gain=0.25, deadband=1e-4)")
@@ -126,15 +129,18 @@ def run(args: argparse.Namespace, out_dir: str, log: IO[str]) -> int:
 
     config = ReplayConfig()
     if args.mode:
-        config = ReplayConfig(params.replace(config.control, mode=args.mode), config.orientation, config.mount)
+        config = dataclasses.replace(config, control=params.replace(config.control, mode=args.mode))
     config = config.with_params(args.param)
     tolerances = params.assign([Tolerances()], args.tolerance)[0]
     other = load_outputs(args.compare) if args.compare else None
     chosen = {kind: getattr(args, kind) for kind in FLAGS}
     bag = open_inputs(args.bags, chosen)
     try:
-        if config.control.mode == "line" and "odom" not in bag.topics:
+        if config.control.mode == "line" and config.control.pose_source == "odom" and "odom" not in bag.topics:
             raise BagError("{}: line mode needs odometry and the bag has no nav_msgs/Odometry topic".format(
+                ", ".join(args.bags)))
+        if config.control.pose_source == "gnss" and "gnss" not in bag.topics:
+            raise BagError("{}: pose_source gnss needs fixes and the bag has no sensor_msgs/NavSatFix topic".format(
                 ", ".join(args.bags)))
         window = min(args.duration, max(0.0, bag.end - bag.start - args.start))
         print("replay_bag: {} ({:.1f} s from {:.1f} s), topics {}, control2 mode {}".format(

@@ -5,7 +5,9 @@ record-time order, the outputs go out as :class:`~dynamic_drive.replay.events.Ev
 As ``rosbag play --clock`` would run the nodes: the clock is the bag's record time; euler_angles handles each
 IMU message when it is received (its output stamped with the IMU's header stamp, in ``base_frame``) and watches
 the recorded command for its stand-still hold; control2 ticks every 1/``rate`` s from the first input on, after
-the inputs received before that instant. control2 drives as with ``~autostart``: along yaw_initial from the
+the inputs received before that instant. With ``pose_source=gnss`` it takes the recorded fixes, the antenna's
+lever arm from the bag's /tf_static (a bag without transforms: the antenna taken at base_frame's origin, as its
+IMU is taken as mounted like base_frame). control2 drives as with ``~autostart``: along yaw_initial from the
 first valid IMU message. The loop is open: the recorded robot moved as it did, not as control2 commanded, so
 thesis mode's lateral estimate (dead-reckoned from its own commands) says what control2 believed.
 """
@@ -17,6 +19,7 @@ from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 
 from dynamic_drive import params
 from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.frames import ImuMount, MountConfig
 from dynamic_drive.geometry import is_finite, yaw_from_quaternion
 from dynamic_drive.orientation import NO_TRANSFORM, NON_FINITE, OrientationConfig
@@ -38,16 +41,19 @@ class ReplayConfig:
     control: ControlConfig = field(default_factory=lambda: ControlConfig(autostart=True))
     orientation: OrientationConfig = field(default_factory=OrientationConfig)
     mount: MountConfig = field(default_factory=MountConfig)
+    gnss: GnssPoseConfig = field(default_factory=GnssPoseConfig)
 
     def with_params(self, assignments: Iterable[str]) -> "ReplayConfig":
         """This config with ``NAME=VALUE`` texts applied (ParameterError naming a bad one)."""
-        control, orientation, mount = params.assign([self.control, self.orientation, self.mount], list(assignments))
-        return ReplayConfig(control, orientation, mount)  # type: ignore[arg-type]   # assign keeps each type
+        control, orientation, mount, gnss = params.assign([self.control, self.orientation, self.mount, self.gnss],
+                                                          list(assignments))
+        return ReplayConfig(control, orientation, mount, gnss)  # type: ignore[arg-type]   # assign keeps each type
 
     def as_dict(self) -> Dict[str, Dict[str, Any]]:
         """{node: {parameter: value}} as the summary reports them."""
         euler = dict(dataclasses.asdict(self.orientation), **dataclasses.asdict(self.mount))
-        return {"euler_angles": euler, "control2": dataclasses.asdict(self.control)}
+        control = dict(dataclasses.asdict(self.control), **dataclasses.asdict(self.gnss))
+        return {"euler_angles": euler, "control2": control}
 
 
 @dataclass
@@ -67,14 +73,15 @@ class BagReplay:
     """Feed it the inputs in order (:meth:`feed`), then :meth:`finish`; every output goes to ``emit``."""
 
     def __init__(self, config: ReplayConfig, emit: Callable[[Event], None],
-                 static_frames: Iterable[Tuple[str, str, Tuple[float, float, float, float]]] = ()) -> None:
+                 static_frames: Iterable[Tuple[str, str, Tuple[float, float, float, float],
+                                               Tuple[float, float, float]]] = ()) -> None:
         self.config = config
         self.emit = emit
-        self.pipeline = DrivePipeline(config.orientation, config.control)
+        self.pipeline = DrivePipeline(config.orientation, config.control, config.gnss)
         self.mount = ImuMount(config.mount)
         frames = list(static_frames)
-        for parent, child, rotation in frames:
-            self.mount.frames.add(parent, child, rotation)
+        for parent, child, rotation, translation in frames:
+            self.mount.frames.add(parent, child, rotation, translation)
         # A bag with no static transform at all (common in old recordings): its IMU is taken as mounted like
         # base_frame, and that assumption is reported; a bag that has some but not the IMU's is not guessed at.
         self.assume_mounted_like_base = not frames
@@ -99,7 +106,8 @@ class BagReplay:
         self._max_angular = 0.0
         self._max_lateral = 0.0
         self._last_state: Optional[Tuple[float, float]] = None   # (lateral m, distance m)
-        self._handlers = {"imu": self._on_imu, "cmd": self._on_cmd, "odom": self._on_odom, "e_stop": self._on_e_stop}
+        self._handlers = {"imu": self._on_imu, "cmd": self._on_cmd, "odom": self._on_odom, "e_stop": self._on_e_stop,
+                          "gnss": self._on_gnss}
 
     # -- inputs ------------------------------------------------------------------------------------------
     def feed(self, message: Any) -> None:
@@ -165,6 +173,24 @@ class BagReplay:
 
     def _on_e_stop(self, message: Any) -> None:
         self.pipeline.on_e_stop(bool(message.values[0]))
+
+    def _on_gnss(self, message: Any) -> None:
+        controller = self.pipeline.controller
+        if controller is None or controller.gnss is None:
+            self.count_dropped("gnss", "pose_source_is_not_gnss")
+            return
+        latitude, longitude, altitude, status, east, north, kind = message.values
+        stamp = message.stamp if message.stamp is not None else message.time
+        fix = FixInput(stamp, message.time, message.frame, int(status), latitude, longitude, altitude, east, north,
+                       int(kind))
+        frame, base = message.frame.lstrip("/"), self.mount.base_frame
+        lever = (0.0, 0.0, 0.0) if frame == base else self.mount.frames.position(base, frame)
+        if lever is None and frame and self.assume_mounted_like_base:
+            lever = (0.0, 0.0, 0.0)
+            self.assumed_frames[frame] += 1
+        reason = controller.on_fix(fix, lever)
+        if reason:
+            self.count_dropped("gnss", reason)
 
     # -- control2's timer --------------------------------------------------------------------------------
     def _tick_time_ns(self, index: int) -> int:

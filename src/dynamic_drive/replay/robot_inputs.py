@@ -19,21 +19,22 @@ from rosbags.highlevel import AnyReader
 from dynamic_drive.replay import wire
 from dynamic_drive.replay.ros1_bag import MAGIC, Bag1Error, Bag1Reader
 
-IMU, ODOM, CMD, E_STOP = "imu", "odom", "cmd", "e_stop"
-INPUTS = (IMU, ODOM, CMD, E_STOP)
+IMU, ODOM, CMD, E_STOP, GNSS = "imu", "odom", "cmd", "e_stop", "gnss"
+INPUTS = (IMU, ODOM, CMD, E_STOP, GNSS)
 # The message types of each input; the first is the one a ROS 1 robot records.
 TYPES: Dict[str, Tuple[str, ...]] = {
     IMU: (wire.IMU_TYPE,),
     ODOM: (wire.ODOMETRY_TYPE,),
     CMD: (wire.TWIST_TYPE, wire.TWIST_STAMPED_TYPE),
     E_STOP: (wire.BOOL_TYPE,),
+    GNSS: (wire.NAVSATFIX_TYPE,),
 }
 REQUIRED = (IMU,)
-FLAGS = {IMU: "--imu", ODOM: "--odom", CMD: "--cmd", E_STOP: "--e-stop"}
+FLAGS = {IMU: "--imu", ODOM: "--odom", CMD: "--cmd", E_STOP: "--e-stop", GNSS: "--gnss"}
 TF_STATIC = "/tf_static"
-# Within one instant the nodes see an e-stop, then odometry, then the IMU, then the command (what the base was
-# told at that instant follows from the IMU sample before it).
-ORDER = {E_STOP: 0, ODOM: 1, IMU: 2, CMD: 3}
+# Within one instant the nodes see an e-stop, then odometry and fixes, then the IMU, then the command (what the
+# base was told at that instant follows from the IMU sample before it).
+ORDER = {E_STOP: 0, ODOM: 1, GNSS: 2, IMU: 3, CMD: 4}
 UNDECODABLE = "undecodable"
 
 
@@ -46,7 +47,8 @@ class InputMessage(NamedTuple):
     stamp where it has one (a tuple: a replay makes tens of thousands).
 
     ``values``: imu (x, y, z, w, orientation_covariance[0]); odom (x, y, qx, qy, qz, qw) of the pose;
-    cmd (linear.x, angular.z); e_stop (1.0 or 0.0)."""
+    cmd (linear.x, angular.z); e_stop (1.0 or 0.0); gnss (latitude, longitude, altitude, status, east and north
+    variances, covariance type)."""
 
     kind: str
     time: float
@@ -93,7 +95,7 @@ class _Ros1Bags:
         for index, reader in enumerate(self.readers):
             ids = [cid for bag, cid in keys if bag == index]
             if ids:
-                streams.append(((index, cid), time, raw) for cid, time, raw in reader.messages(ids, start, stop))
+                streams.append(_keyed(index, reader.messages(ids, start, stop)))
         if len(streams) == 1:
             return streams[0]
         return heapq.merge(*streams, key=lambda item: item[1])
@@ -101,6 +103,12 @@ class _Ros1Bags:
     def close(self) -> None:
         for reader in self.readers:
             reader.close()
+
+
+def _keyed(index: int, messages: Iterator[Tuple[int, int, bytes]]) -> Iterator[Tuple[Any, int, bytes]]:
+    """A bag's messages keyed (bag index, connection id): the index bound now, not when the stream is read."""
+    for connection, time, raw in messages:
+        yield (index, connection), time, raw
 
 
 class _AnyBags:
@@ -138,7 +146,7 @@ class InputBag:
     start_ns: int                      # the first record time of the bags
     end_ns: int                        # the last
     ros2: bool
-    frames: List[Tuple[str, str, Tuple[float, float, float, float]]] = field(default_factory=list)
+    frames: List[wire.Transform] = field(default_factory=list)
     undecodable: Dict[str, int] = field(default_factory=dict)   # input kind -> messages that did not decode
     _source: Any = None
     _decoders: Dict[str, wire.Decoder] = field(default_factory=dict)
@@ -292,13 +300,12 @@ def _listing(types: Dict[str, str]) -> str:
     return ", ".join("{} ({})".format(t, m) for t, m in sorted(types.items())) or "none"
 
 
-def _static_frames(source: Any, channels: List[Channel], name: str
-                   ) -> List[Tuple[str, str, Tuple[float, float, float, float]]]:
-    """The static transforms in the bags: (parent, child, rotation)."""
+def _static_frames(source: Any, channels: List[Channel], name: str) -> List[wire.Transform]:
+    """The static transforms in the bags: (parent, child, rotation, translation)."""
     found = []
     try:
         for _, _, raw in source.messages([c.key for c in channels], None, None):
-            found.extend(wire.static_rotations(raw, source.ros2))
+            found.extend(wire.static_transforms(raw, source.ros2))
     except Exception as error:
         raise BagError("{}: cannot read {}: {}".format(name, TF_STATIC, error)) from error
     return found

@@ -22,6 +22,7 @@ ODOMETRY_TYPE = "nav_msgs/msg/Odometry"
 TWIST_TYPE = "geometry_msgs/msg/Twist"
 TWIST_STAMPED_TYPE = "geometry_msgs/msg/TwistStamped"
 BOOL_TYPE = "std_msgs/msg/Bool"
+NAVSATFIX_TYPE = "sensor_msgs/msg/NavSatFix"
 
 # -- decoding ----------------------------------------------------------------------------------------------
 
@@ -74,6 +75,23 @@ class Cursor:
             _seq, sec, nanosec = self.uint32s(3)
         return sec * 1000000000 + nanosec, self.string()
 
+    def int8(self) -> int:
+        (value,) = struct.unpack_from("b", self.raw, self.pos)
+        self.pos += 1
+        return int(value)
+
+    def uint8(self) -> int:
+        value = self.raw[self.pos]
+        self.pos += 1
+        return int(value)
+
+    def uint16(self) -> int:
+        if self.cdr:
+            self.pos += (-(self.pos - 4)) % 2
+        (value,) = struct.unpack_from("<H" if self.little else ">H", self.raw, self.pos)
+        self.pos += 2
+        return int(value)
+
     def boolean(self) -> float:
         value = self.raw[self.pos]
         self.pos += 1
@@ -87,7 +105,8 @@ Decoder = Callable[[bytes], Tuple[Tuple[float, ...], Optional[int], str]]
 def decoder(msgtype: str, cdr: bool) -> Decoder:
     """The decoder of ``msgtype`` (pkg/msg/Name), in CDR's layout or ROS 1's. Values: Imu (x, y, z, w,
     orientation_covariance[0]); Odometry (x, y, qx, qy, qz, qw) of the pose; Twist and TwistStamped (linear.x,
-    angular.z); Bool (1.0 or 0.0). Raises ValueError for another type."""
+    angular.z); Bool (1.0 or 0.0); NavSatFix (latitude, longitude, altitude, status, the covariance's east and
+    north variances, its type). Raises ValueError for another type."""
     if msgtype == IMU_TYPE and not cdr:
         return _imu_ros1
     if msgtype == TWIST_TYPE and not cdr:
@@ -116,6 +135,18 @@ def decoder(msgtype: str, cdr: bool) -> Decoder:
             linear_x, _, _, _, _, angular_z = c.doubles(6)
             return (linear_x, angular_z), stamp, frame
         return cmd
+    if msgtype == NAVSATFIX_TYPE:
+        def navsat(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
+            c = Cursor(raw, cdr)
+            stamp, frame = c.header()
+            status = c.int8()
+            c.uint16()              # service
+            latitude, longitude, altitude = c.doubles(3)
+            covariance = c.doubles(9)
+            kind = c.uint8()
+            values = (latitude, longitude, altitude, float(status), covariance[0], covariance[4], float(kind))
+            return values, stamp, frame
+        return navsat
     if msgtype == BOOL_TYPE:
         def boolean(raw: bytes) -> Tuple[Tuple[float, ...], Optional[int], str]:
             return (Cursor(raw, cdr).boolean(),), None, ""
@@ -123,17 +154,20 @@ def decoder(msgtype: str, cdr: bool) -> Decoder:
     raise ValueError("no decoder for {}".format(msgtype))
 
 
-def static_rotations(raw: bytes, cdr: bool) -> List[Tuple[str, str, Tuple[float, float, float, float]]]:
-    """(parent, child, rotation x y z w) of each transform of a tf2_msgs/TFMessage."""
+Transform = Tuple[str, str, Tuple[float, float, float, float], Tuple[float, float, float]]
+
+
+def static_transforms(raw: bytes, cdr: bool) -> List[Transform]:
+    """(parent, child, rotation x y z w, translation m) of each transform of a tf2_msgs/TFMessage."""
     cursor = Cursor(raw, cdr)
     (count,) = cursor.uint32s(1)
     found = []
     for _ in range(count):
         _, parent = cursor.header()
         child = cursor.string()
-        cursor.doubles(3)   # translation: an orientation does not need it
+        tx, ty, tz = cursor.doubles(3)
         qx, qy, qz, qw = cursor.doubles(4)
-        found.append((parent, child, (qx, qy, qz, qw)))
+        found.append((parent, child, (qx, qy, qz, qw), (tx, ty, tz)))
     return found
 
 
