@@ -38,3 +38,13 @@ def test_summary_json_loads_back_into_the_same_runs(tmp_path):
     # NaN fields (never compare equal) are compared through their JSON text
     assert [json.dumps(asdict(r)) for r in again] == [json.dumps(asdict(r)) for r in (run, failed)]
     assert isinstance(again[0], RunSummary) and again[0].trajectory == run.trajectory
+
+
+def test_the_pose_source_survives_the_csv(tmp_path):
+    # docs/ keeps summary.csv alone: what a run's control2 was fed must be in it.
+    from dynamic_drive.campaign.results import RunSummary, load_summary, write_summary
+
+    write_summary([RunSummary("inspection", "location4", "husky", "line", 1.0, 0, 0, pose_source="gnss-rtk")],
+                  str(tmp_path))
+    (tmp_path / "summary.json").unlink()
+    assert load_summary(str(tmp_path))[0].pose_source == "gnss-rtk"

@@ -76,7 +76,7 @@ def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, floa
 
 CSV_KEYS = ("world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m", "final_lateral_m",
             "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error",
-            "sweep", "sweep_value", "thesis_reading")
+            "sweep", "sweep_value", "thesis_reading", "pose_source")
 
 
 def finite_mean(values: Sequence[float]) -> Optional[float]:
