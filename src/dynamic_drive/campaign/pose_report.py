@@ -90,7 +90,7 @@ def plot_pose_sources(runs: Sequence[RunSummary], path: str) -> None:
         largest: List[float] = []
         for source in sources:
             run: Optional[RunSummary] = cells.get((location, source))
-            ok = run is not None and not run.error
+            ok = run is not None and (not run.error or run.error.startswith(SHORT_RUN))   # as in the table
             finals.append(abs(run.final_lateral_m) if ok and run is not None else 0.0)
             largest.append(run.max_lateral_m if ok and run is not None else 0.0)
         positions = range(len(sources))
