@@ -77,10 +77,9 @@ def imu_to_base(imu_in_world: Quat, imu_in_base: Quat) -> Quat:
 class MountConfig:
     """Which frame the robot's attitude and position are given in."""
 
-    base_frame: str = param("base_link", "the robot's frame: a sensor's message in another frame is turned into it "
-                                         "by the static transforms on /tf_static (euler_angles: the IMU's "
-                                         "orientation; control2 with gnss: the antenna's lever arm), and dropped "
-                                         "without one")
+    base_frame: str = param("base_link", "the robot's frame: messages in another frame are turned into it by "
+                                         "/tf_static (the IMU's orientation; with gnss, the antenna's lever arm), "
+                                         "and dropped without a transform")
 
 
 class ImuMount:
