@@ -17,25 +17,10 @@ from dynamic_drive.campaign.grid import CAMPAIGN_RATES, POSE_SOURCES, RunSpec
 from dynamic_drive.campaign.results import RunSummary, summarise
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.geometry import Line, yaw_from_quaternion
+from dynamic_drive.simulation.trajectory_file import read_trajectory
 
 SHORT_OF_DISTANCE = 0.5   # m: a run that ends this much short of its distance hit its cap: failed
 SHORT_RUN = "stopped "    # how such a run's error begins
-
-
-def read_trajectory_file(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
-    """Ground-truth samples (t, x, y, yaw) and the start pose of the simulator's ~trajectory_file: every sample
-    (rosbag record may lose some flat out), the same in every lockstep run."""
-    samples = []
-    start = None
-    with open(path) as handle:
-        next(handle)   # the header
-        for line in handle:
-            t, x, y, yaw = (float(v) for v in line.split(","))
-            if start is None and t != t:   # the start pose's row, t = nan
-                start = (x, y, yaw)
-            else:
-                samples.append((t, x, y, yaw))
-    return samples, start
 
 
 def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
@@ -159,7 +144,7 @@ class Runner:
             if not os.path.exists(bag):
                 summary.error = summary.error or "no bag written (see {})".format(log_path)
                 return summary
-            samples, start = (read_trajectory_file(trajectory) if os.path.exists(trajectory)
+            samples, start = (read_trajectory(trajectory) if os.path.exists(trajectory)
                               else read_ground_truth(bag))
             if start is None:
                 summary.error = summary.error or "bag has no start pose"

@@ -20,11 +20,12 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
 from tf2_msgs.msg import TFMessage
 
-from dynamic_drive.frames import ImuMount, MountConfig
+from dynamic_drive.frames import MountConfig
 from dynamic_drive.msg import EulerAngles
 from dynamic_drive.nodes.common import WARN_PERIOD, LockstepInputs, PublishConfig, load_config, make_publisher
-from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig, OrientationFilter
+from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
+from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.simulation.pacing import LockstepConfig
 
 
@@ -54,9 +55,9 @@ class EulerAnglesNode:
     def __init__(self) -> None:
         config = load_config(OrientationConfig)
         imu_input = load_config(ImuInputConfig)
-        self.core = OrientationFilter(config)
-        self.mount = ImuMount(load_config(MountConfig))
-        self.base_frame = self.mount.base_frame
+        self.pipeline = DrivePipeline(config, mount=load_config(MountConfig))   # the orientation core alone
+        self.core = self.pipeline.orientation
+        self.base_frame = self.pipeline.mount.base_frame
         self.frames_lock = threading.Lock()
         self.warned_empty_frame = False
         self.last_yaw = float("nan")
@@ -122,7 +123,7 @@ class EulerAnglesNode:
         with self.frames_lock:
             for transform in msg.transforms:
                 r = transform.transform.rotation
-                self.mount.frames.add(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w))
+                self.pipeline.add_mount(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w))
 
     def _on_imu(self, msg: Imu) -> None:
         q = msg.orientation
@@ -130,17 +131,16 @@ class EulerAnglesNode:
         if not frame and not self.warned_empty_frame:
             rospy.logwarn("euler_angles: IMU messages without a frame_id: taken to be in %s", self.base_frame)
             self.warned_empty_frame = True
+        now = self._imu_time(msg)
         with self.frames_lock:
-            orientation = self.mount.to_base(frame, (q.x, q.y, q.z, q.w))
-        if orientation is None:
-            self.core.rejected[NO_TRANSFORM] += 1
+            result = self.pipeline.on_imu_message(frame, q.x, q.y, q.z, q.w, msg.orientation_covariance[0], now)
+        if result is None and self.core.last_rejected == NO_TRANSFORM:
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: no static transform %s -> %s on /tf_static: IMU "
                                    "messages dropped (%d so far). Publish the IMU's mount on /tf_static (the robot's "
                                    "robot_state_publisher, or a static transform), or set ~base_frame:=%s if the "
                                    "robot's attitude is the IMU frame's own", self.base_frame, frame,
                                    self.core.rejected[NO_TRANSFORM], frame)
             return
-        result = self.core.on_imu(*orientation, msg.orientation_covariance[0], self._imu_time(msg))
         if result is None:
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: dropped IMU messages %s",
                                    dict(self.core.rejected))

@@ -31,7 +31,6 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
-from dynamic_drive.files import atomic_write
 from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
@@ -42,6 +41,7 @@ from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
 from dynamic_drive.simulation.pacing import InputPacer, LockstepConfig, PacingConfig, TickCounter
 from dynamic_drive.simulation.terrain import available_worlds
+from dynamic_drive.simulation.trajectory_file import write_trajectory
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
 
@@ -423,20 +423,11 @@ class PybulletSimNode:
                     time.sleep(lag)
         wall = time.monotonic() - wall_start
         if self.outputs.trajectory_file:
-            self._write_trajectory(self.outputs.trajectory_file)
+            write_trajectory(self.outputs.trajectory_file, self.start_pose, self.trajectory)
         rospy.loginfo("pybullet_sim: simulated %.2f s in %.2f s wall (real-time factor %.2f)%s", sim.time, wall,
                       sim.time / wall if wall > 0 else float("inf"),
                       ", lockstep, {} ticks without their command".format(self.lockstep_misses) if lockstep else "")
         sim.close()
-
-    def _write_trajectory(self, path: str) -> None:
-        """~trajectory_file: the start pose's row (t = nan), then one row per odometry sample, written complete
-        or not at all (a temporary file renamed)."""
-        with atomic_write(path) as handle:
-            handle.write("t,x,y,yaw\n")
-            handle.write("nan,{!r},{!r},{!r}\n".format(*self.start_pose))
-            for row in self.trajectory:
-                handle.write(",".join(repr(v) for v in row) + "\n")
 
     def _publish_imu(self, now: float) -> None:
         msg = self._imu_message(now)

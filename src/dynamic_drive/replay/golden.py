@@ -11,7 +11,6 @@ from typing import Any, Dict, List, Optional, Tuple
 
 from dynamic_drive import params
 from dynamic_drive.control.config import ControlConfig
-from dynamic_drive.frames import ImuMount
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.replay.event_bags import write_events
 from dynamic_drive.replay.events import Event, hostile_events
@@ -103,11 +102,10 @@ def lockstep_run(run: GoldenRun, imu_rate: float = RATE) -> List[Event]:
     control = run.control()
     control_rate = RATE if control is None else control.rate
     pipeline = DrivePipeline(control=control)
+    pipeline.add_mount("base_link", "imu_link", (0.0, 0.0, 0.0, 1.0))
     # The simulator's IMU frame and its mount, as it publishes them on /tf_static (identity: the IMU is level).
     events: List[Event] = [Event(CLOCK_START, "tf_static", (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0), "base_link",
                                  frame="imu_link")]
-    mount = ImuMount()
-    mount.frames.add("base_link", "imu_link", (0.0, 0.0, 0.0, 1.0))
     steps_per_imu = int(round(sim.physics_rate / imu_rate))
     steps_per_tick = int(round(sim.physics_rate / control_rate))
     if steps_per_imu * imu_rate != sim.physics_rate or steps_per_tick * control_rate != sim.physics_rate:
@@ -134,9 +132,8 @@ def lockstep_run(run: GoldenRun, imu_rate: float = RATE) -> List[Event]:
                     q = reading.orientation
                     events.append(Event(t, "imu", (q[0], q[1], q[2], q[3], reading.orientation_covariance[0]),
                                         frame="imu_link"))
-                    base = mount.to_base("imu_link", (q[0], q[1], q[2], q[3]))
-                    assert base is not None
-                    result = pipeline.on_imu(*base, reading.orientation_covariance[0], t)
+                    result = pipeline.on_imu_message("imu_link", q[0], q[1], q[2], q[3],
+                                                     reading.orientation_covariance[0], t)
                     if result is not None:
                         if result.yaw_initial_captured:
                             events.append(Event(t, "yaw_initial", (result.yaw_initial,)))

@@ -20,9 +20,9 @@ from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 from dynamic_drive import params
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
-from dynamic_drive.frames import ImuMount, MountConfig
+from dynamic_drive.frames import MountConfig
 from dynamic_drive.geometry import is_finite, yaw_from_quaternion
-from dynamic_drive.orientation import NO_TRANSFORM, NON_FINITE, OrientationConfig
+from dynamic_drive.orientation import NON_FINITE, OrientationConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.replay.events import Event
 
@@ -77,16 +77,15 @@ class BagReplay:
                                                Tuple[float, float, float]]] = ()) -> None:
         self.config = config
         self.emit = emit
-        self.pipeline = DrivePipeline(config.orientation, config.control, config.gnss)
-        self.mount = ImuMount(config.mount)
+        self.pipeline = DrivePipeline(config.orientation, config.control, config.gnss, config.mount)
+        self.mount = self.pipeline.mount
         frames = list(static_frames)
         for parent, child, rotation, translation in frames:
-            self.mount.frames.add(parent, child, rotation, translation)
-        # A bag with no static transform at all (common in old recordings): its IMU is taken as mounted like
-        # base_frame, and that assumption is reported; a bag that has some but not the IMU's is not guessed at.
-        self.assume_mounted_like_base = not frames
-        self.assumed_frames: Counter = Counter()   # IMU frames taken as mounted like base_frame: messages
-        self.unmounted_frames: Counter = Counter()   # IMU frames dropped without a transform: messages
+            self.pipeline.add_mount(parent, child, rotation, translation)
+        # A bag with no static transform at all: its IMU taken as mounted like base_frame, and that reported.
+        self.pipeline.assume_unmounted_like_base = not frames
+        self.assumed_frames = self.pipeline.assumed_frames
+        self.unmounted_frames = self.pipeline.unmounted_frames
         self.read: Counter = Counter()
         self.dropped: Dict[str, Counter] = {}
         self.outputs: Dict[str, int] = {}
@@ -134,15 +133,8 @@ class BagReplay:
         if self._last_imu_stamp is not None and stamp < self._last_imu_stamp:
             self.stamps_back += 1
         self._last_imu_stamp = stamp
-        orientation = self.mount.to_base(message.frame, values[:4])
-        if orientation is None and self.assume_mounted_like_base:
-            orientation = values[:4]
-            self.assumed_frames[message.frame] += 1
-        if orientation is None:
-            self.unmounted_frames[message.frame] += 1
-            self.count_dropped("imu", NO_TRANSFORM)
-            return
-        result = self.pipeline.on_imu(*orientation, values[4], now)
+        result = self.pipeline.on_imu_message(message.frame, values[0], values[1], values[2], values[3], values[4],
+                                              now)
         if result is None:
             self.count_dropped("imu", self.pipeline.orientation.last_rejected)
             return
@@ -185,7 +177,7 @@ class BagReplay:
                        int(kind))
         frame, base = message.frame.lstrip("/"), self.mount.base_frame
         lever = (0.0, 0.0, 0.0) if frame == base else self.mount.frames.position(base, frame)
-        if lever is None and frame and self.assume_mounted_like_base:
+        if lever is None and frame and self.pipeline.assume_unmounted_like_base:
             lever = (0.0, 0.0, 0.0)
             self.assumed_frames[frame] += 1
         reason = controller.on_fix(fix, lever)
