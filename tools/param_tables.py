@@ -22,7 +22,7 @@ TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/pose_sources.md": ("control2_gnss",)}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
-                   ("dynamic_drive.simulation.pacing", "LockstepConfig"))
+                   ("dynamic_drive.lockstep", "LockstepConfig"))
 # control2's GNSS pose source parameters: in docs/pose_sources.md, not the README's control2 table.
 CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynamic_drive.frames", "MountConfig"))
 # Tables of what is not a node: name -> (module, config class) pairs.

@@ -37,17 +37,3 @@ def test_pacing_off_never_waits():
     pacer = InputPacer(max_lag=0.0)
     pacer.heard("cmd_vel", 0.0)
     assert pacer.lagging(100.0) == []
-
-
-def test_ticks_fall_on_whole_nanosecond_periods_once_each():
-    from dynamic_drive.simulation.pacing import TickCounter
-
-    ticks = TickCounter(25.0)                      # 40 ms
-    steps = [round(k * 1e9 / 240) for k in range(1, 241)]   # a second of 240 Hz physics steps, ns
-    due = [t for t in steps if ticks.due(t)]
-    assert len(due) == 25
-    assert all(t >= (k + 1) * 40000000 - 1000 for k, t in enumerate(due))
-    assert due[4] == 200000000                     # a step exactly on a period is that period's tick
-    assert not ticks.due(due[-1])                  # once
-    assert ticks.due(5 * 10 ** 9) and ticks.count == 125 and not ticks.due(5 * 10 ** 9 + 1)   # a jump: one tick
-    assert TickCounter(25.0).due(40000000 - 999)   # 1 us of slack for a stamp that went through a float

@@ -63,7 +63,7 @@ class Runner:
         self.rtf = rtf
         self.rates = dict(CAMPAIGN_RATES if rates is None else rates)
         self.keep_logs = keep_logs
-        self.lockstep = lockstep   # the simulator and the driving node in lockstep (simulation.pacing)
+        self.lockstep = lockstep   # the simulator and the driving node in lockstep (dynamic_drive.lockstep)
         self.processes: Dict[str, subprocess.Popen] = {}
         self.cleanups: List[threading.Thread] = []
         self.lock = threading.Lock()

@@ -15,7 +15,7 @@ import dataclasses
 import math
 import threading
 import time
-from typing import Dict, List, Optional
+from typing import List, Optional
 
 import roslib.launcher
 import rospy
@@ -46,6 +46,7 @@ from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
 from dynamic_drive.control.states import CANCELLED, DISABLED, DRIVING, HOLDING, IDLE, PREEMPTED
 from dynamic_drive.frames import MountConfig, StaticFrames
 from dynamic_drive.geometry import yaw_from_quaternion
+from dynamic_drive.lockstep import FIX_COUNT_TOPIC, FixSchedule, LockstepConfig
 from dynamic_drive.markers import PathDecimator, line_points
 from dynamic_drive.msg import (
     ControllerState,
@@ -54,19 +55,9 @@ from dynamic_drive.msg import (
     DriveStraightResult,
     EulerAngles,
 )
-from dynamic_drive.nodes.common import (
-    FIX_COUNT_TOPIC,
-    WARN_PERIOD,
-    ClockTicks,
-    LockstepInputs,
-    PublishConfig,
-    load_config,
-    lockstep_hello,
-    make_publisher,
-    publish_stamped_command,
-)
+from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.lockstep import ClockTicks, LockstepInputs, lockstep_hello, publish_stamped_command
 from dynamic_drive.params import ParameterError
-from dynamic_drive.simulation.pacing import LockstepConfig, TickCounter
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
 GNSS_CONFIGS = (GnssPoseConfig, MountConfig)
@@ -89,7 +80,7 @@ class Control2Node:
         self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
         lockstep = load_config(LockstepConfig)
         # With ~lockstep, each tick waits for its inputs of that instant and says what it commanded, stamped
-        # (simulation.pacing): the simulator steps on when it has it.
+        # (dynamic_drive.lockstep): the simulator steps on when it has it.
         self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
         self.line_pub = rospy.Publisher("~line", Marker, queue_size=1, latch=True)
         self.path_pub = rospy.Publisher("~path", Path, queue_size=1)
@@ -105,9 +96,7 @@ class Control2Node:
         rospy.Subscriber("e_stop", Bool, self._on_e_stop, queue_size=1)
         self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
         self.frames = StaticFrames()
-        self.pending_fixes: List[FixInput] = []   # lockstep: fixes received, taken at the tick that counts them
-        self.fixes_due: Dict[int, int] = {}         # lockstep: tick stamp (ns) -> fixes the simulator had sent
-        self.fixes_taken = 0
+        self.fix_schedule: FixSchedule[FixInput] = FixSchedule()   # lockstep: which fixes each tick takes
         self.fix_arrived = threading.Condition(self.lock)
         if cfg.pose_source == "gnss":
             rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=100, tcp_nodelay=True)
@@ -125,7 +114,7 @@ class Control2Node:
         self.action.start()
         rospy.on_shutdown(self._on_shutdown)
         # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying. In
-        # lockstep the ticks come from /clock itself, on the simulator's boundaries (nodes.common.ClockTicks).
+        # lockstep the ticks come from /clock itself, on the simulator's boundaries (nodes.lockstep.ClockTicks).
         self.stamped_pub = lockstep_hello() if self.lockstep is not None else None
         self.timer = (ClockTicks(cfg.rate, lambda: self._on_timer(None)) if self.lockstep is not None
                       else rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True))
@@ -179,7 +168,7 @@ class Control2Node:
                        msg.position_covariance_type)
         with self.lock:
             if self.lockstep is not None:
-                self.pending_fixes.append(fix)
+                self.fix_schedule.received(fix)
                 self.fix_arrived.notify_all()
                 return
             reason = self._take_fix(fix)
@@ -187,31 +176,22 @@ class Control2Node:
 
     def _on_fix_count(self, msg: PointStamped) -> None:
         with self.lock:
-            self.fixes_due[msg.header.stamp.to_nsec()] = int(msg.point.x)
+            self.fix_schedule.sent(msg.header.stamp.to_nsec(), int(msg.point.x))
             self.fix_arrived.notify_all()
 
     def _due_fixes(self, now: float) -> List[FixInput]:
         """Lockstep (under the lock): the fixes the simulator had sent by this tick, once all have arrived (at
         most ~lockstep_timeout wall s), their arrival set to the tick."""
         assert self.lockstep is not None
-        wanted = rospy.Time.from_sec(now).to_nsec()
+        tick_ns = rospy.Time.from_sec(now).to_nsec()
         deadline = time.monotonic() + self.lockstep.timeout
-        while not rospy.is_shutdown():
-            ready = [stamp for stamp in self.fixes_due if abs(stamp - wanted) <= TickCounter.SLACK_NS]
-            if ready and len(self.pending_fixes) + self.fixes_taken >= self.fixes_due[ready[0]]:
-                break
+        while not self.fix_schedule.ready(tick_ns) and not rospy.is_shutdown():
             remaining = deadline - time.monotonic()
             if remaining <= 0.0:
                 rospy.logwarn_throttle(WARN_PERIOD, "control2: lockstep: the fixes of %.3f s did not all arrive", now)
                 break
             self.fix_arrived.wait(remaining)
-        count: Optional[int] = None
-        for stamp in sorted(s for s in self.fixes_due if s <= wanted + TickCounter.SLACK_NS):
-            count = self.fixes_due.pop(stamp)
-        due_count = (count - self.fixes_taken) if count is not None else len(self.pending_fixes)
-        due, self.pending_fixes = self.pending_fixes[:due_count], self.pending_fixes[due_count:]
-        self.fixes_taken += len(due)
-        return [dataclasses.replace(fix, arrival=now) for fix in due]
+        return [dataclasses.replace(fix, arrival=now) for fix in self.fix_schedule.take(tick_ns)]
 
     def _take_fix(self, fix: FixInput) -> str:
         """Hand a fix to the core with its antenna's mount (under the lock); why it was refused."""

@@ -21,12 +21,13 @@ from std_srvs.srv import Trigger, TriggerResponse
 from tf2_msgs.msg import TFMessage
 
 from dynamic_drive.frames import MountConfig
+from dynamic_drive.lockstep import LockstepConfig
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.nodes.common import WARN_PERIOD, LockstepInputs, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.lockstep import LockstepInputs
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
 from dynamic_drive.pipeline import DrivePipeline
-from dynamic_drive.simulation.pacing import LockstepConfig
 
 
 @dataclass(frozen=True)
@@ -76,7 +77,7 @@ class EulerAnglesNode:
         lockstep = load_config(LockstepConfig)
         # In lockstep the stand-still hold must see, for the IMU message of each tick, the command of the tick
         # before, whatever order the two connections' threads run in: the commands come stamped, times are the
-        # stamps, and each IMU message waits for the previous tick's command (simulation.pacing).
+        # stamps, and each IMU message waits for the previous tick's command (dynamic_drive.lockstep).
         self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
         self.previous_imu_stamp: Optional[float] = None
         if self.lockstep is not None:

@@ -34,12 +34,13 @@ from visualization_msgs.msg import Marker
 from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
+from dynamic_drive.lockstep import COMMAND_TOPIC, FIX_COUNT_TOPIC, LockstepConfig, StampedCommands, TickCounter
 from dynamic_drive.markers import terrain_triangles
-from dynamic_drive.nodes.common import FIX_COUNT_TOPIC, WARN_PERIOD, fail_startup, load_config, make_publisher
+from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
-from dynamic_drive.simulation.pacing import InputPacer, LockstepConfig, PacingConfig, TickCounter
+from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.trajectory_file import write_trajectory
 from dynamic_drive.simulation.world import SimConfig, Simulation
@@ -148,11 +149,11 @@ class PybulletSimNode:
         self.terrain_pub = rospy.Publisher("~terrain", Marker, queue_size=1, latch=True,
                                            subscriber_listener=_OnSubscribe(self._publish_terrain))
         self.trajectory: List[Tuple[float, float, float, float]] = []   # ground truth for ~trajectory_file
-        self.stamped_cmds: Dict[int, Tuple[float, float]] = {}   # lockstep: tick stamp (ns) -> its command
+        self.stamped_cmds = StampedCommands()   # lockstep: the commands heard, by their tick
         self.lockstep_misses = 0
         self.stamped_sub = None
         if self.lockstep.lockstep:
-            self.stamped_sub = rospy.Subscriber("cmd_vel_stamped", TwistStamped, self._on_stamped_cmd, queue_size=100,
+            self.stamped_sub = rospy.Subscriber(COMMAND_TOPIC, TwistStamped, self._on_stamped_cmd, queue_size=100,
                                                 tcp_nodelay=True)
         else:
             rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
@@ -200,7 +201,7 @@ class PybulletSimNode:
                     missing.append("{} ({}/{} subscribers)".format(topic, connected, count))
             if self.stamped_sub is not None:
                 with self.lock:
-                    hello = bool(self.stamped_cmds)
+                    hello = self.stamped_cmds.any_heard()
                 if not hello:
                     missing.append("cmd_vel_stamped (the driving node's first word: lockstep)")
             # Published after the check as well: a subscriber that has just connected gets the t = 0 messages.
@@ -222,12 +223,12 @@ class PybulletSimNode:
 
     def _on_stamped_cmd(self, msg: TwistStamped) -> None:
         with self.input_arrived:
-            self.stamped_cmds[msg.header.stamp.to_nsec()] = (msg.twist.linear.x, msg.twist.angular.z)
+            self.stamped_cmds.heard(msg.header.stamp.to_nsec(), (msg.twist.linear.x, msg.twist.angular.z))
             self.input_arrived.notify()
 
     def _lockstep_tick(self, now: float, published_imu: bool) -> None:
         """At a control tick (lockstep): the IMU's euler_angles back first, then /clock, then the tick's
-        command before the next step (simulation.pacing)."""
+        command before the next step (dynamic_drive.lockstep)."""
         deadline = time.monotonic() + self.lockstep.lockstep_timeout
         with self.input_arrived:
             while published_imu and self.sync_topics and not self.stopping:
@@ -241,17 +242,14 @@ class PybulletSimNode:
             count.header.stamp, count.point.x = _ros_time(now), float(self.fixes_published)
             self.fix_count_pub.publish(count)
         self.clock_pub.publish(Clock(clock=_ros_time(now)))
-        wanted = _ros_time(now).to_nsec() - TickCounter.SLACK_NS   # the node's stamp went through a float
+        tick_ns = _ros_time(now).to_nsec()
         with self.input_arrived:
             while True:
-                ready = [stamp for stamp in self.stamped_cmds if stamp >= wanted]
+                command = self.stamped_cmds.take(tick_ns)
                 remaining = deadline - time.monotonic()
-                if ready or remaining <= 0.0 or self.stopping or rospy.core.is_shutdown():
+                if command is not None or remaining <= 0.0 or self.stopping or rospy.core.is_shutdown():
                     break
                 self.input_arrived.wait(min(remaining, 0.5))
-            command = self.stamped_cmds[min(ready)] if ready else None
-            for stamp in [s for s in self.stamped_cmds if s <= wanted]:
-                del self.stamped_cmds[stamp]
         if command is None:
             self.lockstep_misses += 1
             rospy.logwarn_throttle(WARN_PERIOD, "pybullet_sim: lockstep: no command stamped %.3f s after %.1f s "

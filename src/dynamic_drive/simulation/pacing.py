@@ -14,26 +14,12 @@ heard and its own topics have their subscribers, so that nothing runs before the
 An input that stays silent for the whole wait is given up (a node that died or was never there must not slow
 the run down) until its next message.
 
-Lockstep (``~lockstep``) replaces that following by a handshake, so that a run is the same run after run:
-the simulator publishes the sensors due at a control tick, waits until the stamped topics it follows carry
-that instant, publishes /clock, and steps on only when the command for that tick (a TwistStamped on
-``cmd_vel_stamped``, stamped with the tick's time) has arrived; the node ticking on /clock waits, before it
-computes, until its stamped inputs carry the tick's instant. Every message then meets the same state in every
-run, whatever the machine's scheduling. It needs the IMU, odometry and /clock at the control rate.
+Lockstep (``~lockstep``) replaces that following by a handshake: :mod:`dynamic_drive.lockstep`.
 """
 from dataclasses import dataclass
 from typing import Dict, List, Optional
 
 from dynamic_drive.params import param
-
-
-@dataclass(frozen=True)
-class LockstepConfig:
-    """The lockstep handshake, on the simulator and on the node that drives it (control2 or Teleop)."""
-
-    lockstep: bool = param(False, "in lockstep with the simulator (docs/simulator.md)")
-    lockstep_timeout: float = param(5.0, "lockstep: wall s to wait for the other side",
-                                    0.0, 600.0, min_exclusive=True)
 
 
 @dataclass(frozen=True)
@@ -96,23 +82,3 @@ class InputPacer:
         for name in names:
             self._latest[name] = None
             self.given_up[name] = self.given_up.get(name, 0) + 1
-
-
-class TickCounter:
-    """Which clock readings are a lockstep tick: the first reading at or past each period k / rate (k = 1, 2,
-    ...), counted in whole nanoseconds (as /clock carries time), so that the simulator and the node that
-    ticks on its /clock agree on every one."""
-
-    SLACK_NS = 1000   # a time through a float and back may lose a nanosecond
-    SLACK = SLACK_NS * 1e-9   # the same, s: how far a stamp may fall short of a tick's instant and still be it
-
-    def __init__(self, rate: float) -> None:
-        self.period_ns = int(round(1e9 / rate))
-        self.count = 0
-
-    def due(self, clock_ns: int) -> bool:
-        """True (and counted) when ``clock_ns`` is a tick: one tick, even after a jump over several periods."""
-        if (self.count + 1) * self.period_ns <= clock_ns + self.SLACK_NS:
-            self.count = (clock_ns + self.SLACK_NS) // self.period_ns
-            return True
-        return False
