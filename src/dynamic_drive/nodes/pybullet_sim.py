@@ -41,6 +41,7 @@ from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
 from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
+from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOM, TICK, StepSchedule, clock_ns
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.trajectory_file import write_trajectory
 from dynamic_drive.simulation.world import SimConfig, Simulation
@@ -350,19 +351,16 @@ class PybulletSimNode:
     def run(self) -> None:
         """Step until shutdown (or ~duration), publishing at each sensor's rate on the sim clock."""
         pacing, out, sim = self.pacing, self.outputs, self.sim
-        # Each stream is due at the first step at or past each of its periods, counted in whole nanoseconds as
-        # /clock carries time (TickCounter): the lockstep node counts its ticks the same way.
-        due = {"clock": TickCounter(pacing.clock_rate), "imu": TickCounter(out.imu_rate),
-               "odom": TickCounter(out.odom_rate),
-               "navsat": TickCounter(self.gnss.receiver.rate if self.gnss is not None else 1.0)}
+        lockstep = self.lockstep.lockstep
+        schedule = StepSchedule({CLOCK: pacing.clock_rate, IMU: out.imu_rate, ODOM: out.odom_rate,
+                                 FIX: self.gnss.receiver.rate if self.gnss is not None else 0.0,
+                                 TICK: pacing.lockstep_rate if lockstep else 0.0})
         rtf = pacing.real_time_factor
         end_at = None   # sim time at which to stop, once end_distance is reached
         start = self.sim.location
         self.clock_pub.publish(Clock(clock=_ros_time(0.0)))
         self._hold_until_connected()
         wall_start = time.monotonic()
-        lockstep = self.lockstep.lockstep
-        ticks = TickCounter(pacing.lockstep_rate)   # the driving node's ticks, counted as it counts them
         while not self.stopping and not rospy.core.is_shutdown():
             if not lockstep:
                 self._wait_for_inputs()   # flat out, do not outrun the nodes in the loop (see simulation.pacing)
@@ -375,28 +373,23 @@ class PybulletSimNode:
                 rospy.logwarn_throttle(WARN_PERIOD, "pybullet_sim: ignored %d cmd_vel with NaN/inf", self.rejected_cmds)
             sim.step()
             now = sim.time
-            whole = int(now)
-            now_ns = whole * 1000000000 + int((now - whole) * 1e9)   # _ros_time(now) in ns, without the object
+            due = schedule.due(clock_ns(now))
             # In lockstep the sensors of an instant go out before its /clock (the node ticking on that clock
             # must find them); free running, /clock first, so that a message is never stamped ahead of it.
-            clock_due = due["clock"].due(now_ns)
-            if clock_due and not lockstep:
+            if CLOCK in due and not lockstep:
                 self.clock_pub.publish(Clock(clock=_ros_time(now)))
-            published_imu = due["imu"].due(now_ns)
-            if published_imu:
+            if IMU in due:
                 self._publish_imu(now)
-            if due["odom"].due(now_ns):
+            if ODOM in due:
                 self._publish_odometry(now)
-            if self.gnss is not None:
-                if due["navsat"].due(now_ns):
-                    self._measure_fix(now)
-                if self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
-                    self._publish_fixes(now)
-            if lockstep:
-                if ticks.due(now_ns):
-                    self._lockstep_tick(now, published_imu)
-                elif clock_due:
-                    self.clock_pub.publish(Clock(clock=_ros_time(now)))
+            if FIX in due:
+                self._measure_fix(now)
+            if self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
+                self._publish_fixes(now)
+            if TICK in due:
+                self._lockstep_tick(now, IMU in due)
+            elif CLOCK in due and lockstep:
+                self.clock_pub.publish(Clock(clock=_ros_time(now)))
             if pacing.duration and now >= pacing.duration:
                 rospy.loginfo("pybullet_sim: duration %.1f s reached", pacing.duration)
                 break
