@@ -1,8 +1,12 @@
 """The campaign in lockstep repeats itself exactly: ``experiments --quick --only location1`` (five runs through
 the real nodes) reproduces the committed test/campaign/lockstep/summary.json to the last bit, wall times aside.
 
-Made on this machine by the same command; another CPU or pybullet build may differ in the last bits (then
-renew it: ``rosrun dynamic_drive experiments --quick --only location1 --out DIR`` and copy DIR/summary.json).
+Made by the same command on the platform lockstep/platform.json names (Python, numpy and pybullet versions,
+the Debian release): there every figure must be equal. Elsewhere (another Python, numpy or pybullet build,
+e.g. Debian 13's pybullet built from source) floating point may differ in the last bits, and figures are
+compared to 1e-9 of their size. Renew both with
+``rosrun dynamic_drive experiments --quick --only location1 --out DIR``, DIR/summary.json and
+``python test/campaign/test_lockstep.py`` (which writes platform.json).
 """
 import json
 import math
@@ -13,14 +17,46 @@ import pytest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 COMMITTED = os.path.join(HERE, "lockstep", "summary.json")
+COMMITTED_PLATFORM = os.path.join(HERE, "lockstep", "platform.json")
 NOT_COMPARED = ("wall_s",)   # how long a run took on the wall clock
+ELSEWHERE = 1e-9             # relative tolerance on another platform: floating point's last bits
+
+
+def platform_now():
+    """What decides a run's floating point, beside the code: the interpreter, numpy and pybullet."""
+    import importlib.metadata
+    import platform
+
+    import numpy
+
+    try:
+        with open("/etc/debian_version") as handle:
+            debian = handle.read().strip().split(".")[0]
+    except OSError:
+        debian = ""
+    return {"python": platform.python_version(), "numpy": numpy.__version__, "machine": platform.machine(),
+            "pybullet": importlib.metadata.version("pybullet"), "debian": debian}
+
+
+def _on_the_committed_platform():
+    if not os.path.exists(COMMITTED_PLATFORM):
+        return False   # (being written: python test/campaign/test_lockstep.py)
+    with open(COMMITTED_PLATFORM) as handle:
+        return json.load(handle) == platform_now()
+
+
+EXACT = _on_the_committed_platform()
 
 
 def same(a, b):
-    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
-        return True
+    if isinstance(a, float) and isinstance(b, float):
+        if math.isnan(a) and math.isnan(b):
+            return True
+        return a == b if EXACT else math.isclose(a, b, rel_tol=ELSEWHERE, abs_tol=ELSEWHERE)
     if isinstance(a, list) and isinstance(b, list):
         return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(same(a[k], b[k]) for k in a)
     return a == b
 
 
@@ -44,3 +80,9 @@ def test_a_lockstep_campaign_reproduces_the_committed_summary_exactly(tmp_path):
                     else "...")
     with open(os.path.join(out, "campaign.json")) as handle:
         assert json.load(handle)["lockstep"] is True
+
+
+if __name__ == "__main__":
+    with open(COMMITTED_PLATFORM, "w") as handle:
+        json.dump(platform_now(), handle, indent=1, sort_keys=True)
+        handle.write("\n")

@@ -44,8 +44,9 @@ def test_polygons_nodes_and_units_are_read_as_gazebo_places_them(tmp_path):
     triangles = read_triangles(str(path))
     assert triangles.shape == (2, 3, 3)   # one quad, fanned
     # 1 m square rising 0.5 m along its y, turned 90 deg about z, then moved 10 m along x (units: cm)
-    assert heights_under(triangles, np.array([[9.5, 0.5]]))[0] == pytest.approx(0.25 + 0.0 * 0.5, abs=1e-9)
-    assert heights_under(triangles, np.array([[9.1, 0.5]]))[0] == pytest.approx(0.45, abs=1e-9)
+    # pycollada keeps the file's numbers as float32: a micrometre is what that leaves of these.
+    assert heights_under(triangles, np.array([[9.5, 0.5]]))[0] == pytest.approx(0.25 + 0.0 * 0.5, abs=1e-6)
+    assert heights_under(triangles, np.array([[9.1, 0.5]]))[0] == pytest.approx(0.45, abs=1e-6)
     assert np.isnan(heights_under(triangles, np.array([[0.5, 0.5]]))[0])
     heights = rasterize(triangles, 0.25)[2]
     assert heights.shape == (5, 5) and np.nanmax(heights) == pytest.approx(0.5)
