@@ -25,6 +25,7 @@ VIEWS: Dict[str, List[str]] = {"rviz": ["rviz:=true"], "pybullet": ["gui:=true"]
 SIM_SECONDS = 20.0   # sim s driven first: past the first crest, where the line (at the start's height) shows
 MIN_WALL_S = 25.0    # wall s from launch at least: rviz and the window take that long to start and draw
 REDRAW_S = 3.0       # wall s after that for the window and rviz to draw the last frames
+DRAWN_BYTES = 20000  # a 1280x800 PNG of a screen that is one colour is far smaller than this
 START_TIMEOUT_S = 300.0   # wall s allowed to get there (a loaded machine starts rviz and the window slowly)
 
 
@@ -78,6 +79,14 @@ def screenshot(view: str, path: str, extra: Sequence[str] = ()) -> None:
                     why = ("ended early" if launch.poll() is not None else
                            "did not reach {} s of sim time in {} s".format(SIM_SECONDS, START_TIMEOUT_S))
                     raise RuntimeError("sim.launch {}:\n{}".format(why, read.read()[-3000:]))
+            # A window that has not drawn yet (rviz's first start on a fresh, loaded machine) leaves the screen
+            # one colour, which compresses to a few kB: wait for more before the last frames.
+            probe = os.path.join(home, "probe.png")
+            while time.monotonic() < deadline:
+                subprocess.run(["scrot", "--overwrite", probe], env=env, check=True, timeout=30)
+                if os.path.getsize(probe) > DRAWN_BYTES:
+                    break
+                time.sleep(2.0)
             time.sleep(REDRAW_S)
             with atomic_path(path) as partial:
                 subprocess.run(["scrot", "--overwrite", partial], env=env, check=True, timeout=30)

@@ -53,9 +53,14 @@ class EulerAnglesWiring(unittest.TestCase):
         self.imu_pub = rospy.Publisher("imu/data", Imu, queue_size=10)
         self.cmd_pub = rospy.Publisher("cmd_vel", Twist, queue_size=10)
         deadline = rospy.Time.now() + rospy.Duration(20)
-        while self.imu_pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+        # Connected to imu/data and to the mounts (latched: sent on connection), so that the first IMU message in
+        # imu_link does not race the mounts (on a loaded machine it did: dropped as no_transform).
+        while ((self.imu_pub.get_num_connections() == 0 or self.mounts.get_num_connections() == 0)
+               and rospy.Time.now() < deadline):
             rospy.sleep(0.05)
         self.assertGreater(self.imu_pub.get_num_connections(), 0, "euler_angles did not subscribe to imu/data")
+        self.assertGreater(self.mounts.get_num_connections(), 0, "euler_angles did not subscribe to /tf_static")
+        rospy.sleep(0.5)   # the latched mounts on their way through euler_angles' callback
 
     def _on_euler(self, msg):
         with self.cond:
