@@ -66,7 +66,7 @@ def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
 
 def is_finite(*values: float) -> bool:
     """True when every value is a finite float (no NaN, no inf)."""
-    return all(math.isfinite(v) for v in values)
+    return all(map(math.isfinite, values))
 
 
 def lateral_offset(x: float, y: float, line: Line) -> float:

@@ -22,8 +22,7 @@ limits and saturates the angular command of every law the same way).
   towards yaw_initial, and the listing's deviation and recovery "distances" deciding when the turn ends.
 """
 import math
-from dataclasses import dataclass
-from typing import Callable, Dict, Protocol, Tuple
+from typing import Callable, Dict, NamedTuple, Protocol, Tuple
 
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.control.states import DEVIATION, REALIGNING, RECOVERING, STRAIGHT, TRACKING
@@ -56,9 +55,8 @@ def clamp(value: float, limit: float) -> float:
     return max(-limit, min(limit, value))
 
 
-@dataclass(frozen=True)
-class LawInputs:
-    """What a law sees at one tick."""
+class LawInputs(NamedTuple):
+    """What a law sees at one tick (a tuple: one is made per tick)."""
 
     now: float          # s, the tick's time (the node's clock)
     dt: float           # s since the previous tick (0 at the first, or after a gap that is not integrated)
