@@ -81,12 +81,16 @@ def test_launch_files_give_their_nodes_one_openblas_thread(launch_file, monkeypa
                if node.package == "dynamic_drive")
 
 
-def _sim_launch_nodes(monkeypatch, *args):
+def _sim_launch(monkeypatch, *args):
+    """sim.launch's roslaunch config with ``args`` (NAME:=VALUE)."""
     import roslaunch.config
 
     monkeypatch.setattr("sys.argv", ["roslaunch"] + list(args))
-    config = roslaunch.config.load_config_default([os.path.join(ROOT, "launch", "sim.launch")], None)
-    return {node.name: node for node in config.nodes}
+    return roslaunch.config.load_config_default([os.path.join(ROOT, "launch", "sim.launch")], None)
+
+
+def _sim_launch_nodes(monkeypatch, *args):
+    return {node.name: node for node in _sim_launch(monkeypatch, *args).nodes}
 
 
 @pytest.mark.parametrize("mode", ["thesis", "teleop"])
@@ -156,13 +160,6 @@ def test_setup_py_installs_every_python_package():
     found = [os.path.relpath(os.path.dirname(init), source).replace(os.sep, ".")
              for init in glob.glob(os.path.join(source, "dynamic_drive", "**", "__init__.py"), recursive=True)]
     assert sorted(listed) == sorted(found)
-
-
-def _sim_launch(monkeypatch, *args):
-    import roslaunch.config
-
-    monkeypatch.setattr("sys.argv", ["roslaunch"] + list(args))
-    return roslaunch.config.load_config_default([os.path.join(ROOT, "launch", "sim.launch")], None)
 
 
 @pytest.mark.parametrize("pose_source, odom, source", [("odom", "odometry/filtered", "odom"),

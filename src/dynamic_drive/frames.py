@@ -9,7 +9,7 @@ import math
 from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
-from dynamic_drive.geometry import Quat, Vec, quat_conjugate, quat_multiply, rotate
+from dynamic_drive.geometry import Quat, Vec, quat_conjugate, quat_multiply, rotate, yaw_from_quaternion
 from dynamic_drive.params import param
 
 MAX_DEPTH = 32   # frames between a sensor and the base; a longer chain is taken for a loop
@@ -117,8 +117,7 @@ def odom_tree(base_xyz: Vec, base_in_world: Quat, odom_x: float, odom_y: float, 
     odom stays level (turned about z only, its origin at ``odom_height`` m in the world), so that what lives in
     odom (control2's line, its path) is drawn level at that height whatever the robot's attitude; the base's
     true height and its roll and pitch go into odom -> base_link, its x, y and yaw are odometry's."""
-    true_yaw = math.atan2(2.0 * (base_in_world[3] * base_in_world[2] + base_in_world[0] * base_in_world[1]),
-                          1.0 - 2.0 * (base_in_world[1] ** 2 + base_in_world[2] ** 2))
+    true_yaw = yaw_from_quaternion(*base_in_world)
     turn = true_yaw - odom_yaw
     odom_rotation = (0.0, 0.0, math.sin(turn / 2.0), math.cos(turn / 2.0))
     moved = rotate(odom_rotation, (odom_x, odom_y, 0.0))

@@ -1,6 +1,6 @@
 """The lockstep handshake between the simulator and the node that drives it (control2 or Teleop), so that a run
 is the same run after run: its schedule and the bookkeeping of both sides. ROS-free; the rospy half is
-:mod:`dynamic_drive.nodes.lockstep`.
+:mod:`dynamic_drive.nodes.common`.
 
 Free running, the simulator follows its inputs (:mod:`dynamic_drive.simulation.pacing`); in lockstep
 (``~lockstep``) a handshake replaces that: the simulator publishes the sensors due at a control tick, waits

@@ -20,7 +20,7 @@ from collections import deque
 from dataclasses import dataclass
 from typing import Deque, Dict, Optional, Tuple
 
-from dynamic_drive.geodesy import GeodesyError, LocalEnu, valid_position
+from dynamic_drive.geodesy import LocalEnu, valid_position
 from dynamic_drive.geometry import angle_diff, quat_from_euler, rotate
 from dynamic_drive.params import param
 
@@ -171,11 +171,6 @@ class GnssPose:
             return SIGMA_TOO_LARGE
         if self._anchor is not None and fix.stamp <= self._anchor.stamp:
             return NOT_NEWER
-        if self.frame is not None:
-            try:
-                self.frame.to_enu(fix.latitude, fix.longitude, fix.altitude)
-            except GeodesyError:
-                return INVALID_POSITION
         return ""
 
     def _odom_at(self, stamp: float) -> Optional[Tuple[float, float, float]]:

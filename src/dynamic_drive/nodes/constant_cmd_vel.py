@@ -13,8 +13,7 @@ from nav_msgs.msg import Odometry
 
 from dynamic_drive.geometry import yaw_from_quaternion
 from dynamic_drive.lockstep import LockstepConfig
-from dynamic_drive.nodes.common import load_config
-from dynamic_drive.nodes.lockstep import ClockTicks, LockstepInputs, lockstep_hello, publish_stamped_command
+from dynamic_drive.nodes.common import ClockTicks, LockstepInputs, load_config, lockstep_hello, publish_stamped_command
 from dynamic_drive.teleop import ConstantCommand, TeleopConfig
 
 CONFIGS = (TeleopConfig, LockstepConfig)   # every ~parameter of the node
@@ -49,7 +48,7 @@ def main() -> None:
             publish_stamped_command(stamped, twist.linear.x, twist.angular.z, rospy.Time.from_sec(now))
 
     stamped = lockstep_hello() if lockstep is not None else None
-    # In lockstep the ticks come from /clock, on the simulator's boundaries (nodes.lockstep.ClockTicks).
+    # In lockstep the ticks come from /clock, on the simulator's boundaries (nodes.common.ClockTicks).
     timer = (ClockTicks(config.rate, tick) if lockstep is not None
              else rospy.Timer(rospy.Duration(1.0 / config.rate), tick, reset=True))
 

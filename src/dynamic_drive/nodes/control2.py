@@ -55,8 +55,16 @@ from dynamic_drive.msg import (
     DriveStraightResult,
     EulerAngles,
 )
-from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
-from dynamic_drive.nodes.lockstep import ClockTicks, LockstepInputs, lockstep_hello, publish_stamped_command
+from dynamic_drive.nodes.common import (
+    WARN_PERIOD,
+    ClockTicks,
+    LockstepInputs,
+    PublishConfig,
+    load_config,
+    lockstep_hello,
+    make_publisher,
+    publish_stamped_command,
+)
 from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
@@ -114,7 +122,7 @@ class Control2Node:
         self.action.start()
         rospy.on_shutdown(self._on_shutdown)
         # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying. In
-        # lockstep the ticks come from /clock itself, on the simulator's boundaries (nodes.lockstep.ClockTicks).
+        # lockstep the ticks come from /clock itself, on the simulator's boundaries (nodes.common.ClockTicks).
         self.stamped_pub = lockstep_hello() if self.lockstep is not None else None
         self.timer = (ClockTicks(cfg.rate, lambda: self._on_timer(None)) if self.lockstep is not None
                       else rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True))
@@ -195,10 +203,7 @@ class Control2Node:
 
     def _take_fix(self, fix: FixInput) -> str:
         """Hand a fix to the core with its antenna's mount (under the lock); why it was refused."""
-        frame = fix.frame.lstrip("/")
-        lever = (0.0, 0.0, 0.0) if frame == self.base_frame else (
-            self.frames.position(self.base_frame, frame) if frame else None)
-        return self.core.on_fix(fix, lever)
+        return self.core.on_fix(fix, self.frames.position(self.base_frame, fix.frame))
 
     @staticmethod
     def _warn_refused(reason: str) -> None:

@@ -23,8 +23,7 @@ from tf2_msgs.msg import TFMessage
 from dynamic_drive.frames import MountConfig
 from dynamic_drive.lockstep import LockstepConfig
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.nodes.common import WARN_PERIOD, PublishConfig, load_config, make_publisher
-from dynamic_drive.nodes.lockstep import LockstepInputs
+from dynamic_drive.nodes.common import WARN_PERIOD, LockstepInputs, PublishConfig, load_config, make_publisher
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
 from dynamic_drive.pipeline import DrivePipeline

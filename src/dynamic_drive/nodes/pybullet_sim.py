@@ -384,7 +384,7 @@ class PybulletSimNode:
                 self._publish_odometry(now)
             if FIX in due:
                 self._measure_fix(now)
-            if self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
+            if self.fixes:
                 self._publish_fixes(now)
             if TICK in due:
                 self._lockstep_tick(now, IMU in due)

@@ -175,8 +175,8 @@ class BagReplay:
         stamp = message.stamp if message.stamp is not None else message.time
         fix = FixInput(stamp, message.time, message.frame, int(status), latitude, longitude, altitude, east, north,
                        int(kind))
-        frame, base = message.frame.lstrip("/"), self.mount.base_frame
-        lever = (0.0, 0.0, 0.0) if frame == base else self.mount.frames.position(base, frame)
+        frame = message.frame.lstrip("/")
+        lever = self.mount.frames.position(self.mount.base_frame, frame)
         if lever is None and frame and self.pipeline.assume_unmounted_like_base:
             lever = (0.0, 0.0, 0.0)
             self.assumed_frames[frame] += 1

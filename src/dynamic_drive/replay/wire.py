@@ -86,8 +86,7 @@ class Cursor:
         return int(value)
 
     def uint16(self) -> int:
-        if self.cdr:
-            self.pos += (-(self.pos - 4)) % 2
+        self._align(2)
         (value,) = struct.unpack_from("<H" if self.little else ">H", self.raw, self.pos)
         self.pos += 2
         return int(value)

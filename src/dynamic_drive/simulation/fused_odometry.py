@@ -23,7 +23,6 @@ from typing import Optional, Tuple
 
 from dynamic_drive.geometry import angle_diff
 
-RATE = 50.0   # Hz, localization.yaml's frequency
 PROCESS_NOISE = (0.05, 0.05, 0.06)   # robot_localization's default process noise of x, y, yaw (per second)
 
 
