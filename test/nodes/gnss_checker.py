@@ -6,26 +6,17 @@ import unittest
 
 import rospy
 import rostest
-from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
+from diagnostics_watch import DiagnosticsWatch
 from dynamic_drive.msg import ControllerState
-
-
-def control2_status(timeout):
-    deadline = rospy.get_time() + timeout
-    while rospy.get_time() < deadline:
-        array = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=timeout)
-        for status in array.status:
-            if status.name.startswith("control2"):
-                return {item.key: item.value for item in status.values}
-    raise AssertionError("no control2 status on /diagnostics")
 
 
 class GnssDrive(unittest.TestCase):
     def test_control2_drives_on_the_fixes_of_a_receiver_on_the_mast(self):
+        diagnostics = DiagnosticsWatch()
         fix = rospy.wait_for_message("navsat/fix", NavSatFix, timeout=30.0)
         self.assertEqual((fix.header.frame_id, fix.status.status), ("navsat_link", NavSatStatus.STATUS_GBAS_FIX))
         self.assertEqual(fix.position_covariance_type, NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN)
@@ -41,7 +32,7 @@ class GnssDrive(unittest.TestCase):
         self.assertEqual((state.mode, state.phase, state.stop_reason), ("line", "TRACKING", ""))
         self.assertGreater(state.distance, 3.0)
         self.assertLess(abs(state.lateral_offset), 0.3)
-        values = control2_status(10.0)
+        values = diagnostics.values("control2", 10.0, key="gnss fixes accepted")
         self.assertEqual(values["pose source"], "gnss")
         self.assertGreater(int(values["gnss fixes accepted"]), 30)
         self.assertEqual(values["gnss fixes refused: no_transform"], "0")

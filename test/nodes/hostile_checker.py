@@ -7,15 +7,16 @@ import unittest
 import rosnode
 import rospy
 import rostest
-from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
 
+from diagnostics_watch import DiagnosticsWatch
 from dynamic_drive.msg import EulerAngles
 
 
 class HostileSurvives(unittest.TestCase):
     def test_survives_and_counts(self):
         eulers, cmds = [], []
+        diagnostics = DiagnosticsWatch()
         rospy.Subscriber("euler_angles", EulerAngles, lambda m: eulers.append((time.monotonic(), m)))
         rospy.Subscriber("cmd_vel", Twist, lambda m: cmds.append((m.linear.x, m.angular.z)))
         # The bag lasts 20 s and plays at 4x: 16 s of wall time covers three loops (/clock jumps back each).
@@ -28,11 +29,7 @@ class HostileSurvives(unittest.TestCase):
                             for v, w in cmds))
         for node in ("/euler_angles", "/control2"):
             self.assertTrue(rosnode.rosnode_ping(node, max_count=1), node + " died")
-        values = {}
-        deadline = time.monotonic() + 10.0
-        while "dropped" not in values and time.monotonic() < deadline:   # control2 publishes diagnostics too
-            diag = rospy.wait_for_message("/diagnostics", DiagnosticArray, timeout=10.0)
-            values = {kv.key: kv.value for s in diag.status if "orientation" in s.name for kv in s.values}
+        values = diagnostics.values("orientation", 10.0, key="dropped")
         self.assertGreater(int(values["dropped"]), 0)
         self.assertGreater(int(values["accepted"]), 0)
 
