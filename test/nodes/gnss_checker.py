@@ -6,11 +6,11 @@ import unittest
 
 import rospy
 import rostest
+from diagnostics_watch import DiagnosticsWatch
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 
-from diagnostics_watch import DiagnosticsWatch
 from dynamic_drive.msg import ControllerState
 
 

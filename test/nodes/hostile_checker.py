@@ -7,9 +7,9 @@ import unittest
 import rosnode
 import rospy
 import rostest
+from diagnostics_watch import DiagnosticsWatch
 from geometry_msgs.msg import Twist
 
-from diagnostics_watch import DiagnosticsWatch
 from dynamic_drive.msg import EulerAngles
 
 
