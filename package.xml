@@ -45,6 +45,9 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-tqdm</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-pymap3d</exec_depend>
+  <!-- the simulator's ODE physics (~physics_engine ode) loads libode.so.8: libode8 on Debian 12 and Ubuntu 20.04,
+       libode8t64 on Debian 13; libode-dev depends on whichever the release has -->
+  <exec_depend>libode-dev</exec_depend>
   <exec_depend>roslib</exec_depend>
   <exec_depend>rospkg</exec_depend>
   <!-- pip packages by their rosdep keys (rosdep install uses pip for them); requirements.txt lists them too. -->

@@ -28,6 +28,7 @@
   <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
   <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
   <arg name="physics_rate" default="0" doc="physics steps per sim second; 0 = the world's own (its Gazebo world's step)"/>
+  <arg name="physics_engine" default="bullet" doc="bullet (pybullet) | ode (the Open Dynamics Engine, contacts as Gazebo's; docs/simulator.md)"/>
   <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
   <arg name="lockstep_teleop_rate" default="$(arg control_rate)" doc="the Teleop's rate in lockstep (it ticks with the simulator)"/>
   <arg name="sensor_timeout" default="0.5" doc="control2's stale-input stop, sim s (control.launch: 0.2; flat out
@@ -70,6 +71,7 @@
     <param name="odom_rate" value="$(arg odom_rate)"/>
     <param name="imu_rate" value="$(arg imu_rate)"/>
     <param name="physics_rate" value="$(arg physics_rate)"/>
+    <param name="physics_engine" value="$(arg physics_engine)"/>
     <param name="sync_topics" value="$(arg sync_topics)"/>
     <param name="max_lag" value="$(arg max_lag)"/>
     <param name="start_timeout" value="$(arg start_timeout)"/>

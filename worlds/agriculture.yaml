@@ -6,7 +6,7 @@
 name: agriculture
 description: Clearpath's farm (gentle slopes, a barn, solar panels, fences)
 mesh: agriculture.npz
-# physics: actually_empty_world.world's <physics>: step 0.001 s (the solver's defaults: quick, 50 iterations).
+# physics: actually_empty_world.world's <physics>: step 0.001 s (the solver's defaults: quick, 50 iterations, SOR 1.3).
 physics: {step_size: 0.001, iterations: 50}
 locations:
   location2: {x: 57.0039, y: 12.99845, yaw: 1.578636, distance: 77.5, direction: forward}

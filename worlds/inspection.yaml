@@ -8,8 +8,8 @@
 name: inspection
 description: Clearpath's inspection site (hills, a steep embankment, a pond)
 mesh: inspection.npz
-# physics: inspection_world.world's <physics>: ODE quick, 50 iterations, step 0.002 s.
-physics: {step_size: 0.002, iterations: 50}
+# physics: inspection_world.world's <physics>: ODE quick, 50 iterations, SOR 0.5, step 0.002 s.
+physics: {step_size: 0.002, iterations: 50, sor: 0.5}
 locations:
   location3: {x: 15.9784, y: -10.4597, yaw: -0.030255, distance: 41.0, direction: reverse}
   location4: {x: -23.0647, y: -27.5009, yaw: 0.040873, distance: 39.0, direction: forward}

@@ -78,7 +78,7 @@ def test_the_loaded_world_is_the_source_meshes_along_every_path(world):
     terrain = load_world(world)
     sim = Simulation(SimConfig(world=world, location=next(iter(terrain.locations))))
     try:
-        pybullet.removeBody(sim.robot_id, physicsClientId=sim.cid)   # rays must meet the ground only
+        pybullet.removeBody(sim.physics.robot_id, physicsClientId=sim.physics.cid)   # rays must meet the ground only
         for location in terrain.locations.values():
             heading = location.yaw if location.sign > 0 else location.yaw + np.pi
             s = np.arange(0.0, location.distance + 0.01, 0.25)
@@ -86,8 +86,8 @@ def test_the_loaded_world_is_the_source_meshes_along_every_path(world):
                                            location.y + s * np.sin(heading) + side * np.cos(heading)]
                                      for side in (-1.0, 0.0, 1.0)])
             hits = pybullet.rayTestBatch([(x, y, 100.0) for x, y in points], [(x, y, -100.0) for x, y in points],
-                                         physicsClientId=sim.cid)
-            loaded = np.array([hit[3][2] if hit[0] == sim.terrain_id else np.nan for hit in hits])
+                                         physicsClientId=sim.physics.cid)
+            loaded = np.array([hit[3][2] if hit[0] == sim.physics.terrain_id else np.nan for hit in hits])
             expected = heights_under(source, points)
             assert np.isfinite(expected).all() and np.isfinite(loaded).all(), location.name
             worst = float(np.abs(loaded - expected).max())

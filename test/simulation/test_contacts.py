@@ -25,12 +25,15 @@ def drift_at_rest(sim, seconds):
     return math.hypot(x - x0, y - y0), abs(sim.yaw() - yaw0)
 
 
-@pytest.mark.parametrize("world, location", [("agriculture", "location2"), ("inspection", "location3"),
-                                             ("inspection", "location4")])
-def test_the_husky_at_rest_on_the_thesiss_start_poses_holds(world, location):
+@pytest.mark.parametrize("engine, world, location", [
+    ("bullet", "agriculture", "location2"), ("bullet", "inspection", "location3"),
+    ("bullet", "inspection", "location4"),
+    # ODE at the inspection world's SOR 0.5 and 50 iterations lets the Husky creep there (docs/simulator.md)
+    ("ode", "agriculture", "location2"), ("ode", "empty", "")])
+def test_the_husky_at_rest_on_the_thesiss_start_poses_holds(engine, world, location):
     # The slip-proportional tyre force this replaced let it creep 4.4 cm (location 2) and 7.7 cm (location 4)
     # in 10 s; Coulomb friction below mu x N holds it, and the start is the table's pose.
-    sim = Simulation(SimConfig(world=world, location=location, **QUIET))
+    sim = Simulation(SimConfig(world=world, location=location, physics_engine=engine, **QUIET))
     try:
         (x, y, _), _ = sim.pose()
         loc = sim.location
@@ -47,12 +50,13 @@ def slope(grade):
                           "locations": {"middle": {"x": 0.0, "y": 0.0}}})
 
 
+@pytest.mark.parametrize("engine", ("bullet", "ode"))
 @pytest.mark.parametrize("robot, holds, slides", [("husky", 0.85, 1.15), ("turtlebot3", 0.07, 0.15)])
-def test_a_slope_steeper_than_the_friction_allows_slides_and_one_below_holds(robot, holds, slides):
+def test_a_slope_steeper_than_the_friction_allows_slides_and_one_below_holds(robot, holds, slides, engine):
     # Facing up a plane with the brakes on: Coulomb friction holds while the grade (tan of the slope) is below
     # mu (Husky 1.0, Turtlebot 0.1), and the robot slides down once it is above.
     for grade, slid in ((holds, False), (slides, True)):
-        sim = Simulation(SimConfig(world="slope", robot=robot, **QUIET), terrain=slope(grade))
+        sim = Simulation(SimConfig(world="slope", robot=robot, physics_engine=engine, **QUIET), terrain=slope(grade))
         try:
             moved, _ = drift_at_rest(sim, 2.0)
             assert (moved > 0.05) == slid, "{} on a {:.0%} grade moved {:.4f} m".format(robot, grade, moved)

@@ -59,8 +59,9 @@ def test_driving_off_a_heightfield_is_noticed_but_a_plane_has_no_edge():
     flat = Simulation(SimConfig(world="empty", **QUIET))
     try:
         x0 = flat.position()[0]
-        pybullet.resetBasePositionAndOrientation(flat.robot_id, (flat.terrain.xs[-1] + 5.0, 0.0, 0.3), (0, 0, 0, 1),
-                                                 physicsClientId=flat.cid)
+        pybullet.resetBasePositionAndOrientation(flat.physics.robot_id, (flat.terrain.xs[-1] + 5.0, 0.0, 0.3),
+                                                 (0, 0, 0, 1),
+                                                 physicsClientId=flat.physics.cid)
         assert flat.position()[0] > x0 and flat.on_terrain()
     finally:
         flat.close()
@@ -71,8 +72,8 @@ def test_heightfield_surface_is_where_the_map_says_despite_bullet_centring():
     try:
         terrain = sim.terrain
         for x, y in ((12.0, -10.46), (-24.0, -10.0), (0.0, -27.5), (-30.0, -8.0), (20.3, -1.7)):   # not under the robot
-            hit = pybullet.rayTest([x, y, 50.0], [x, y, -50.0], physicsClientId=sim.cid)[0]
-            assert hit[0] == sim.terrain_id
+            hit = pybullet.rayTest([x, y, 50.0], [x, y, -50.0], physicsClientId=sim.physics.cid)[0]
+            assert hit[0] == sim.physics.terrain_id
             assert hit[3][2] == pytest.approx(terrain.height_at(x, y), abs=0.02)
     finally:
         sim.close()
@@ -82,11 +83,11 @@ def test_headless_heightfield_gets_no_render_mesh_but_still_collides():
     # A visual mesh of the whole map cost 0.4-0.7 s of every headless start; only the GUI draws the terrain.
     sim = Simulation(SimConfig(world="synthetic_agriculture", **QUIET))
     try:
-        visuals = pybullet.getVisualShapeData(sim.terrain_id, physicsClientId=sim.cid)
+        visuals = pybullet.getVisualShapeData(sim.physics.terrain_id, physicsClientId=sim.physics.cid)
         assert [v[2] for v in visuals] == [pybullet.GEOM_SPHERE]
         x, y = 40.0, 95.0   # far from the start pose: the ray must meet the ground, not the robot
-        hit = pybullet.rayTest([x, y, 50.0], [x, y, -50.0], physicsClientId=sim.cid)[0]
-        assert hit[0] == sim.terrain_id and hit[3][2] == pytest.approx(sim.terrain.height_at(x, y), abs=0.02)
+        hit = pybullet.rayTest([x, y, 50.0], [x, y, -50.0], physicsClientId=sim.physics.cid)[0]
+        assert hit[0] == sim.physics.terrain_id and hit[3][2] == pytest.approx(sim.terrain.height_at(x, y), abs=0.02)
     finally:
         sim.close()
 
@@ -215,8 +216,8 @@ def test_the_skid_steer_robots_start_at_every_location_of_the_thesis_worlds(robo
         assert math.hypot(x - loc.x, y - loc.y) <= distance and abs(sim.yaw() - loc.yaw) <= turn
         if robot == "husky":   # the tracked robot's 1.9 m footprint spans dips under its middle
             assert z - sim.terrain.height_at(x, y) == pytest.approx(spec.wheel_radius, abs=0.06)
-        wheels = {contact[3] for contact in pybullet.getContactPoints(sim.robot_id, sim.terrain_id,
-                                                                      physicsClientId=sim.cid)} - {-1}
+        wheels = {contact[3] for contact in pybullet.getContactPoints(sim.physics.robot_id, sim.physics.terrain_id,
+                                                                      physicsClientId=sim.physics.cid)} - {-1}
         # On its wheels (link -1 is the chassis): the Husky on three or four; the tracked robot's rigid road
         # wheels may rest on as few as two of fourteen on location 4's uneven ground (docs/simulator.md).
         assert len(wheels) >= (3 if robot == "husky" else 2)

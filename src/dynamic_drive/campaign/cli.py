@@ -22,6 +22,7 @@ from dynamic_drive.campaign.report import write_report
 from dynamic_drive.campaign.results import RunSummary, write_summary
 from dynamic_drive.campaign.runner import Runner
 from dynamic_drive.files import atomic_write
+from dynamic_drive.simulation.physics import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.teleop import DRIVERS
 
@@ -66,6 +67,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="send the runs as tasks to this Dask distributed scheduler (e.g. tcp://host:8786); "
                              "bags and logs stay on the workers")
+    parser.add_argument("--physics-engine", default="bullet", choices=ENGINES,
+                        help="the simulator's physics engine (default bullet; ode: Gazebo's, docs/simulator.md)")
     parser.add_argument("--free-running", action="store_true",
                         help="the simulator flat out without the lockstep handshake (faster; the same seed no longer "
                              "gives the same run)")
@@ -92,7 +95,8 @@ def main(argv: Optional[List[str]] = None) -> int:
     out_dir = os.path.abspath(args.out)
     commit = _commit()   # of the code the runs start with (a commit made while they run is not theirs)
     rates = NODE_DEFAULT_RATES if args.node_rates else CAMPAIGN_RATES
-    runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates, lockstep=not args.free_running)
+    runner = Runner(out_dir, args.real_time_factor, args.keep_logs, rates, lockstep=not args.free_running,
+                    physics_engine=args.physics_engine)
     results: List[Optional[RunSummary]] = [None] * len(specs)
     started = time.monotonic()
     from tqdm import tqdm
@@ -123,7 +127,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         json.dump({"kind": args.kind or "quick", "seed": args.seed, "robot": args.robot, "jobs": args.jobs,
                    "rates": rates, "lockstep": not args.free_running, "seeds": args.seeds,
                    "scheduler": args.scheduler or "", "only": args.only, "drivers": args.drivers,
-                   "commit": commit, "physics": _physics(specs), "runs": len(runs),
+                   "commit": commit, "physics_engine": args.physics_engine,
+                   "physics": _physics(specs, args.physics_engine), "runs": len(runs),
                    "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
     print(write_report(out_dir, runs))
@@ -150,13 +155,16 @@ def _commit() -> str:
     return head.stdout.strip() + ("+changes" if dirty.stdout.strip() else "")
 
 
-def _physics(specs: List[RunSpec]) -> Dict[str, Dict[str, float]]:
-    """Each world's physics as the simulator runs it: its step (s), Bullet's solver iterations, and its Gazebo
-    world's ODE iterations (for the record)."""
+def _physics(specs: List[RunSpec], engine: str) -> Dict[str, Dict[str, float]]:
+    """Each world's physics as the simulator runs it in ``engine``: its step (s) and solver settings (Bullet's
+    iterations; ODE's quick-step iterations and SOR, the Gazebo world's)."""
     from dynamic_drive.simulation.terrain import load_world
     from dynamic_drive.simulation.world import SimConfig
 
     physics = {world: load_world(world).physics for world in sorted({spec.world for spec in specs})}
+    if engine == "ode":
+        return {world: {"step_size": p.step_size, "ode_iterations": p.iterations, "ode_sor": p.sor}
+                for world, p in physics.items()}
     return {world: {"step_size": p.step_size, "solver_iterations": SimConfig().solver_iterations,
                     "gazebo_ode_iterations": p.iterations} for world, p in physics.items()}
 
@@ -180,7 +188,8 @@ def _run_on_cluster(address: str, specs: List[RunSpec], runner: Runner,
 
     with Client(address, timeout=30) as client:
         futures = {client.submit(run_on_worker, spec, runner.out_dir, runner.rtf, runner.keep_logs, runner.rates,
-                                 runner.lockstep, pure=False, key="{}-{}".format(spec.name, index)): index
+                                 runner.lockstep, runner.physics_engine, pure=False,
+                                 key="{}-{}".format(spec.name, index)): index
                    for index, spec in enumerate(specs)}
         for future in as_completed(futures):
             done(futures[future], future.result())

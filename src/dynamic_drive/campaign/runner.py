@@ -54,7 +54,8 @@ class Runner:
     """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
 
     def __init__(self, out_dir: str, rtf: float, keep_logs: bool = False,
-                 rates: Optional[Dict[str, float]] = None, lockstep: bool = True) -> None:
+                 rates: Optional[Dict[str, float]] = None, lockstep: bool = True,
+                 physics_engine: str = "bullet") -> None:
         self.out_dir = out_dir
         self.bag_dir = os.path.join(out_dir, "bags")
         self.log_dir = os.path.join(out_dir, "logs")
@@ -64,6 +65,7 @@ class Runner:
         self.rates = dict(CAMPAIGN_RATES if rates is None else rates)
         self.keep_logs = keep_logs
         self.lockstep = lockstep   # the simulator and the driving node in lockstep (dynamic_drive.lockstep)
+        self.physics_engine = physics_engine   # simulation.physics.ENGINES
         self.processes: Dict[str, subprocess.Popen] = {}
         self.cleanups: List[threading.Thread] = []
         self.lock = threading.Lock()
@@ -76,7 +78,7 @@ class Runner:
                 "distance:={:.3f}".format(spec.distance), "end_distance:={:.3f}".format(spec.distance),
                 "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
                 "record:=" + bag, "lockstep:={}".format("true" if self.lockstep else "false"),
-                "trajectory_file:=" + trajectory]
+                "trajectory_file:=" + trajectory, "physics_engine:=" + self.physics_engine]
         if spec.start is not None:
             args.append("start_pose:={:.6f},{:.6f},{:.6f}".format(*spec.start))
         args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
@@ -271,10 +273,10 @@ class Runner:
 
 
 def run_on_worker(spec: RunSpec, out_dir: str, rtf: float, keep_logs: bool, rates: Dict[str, float],
-                  lockstep: bool) -> RunSummary:
+                  lockstep: bool, physics_engine: str) -> RunSummary:
     """One run as a task of a Dask worker (``experiments --scheduler``): a Runner of its own on the worker's
     machine, its private master as every run has; the bag and log stay there, under ``out_dir``."""
-    runner = Runner(out_dir, rtf, keep_logs, rates, lockstep=lockstep)
+    runner = Runner(out_dir, rtf, keep_logs, rates, lockstep=lockstep, physics_engine=physics_engine)
     try:
         return runner.run(spec)
     finally:

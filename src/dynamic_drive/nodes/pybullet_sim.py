@@ -40,6 +40,7 @@ from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, m
 from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
+from dynamic_drive.simulation.ode_api import OdeUnavailableError
 from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
 from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOM, TICK, StepSchedule, clock_ns
 from dynamic_drive.simulation.terrain import available_worlds
@@ -121,7 +122,7 @@ class PybulletSimNode:
         self.wanted_subscribers = _parse_wanted_subscribers(pacing.wait_for_subscribers)
         try:
             self.sim = Simulation(config)
-        except ValueError as error:   # e.g. an unknown location
+        except (ValueError, OdeUnavailableError) as error:   # e.g. an unknown location, or no libode for ODE
             fail_startup(str(error))
         self.lock = threading.Lock()
         self.pending_cmd: Optional[Tuple[float, float]] = None

@@ -14,10 +14,11 @@ from dynamic_drive.simulation.sensors import SILENT_IMU
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
 
-def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0) -> float:
+def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0,
+                   physics_engine: str = "bullet") -> float:
     """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
     config = SimConfig(world="empty", robot=robot, disturbance=TrackDisturbance(0.0, 0.0, 0.0),
-                       imu_model="custom", imu_noise=SILENT_IMU)
+                       imu_model="custom", imu_noise=SILENT_IMU, physics_engine=physics_engine)
     sim = Simulation(config)
     try:
         rate = sim.physics_rate
@@ -69,11 +70,12 @@ def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
     return sum(k * (t - d) for k, t, d in zip(slopes, targets, offsets)) / sum(k * k for k in slopes)
 
 
-def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solver_iterations: int = 0) -> float:
+def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solver_iterations: int = 0,
+                   physics_engine: str = "bullet") -> float:
     """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
     at a constant ``speed`` (m/s), read where it is as far along the thesis's start line as the thesis's final;
     its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own;
-    ``solver_iterations`` 0: the simulator's default."""
+    ``solver_iterations`` 0: the simulator's default (Bullet's; ODE takes the world's)."""
     from dynamic_drive.campaign.thesis import TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
     from dynamic_drive.campaign.validation import reading_at
     from dynamic_drive.geometry import lateral_offset
@@ -81,7 +83,8 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
     world, robot, _, _ = THESIS_LOCATIONS[location]
     start = THESIS_START[location][speed][TELEOP_COLUMN]
     along = thesis_along(location, speed, TELEOP_COLUMN)
-    config = SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate, start=start)
+    config = SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate, start=start,
+                       physics_engine=physics_engine)
     if solver_iterations:
         config = dataclasses.replace(config, solver_iterations=solver_iterations)
     sim = Simulation(config)

@@ -69,6 +69,12 @@ class RobotSpec:
     base_friction: float = 1.0
     base_kp: float = 1e12
     base_kd: float = 1.0
+    # The wheels' first friction direction in their collision frame (SDF fdir1; None: none), and their contacts'
+    # largest correcting speed m/s and penetration allowance m (SDF max_vel and min_depth: 0.01 and 0 unless the
+    # description sets them). The ODE physics uses these; Bullet has no counterpart.
+    wheel_fdir1: Optional[Tuple[float, float, float]] = (1.0, 0.0, 0.0)
+    wheel_max_vel: float = 0.01
+    wheel_min_depth: float = 0.0
     cmd_timeout: float = 0.25                  # s without cmd_vel after which the drive stops (inf: never)
     # rad/s of yaw rate from a speed-independent difference between the tracks; fitted, where a robot drifts
     # in the thesis without anything in its description to say why (docs/simulator.md)
@@ -103,8 +109,9 @@ ROBOTS: Dict[str, RobotSpec] = {
     # link 46.034 kg at (-0.00065, -0.085, 0.062) with its inertia; wheels 2.637 kg, r 0.1651 m, 0.1143 m wide,
     # wheelbase 0.512 m, track 0.5708 m; diff_drive_controller: separation multiplier 1.875, 1.0 m/s, 3 m/s^2,
     # 2 rad/s, 6 rad/s^2, cmd_vel_timeout 0.25 s. Wheels (wheel.urdf.xacro): mu1 = mu2 = 1.0, kp 1e7, kd 1.0,
-    # continuous joints without <limit> on the VelocityJointInterface, so gazebo_ros_control sets ODE's fmax to
-    # an unlimited effort; the chassis has SDF's default surface. IMU: hector_gazebo_ros_imu (sensors.HUSKY_IMU).
+    # fdir1 1 0 0, continuous joints without <limit> on the VelocityJointInterface, so gazebo_ros_control sets
+    # ODE's fmax to an unlimited effort; the chassis has SDF's default surface. IMU: hector_gazebo_ros_imu
+    # (sensors.HUSKY_IMU).
     "husky": RobotSpec(
         name="husky", chassis_size=(0.9874, 0.5709, 0.2), chassis_offset_z=0.06, chassis_mass=46.034,
         wheel_radius=0.1651, wheel_width=0.1143, wheel_mass=2.637, wheel_x=(0.256, -0.256),
@@ -116,7 +123,8 @@ ROBOTS: Dict[str, RobotSpec] = {
     # LDS 0.114 kg, box 0.266 x 0.266 x 0.094 m centred 0.064 m behind base_link; wheels 0.0285 kg, r 0.033 m,
     # 0.018 m wide, 0.287 m apart (gazebo_ros_diff_drive: no multiplier, wheel acceleration 1 m/s^2, torque
     # 10 N m, no cmd_vel timeout); two casters 0.177 m behind, 0.064 m aside, 1.5 mm clear of the ground; IMU
-    # 0.068 m above base_link; wheels mu 0.1, kp 5e5, kd 10, casters mu 0.1, kp 1e6, kd 100 (the chassis never
+    # 0.068 m above base_link; wheels mu 0.1, kp 5e5, kd 10, fdir1 1 0 0, minDepth 0.001, maxVel 0.1, casters mu
+    # 0.1, kp 1e6, kd 100 (the chassis never
     # touches the ground: the base's contacts are the casters'); gazebo_ros_imu with gaussianNoise 0 (no IMU
     # noise; its <imu><noise> block is not read by that plugin). Speed limits: turtlebot3_teleop's for the
     # Waffle (0.26 m/s, 1.82 rad/s). The thesis's Turtlebot drifted on flat ground (section 3; Table 6): its
@@ -132,7 +140,7 @@ ROBOTS: Dict[str, RobotSpec] = {
                          1.4612727e-02),
         casters=((-0.177, 0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045), (-0.177, -0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045)),
         friction=0.1, wheel_kp=5e5, wheel_kd=10.0, base_friction=0.1, base_kp=1e6, base_kd=100.0,
-        cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
+        wheel_max_vel=0.1, wheel_min_depth=0.001, cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
     # Not from a description (none is published): the Husky's contacts and IMU, the machine's own drive, and
     # an antenna on a 1 m mast above base_link.
     "tracked": RobotSpec(
@@ -144,17 +152,33 @@ ROBOTS: Dict[str, RobotSpec] = {
 }
 
 
-def _inertia(spec: RobotSpec) -> str:
+Inertia = Tuple[float, float, float, float, float, float]   # ixx, ixy, ixz, iyy, iyz, izz; kg m^2
+
+
+def chassis_com(spec: RobotSpec) -> Tuple[float, float, float]:
+    """The chassis' centre of mass in base_link, m: the description's, or the box's centre."""
+    return spec.chassis_com or (spec.chassis_offset_x, 0.0, spec.chassis_offset_z)
+
+
+def chassis_inertia(spec: RobotSpec) -> Inertia:
+    """The chassis' inertia about its centre of mass, base_link's axes: the description's, or its box's."""
     if spec.chassis_inertia is not None:
-        ixx, ixy, ixz, iyy, iyz, izz = spec.chassis_inertia
-        return (f'<inertia ixx="{ixx:.6g}" ixy="{ixy:.6g}" ixz="{ixz:.6g}" iyy="{iyy:.6g}" iyz="{iyz:.6g}" '
-                f'izz="{izz:.6g}"/>')
-    return _box_inertia(spec.chassis_mass, *spec.chassis_size)
+        return spec.chassis_inertia
+    mass, (x, y, z) = spec.chassis_mass, spec.chassis_size
+    return mass * (y * y + z * z) / 12.0, 0.0, 0.0, mass * (x * x + z * z) / 12.0, 0.0, mass * (x * x + y * y) / 12.0
 
 
-def _box_inertia(mass: float, x: float, y: float, z: float) -> str:
-    ixx, iyy, izz = mass * (y * y + z * z) / 12.0, mass * (x * x + z * z) / 12.0, mass * (x * x + y * y) / 12.0
-    return f'<inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/>'
+def wheel_inertia(spec: RobotSpec) -> Inertia:
+    """A wheel's inertia about its centre, its axle along y: a solid cylinder's."""
+    r, w, m = spec.wheel_radius, spec.wheel_width, spec.wheel_mass
+    across = m * (3 * r * r + w * w) / 12.0
+    return across, 0.0, 0.0, m * r * r / 2.0, 0.0, across
+
+
+def _inertia_xml(inertia: Inertia) -> str:
+    ixx, ixy, ixz, iyy, iyz, izz = inertia
+    return (f'<inertia ixx="{ixx:.6g}" ixy="{ixy:.6g}" ixz="{ixz:.6g}" iyy="{iyy:.6g}" iyz="{iyz:.6g}" '
+            f'izz="{izz:.6g}"/>')
 
 
 def chassis_spheres(spec: RobotSpec) -> List[Tuple[float, float, float, float]]:
@@ -178,18 +202,16 @@ def urdf_text(spec: RobotSpec) -> str:
     """The URDF of ``spec`` (inertias from the primitives)."""
     sx, sy, sz = spec.chassis_size
     r, w, m = spec.wheel_radius, spec.wheel_width, spec.wheel_mass
-    wheel_ixx = m * (3 * r * r + w * w) / 12.0
-    wheel_iyy = m * r * r / 2.0
     box = (f'<origin xyz="{spec.chassis_offset_x:.4f} 0 {spec.chassis_offset_z:.4f}"/>'
            f'<geometry><box size="{sx} {sy} {sz}"/></geometry>')
-    com = spec.chassis_com or (spec.chassis_offset_x, 0.0, spec.chassis_offset_z)
+    com = chassis_com(spec)
     lines = [
         '<?xml version="1.0"?>',
         "<!-- Generated by python -m dynamic_drive.simulation.robots; edit RobotSpec, not this file. -->",
         f'<robot name="{spec.name}">',
         '  <link name="base_link">',
         f'    <inertial><origin xyz="{com[0]:.5f} {com[1]:.5f} {com[2]:.5f}"/><mass value="{spec.chassis_mass:.4f}"/>'
-        f"{_inertia(spec)}</inertial>",
+        f"{_inertia_xml(chassis_inertia(spec))}</inertial>",
         f'    <visual>{box}<material name="yellow"><color rgba="0.9 0.75 0.1 1"/></material></visual>',
     ] + [
         f'    <collision><origin xyz="{x:.4f} {y:.4f} {z:.4f}"/><geometry><sphere radius="{radius:.4f}"/></geometry>'
@@ -206,8 +228,7 @@ def urdf_text(spec: RobotSpec) -> str:
         link = joint.replace("_wheel_", "_wheel_link_")
         lines += [
             f'  <link name="{link}">',
-            f'    <inertial><mass value="{m:.4f}"/><inertia ixx="{wheel_ixx:.6g}" ixy="0" ixz="0" '
-            f'iyy="{wheel_iyy:.6g}" iyz="0" izz="{wheel_ixx:.6g}"/></inertial>',
+            f'    <inertial><mass value="{m:.4f}"/>{_inertia_xml(wheel_inertia(spec))}</inertial>',
             f'    <visual>{cylinder}<material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>',
             f'    <collision>{cylinder}</collision>',
             "  </link>",

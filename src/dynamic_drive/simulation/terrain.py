@@ -76,11 +76,12 @@ class Location:
 
 @dataclass(frozen=True)
 class WorldPhysics:
-    """The physics block of the Gazebo world a world stands for: ODE's step (s) and quick-solver iterations.
-    Defaults: SDF's (Gazebo's empty.world)."""
+    """The physics block of the Gazebo world a world stands for: ODE's step (s), quick-solver iterations and its
+    successive over-relaxation factor. Defaults: SDF's (Gazebo's empty.world)."""
 
     step_size: float = 0.001
     iterations: int = 50
+    sor: float = 1.3
 
 
 @dataclass
@@ -208,12 +209,15 @@ def _locations(spec: Dict[str, Any]) -> Dict[str, Location]:
 
 
 def _physics(spec: Dict[str, Any]) -> WorldPhysics:
-    """The world's ``physics: {step_size: s, iterations: n}`` (SDF's defaults where absent); ValueError if bad."""
+    """The world's ``physics: {step_size: s, iterations: n, sor: w}`` (SDF's defaults where absent); ValueError if
+    bad."""
     block = spec.get("physics") or {}
     physics = WorldPhysics(float(block.get("step_size", WorldPhysics.step_size)),
-                           int(block.get("iterations", WorldPhysics.iterations)))
-    if not (1e-4 <= physics.step_size <= 0.02) or not 1 <= physics.iterations <= 1000:
-        raise ValueError("physics {}: step_size must be in [0.0001, 0.02] s and iterations in [1, 1000]".format(block))
+                           int(block.get("iterations", WorldPhysics.iterations)),
+                           float(block.get("sor", WorldPhysics.sor)))
+    if not (1e-4 <= physics.step_size <= 0.02) or not 1 <= physics.iterations <= 1000 or not 0.0 < physics.sor < 2.0:
+        raise ValueError("physics {}: step_size must be in [0.0001, 0.02] s, iterations in [1, 1000] and sor in "
+                         "(0, 2)".format(block))
     return physics
 
 
