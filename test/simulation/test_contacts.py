@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from dynamic_drive.simulation.calibration import flat_turn_rate
+from dynamic_drive.simulation.calibration import drift_at_rest, flat_turn_rate
 from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import SILENT_IMU
@@ -12,17 +12,6 @@ from dynamic_drive.simulation.terrain import build_terrain
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
 QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
-
-
-def drift_at_rest(sim, seconds):
-    """(m, rad) the base moves in ``seconds`` with zero commands."""
-    (x0, y0, _), _ = sim.pose()
-    yaw0 = sim.yaw()
-    for _ in range(int(round(seconds * sim.physics_rate))):
-        sim.set_cmd_vel(0.0, 0.0)
-        sim.step()
-    (x, y, _), _ = sim.pose()
-    return math.hypot(x - x0, y - y0), abs(sim.yaw() - yaw0)
 
 
 @pytest.mark.parametrize("engine, world, location", [

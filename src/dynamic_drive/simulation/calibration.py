@@ -4,11 +4,13 @@ Table 6's Teleop cells only), and the Teleop cells of locations 2-4 at the world
 it (docs/simulator.md)."""
 import argparse
 import dataclasses
+import math
 from typing import List, Optional, Tuple
 
 from angles import shortest_angular_distance
 
 from dynamic_drive.simulation.drive import TrackDisturbance
+from dynamic_drive.simulation.physics import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import SILENT_IMU
 from dynamic_drive.simulation.world import SimConfig, Simulation
@@ -107,9 +109,16 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
         sim.close()
 
 
-def convergence_rows() -> List[Tuple[str, float, float, float, float]]:
-    """(location, speed, physics rate Hz, lateral at it, lateral at twice it) of every Teleop cell of locations
-    2-4 (:func:`teleop_lateral`)."""
+def _lateral_or_nan(location: str, speed: float, rate: float, physics_engine: str) -> float:
+    try:
+        return teleop_lateral(location, speed, rate, physics_engine=physics_engine)
+    except RuntimeError:   # never got as far as the thesis's final
+        return float("nan")
+
+
+def convergence_rows(physics_engine: str = "bullet") -> List[Tuple[str, float, float, float, float]]:
+    """(location, speed, physics rate Hz, lateral at it, lateral at twice it; NaN where the run never got as far
+    as the thesis's final) of every Teleop cell of locations 2-4 (:func:`teleop_lateral`)."""
     from dynamic_drive.campaign.thesis import SPEEDS_SLOPES, THESIS_LOCATIONS
     from dynamic_drive.simulation.terrain import load_world
 
@@ -117,9 +126,53 @@ def convergence_rows() -> List[Tuple[str, float, float, float, float]]:
     for location in ("location2", "location3", "location4"):
         rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
         for speed in SPEEDS_SLOPES:
-            rows.append((location, speed, rate, teleop_lateral(location, speed, rate),
-                         teleop_lateral(location, speed, 2.0 * rate)))
+            rows.append((location, speed, rate, _lateral_or_nan(location, speed, rate, physics_engine),
+                         _lateral_or_nan(location, speed, 2.0 * rate, physics_engine)))
     return rows
+
+
+REST_POSES = (("agriculture", "location2"), ("inspection", "location3"), ("inspection", "location4"))
+
+
+def drift_at_rest(sim: Simulation, seconds: float) -> Tuple[float, float]:
+    """(m, rad) base_link moves and turns in ``seconds`` of zero commands."""
+    (x0, y0, _), yaw0 = sim.position(), sim.yaw()
+    for _ in range(int(round(seconds * sim.physics_rate))):
+        sim.set_cmd_vel(0.0, 0.0)
+        sim.step()
+    x, y, _ = sim.position()
+    return math.hypot(x - x0, y - y0), abs(shortest_angular_distance(yaw0, sim.yaw()))
+
+
+def rest_drift(world: str, location: str, physics_engine: str, seconds: float = 10.0) -> Tuple[float, float]:
+    """(m, rad) the Husky moves in ``seconds`` with zero commands after it has settled on a start pose."""
+    config = SimConfig(world=world, location=location, physics_engine=physics_engine,
+                       disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
+    sim = Simulation(config)
+    try:
+        return drift_at_rest(sim, seconds)
+    finally:
+        sim.close()
+
+
+def turn_in_place_glide(physics_engine: str, angular: float = 0.3, turns: float = 3.0) -> float:
+    """How far (m) base_link moves while the Husky turns ``turns`` times on the spot at ``angular`` rad/s on flat
+    ground (husky/husky issue 105: in Gazebo 1-1.5 m after three turns at 0.3 rad/s)."""
+    config = SimConfig(world="empty", robot="husky", physics_engine=physics_engine,
+                       disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
+    sim = Simulation(config)
+    try:
+        x0, y0, _ = sim.position()
+        turned, previous = 0.0, sim.yaw()
+        while turned < turns * 2.0 * math.pi and sim.time < 20.0 * turns * 2.0 * math.pi / angular:
+            sim.set_cmd_vel(0.0, angular)
+            sim.step(int(round(0.01 * sim.physics_rate)))
+            turned += shortest_angular_distance(previous, sim.yaw())
+            previous = sim.yaw()
+        x, y, _ = sim.position()
+        return math.hypot(x - x0, y - y0)
+    finally:
+        sim.close()
 
 
 # (solver iterations, physics rate as a multiple of the world's) of the sensitivity check
@@ -140,8 +193,13 @@ def main(argv: Optional[List[str]] = None) -> None:
     """``python -m dynamic_drive.simulation.calibration``: commanded vs achieved yaw rate on flat ground, and the
     Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
     bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it;
-    ``--sensitivity``: one Teleop cell under other solver iterations and physics rates."""
-    args = argparse.ArgumentParser(description=main.__doc__).parse_known_args(argv)[1]
+    ``--sensitivity``: one Teleop cell under other solver iterations and physics rates; ``--rest``: the Husky at
+    rest on the start poses of locations 2-4, and turning on the spot. ``--physics-engine ode``: in ODE
+    (``--fit-turtlebot3`` and ``--sensitivity`` are Bullet's)."""
+    parser = argparse.ArgumentParser(description=main.__doc__)
+    parser.add_argument("--physics-engine", default="bullet", choices=ENGINES)
+    known, args = parser.parse_known_args(argv)
+    engine = known.physics_engine
     if "--fit-turtlebot3" in args:
         extra = fit_track_bias()
         print("turtlebot3 track_bias: {:.4g} rad/s (robots.TURTLEBOT3_TRACK_BIAS + {:.4g})".format(
@@ -153,10 +211,19 @@ def main(argv: Optional[List[str]] = None) -> None:
         for iterations, rate, lateral in sensitivity_rows():
             print("| {} | {:.0f} | {:+.3f} |".format(iterations, rate, lateral))
         return
+    if "--rest" in args:
+        print("| engine | world | location | moved in 10 s at rest, mm | turned, rad |")
+        print("|---|---|---|---|---|")
+        for world, location in REST_POSES:
+            moved, turned = rest_drift(world, location, engine)
+            print("| {} | {} | {} | {:.2f} | {:.1e} |".format(engine, world, location, 1000.0 * moved, turned))
+        print("\n{}: base_link moved {:.2f} m in three turns on the spot at 0.3 rad/s".format(
+            engine, turn_in_place_glide(engine)))
+        return
     if "--convergence" in args:
         print("| location | speed m/s | physics Hz | Teleop lateral m | at twice the rate | difference m |")
         print("|---|---|---|---|---|---|")
-        for location, speed, rate, once, twice in convergence_rows():
+        for location, speed, rate, once, twice in convergence_rows(engine):
             print("| {} | {:g} | {:.0f} | {:+.3f} | {:+.3f} | {:+.3f} |".format(location, speed, rate, once, twice,
                                                                           twice - once))
         return
@@ -165,7 +232,7 @@ def main(argv: Optional[List[str]] = None) -> None:
     for robot in ROBOTS:
         for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
             linear, angular = min(linear, ROBOTS[robot].max_linear), min(angular, ROBOTS[robot].max_angular)
-            achieved = flat_turn_rate(robot, linear, angular)
+            achieved = flat_turn_rate(robot, linear, angular, physics_engine=engine)
             print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
     print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m | thesis Table 6 |")
     print("|---|---|---|")
