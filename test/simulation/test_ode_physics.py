@@ -2,6 +2,7 @@
 and contact selection, the robot it builds, and what it refuses."""
 import ctypes
 import math
+import re
 
 import numpy as np
 import pytest
@@ -76,7 +77,7 @@ def test_ode_refuses_the_window_and_an_unknown_engine_by_name():
     terrain, robot = load_world("empty"), ROBOTS["husky"]
     with pytest.raises(ValueError, match="~gui"):
         make_physics("ode", terrain, robot, 1.0, 0.001, 50, 0.005, gui=True)
-    with pytest.raises(ValueError, match="~physics_engine = 'gazebo'"):
+    with pytest.raises(ValueError, match=re.escape("~physics_engine = 'gazebo'")):
         make_physics("gazebo", terrain, robot, 1.0, 0.001, 50, 0.005, gui=False)
 
 
@@ -85,3 +86,12 @@ def test_a_missing_libode_is_an_error_that_says_what_to_install(monkeypatch):
     monkeypatch.setattr(ode_api.ctypes.util, "find_library", lambda name: "libode-not-here.so.8")
     with pytest.raises(ode_api.OdeUnavailableError, match="apt-get install libode8"):
         ode_api.library()
+
+
+@pytest.mark.parametrize("robot, world, location, rate", [("tracked", "empty", "", 0.0),
+                                                          ("husky", "agriculture", "location2", 2000.0)])
+def test_a_robot_its_contacts_cannot_carry_is_refused_not_sunk(robot, world, location, rate):
+    # ODE caps how fast a contact pushes back at max_vel (0.01 m/s): at rest that bounds its force by
+    # max_vel (dt kp + kd), which the 875 kg tracked robot exceeds at 1000 Hz, and the Husky at 2000 Hz.
+    with pytest.raises(ValueError, match=r"sank .* into the ground at rest"):
+        Simulation(SimConfig(world=world, location=location, robot=robot, physics_engine="ode", physics_rate=rate))

@@ -190,6 +190,11 @@ class BulletRobot:
         linear, angular = pybullet.getBaseVelocity(self.robot_id, physicsClientId=self.cid)
         return tuple(com), tuple(orientation), tuple(linear), tuple(angular)
 
+    def deepest_penetration(self) -> float:
+        distances = [point[8] for point in pybullet.getContactPoints(self.robot_id, self.terrain_id,
+                                                                     physicsClientId=self.cid)]
+        return max([0.0] + [-distance for distance in distances])
+
     def show(self, position: Vector, yaw: float) -> None:
         """The window's camera behind and above ``position`` looking along ``yaw`` (the window only)."""
         pybullet.resetDebugVisualizerCamera(cameraDistance=4.0, cameraYaw=math.degrees(yaw) - 90.0 - 35.0,

@@ -114,11 +114,14 @@ def _lateral_or_nan(location: str, speed: float, rate: float, physics_engine: st
         return teleop_lateral(location, speed, rate, physics_engine=physics_engine)
     except RuntimeError:   # never got as far as the thesis's final
         return float("nan")
+    except ValueError:   # the simulator refuses: the robot sinks at this rate
+        return float("inf")
 
 
 def convergence_rows(physics_engine: str = "bullet") -> List[Tuple[str, float, float, float, float]]:
     """(location, speed, physics rate Hz, lateral at it, lateral at twice it; NaN where the run never got as far
-    as the thesis's final) of every Teleop cell of locations 2-4 (:func:`teleop_lateral`)."""
+    as the thesis's final, inf where the simulator refuses the rate: the robot sinks) of every Teleop cell of
+    locations 2-4 (:func:`teleop_lateral`)."""
     from dynamic_drive.campaign.thesis import SPEEDS_SLOPES, THESIS_LOCATIONS
     from dynamic_drive.simulation.terrain import load_world
 
@@ -224,8 +227,9 @@ def main(argv: Optional[List[str]] = None) -> None:
         print("| location | speed m/s | physics Hz | Teleop lateral m | at twice the rate | difference m |")
         print("|---|---|---|---|---|---|")
         for location, speed, rate, once, twice in convergence_rows(engine):
-            print("| {} | {:g} | {:.0f} | {:+.3f} | {:+.3f} | {:+.3f} |".format(location, speed, rate, once, twice,
-                                                                          twice - once))
+            print("| {} | {:g} | {:.0f} | {} | {} | {} |".format(location, speed, rate, *(
+                "sinks" if math.isinf(v) else "never there" if math.isnan(v) else "{:+.3f}".format(v)
+                for v in (once, twice, twice - once))))
         return
     print("| robot | cmd linear m/s | cmd angular rad/s | achieved rad/s | ratio |")
     print("|---|---|---|---|---|")

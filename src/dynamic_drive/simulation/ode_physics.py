@@ -124,6 +124,7 @@ class OdeRobot:
         self._right: List[int] = []
         self.chassis: Optional[int] = None
         self.com_in_base: Vector = (0.0, 0.0, 0.0)
+        self._deepest = 0.0
 
     # -- construction ---------------------------------------------------------------------------------------
     def add_body(self, mass: float, inertia: Tuple[float, float, float, float, float, float],
@@ -227,6 +228,7 @@ class OdeRobot:
         size = ctypes.sizeof(api.ContactGeom)
         s = contact.surface
         s.bounce = s.bounce_vel = s.slip1 = s.slip2 = 0.0
+        deepest = 0.0
         for item in self._geoms:
             count = lib.dCollide(item.geom, self.terrain, MAX_COLLIDE_RETURNS, hits, size)
             if not count:
@@ -243,10 +245,16 @@ class OdeRobot:
             kept = range(count) if count <= MAX_CONTACTS else kept_contacts([hits[i].depth for i in range(count)])
             for i in kept:
                 contact.geom = hits[i]
+                deepest = max(deepest, hits[i].depth)
                 joint = lib.dJointCreateContact(self.world, self.contacts, ctypes.byref(contact))
                 lib.dJointAttach(joint, item.body, None)
+        self._deepest = deepest
         lib.dWorldQuickStep(self.world, dt)
         lib.dJointGroupEmpty(self.contacts)
+
+    def deepest_penetration(self) -> float:
+        """The deepest contact of the last step, m."""
+        return self._deepest
 
     def show(self, position: Vector, yaw: float) -> None:
         """No window (physics.make_physics refuses ~gui with ODE)."""

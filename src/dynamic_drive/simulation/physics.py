@@ -63,6 +63,9 @@ class RobotPhysics(Protocol):
     def base_state(self) -> BaseState:
         """The chassis' state now."""
 
+    def deepest_penetration(self) -> float:
+        """How deep (m) the robot's deepest contact with the terrain is now."""
+
     def show(self, position: Vector, yaw: float) -> None:
         """Point the window's camera at the robot there (an engine without a window ignores it)."""
 

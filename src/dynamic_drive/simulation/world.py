@@ -23,6 +23,9 @@ from dynamic_drive.simulation.terrain import Location, Terrain, load_world
 SETTLE_TIME = 1.0   # s of physics with the brakes on before t = 0, so the run does not start with a drop
 SETTLE_ATTEMPTS = 4   # drops, each from a spawn pose corrected by the last landing, until at rest within:
 SETTLE_TOLERANCE = (0.005, 5e-4)   # m, rad
+# m beyond the wheels' min_depth a contact may sink at rest: a robot deeper in the ground is not carried by its
+# contacts (ODE caps the speed at which a contact pushes back at max_vel: a heavy robot at a small step sinks)
+SINK_TOLERANCE = 0.005
 MIN_PHYSICS_RATE = 50.0   # Hz
 DROP_HEIGHT = 0.02   # m above the ground at which the robot is put before it lands
 # m: a surface this far above the lowest one under a start pose is an obstacle over the robot (a roof). The
@@ -181,6 +184,12 @@ class Simulation:
             for _ in range(int(round(SETTLE_TIME / self.dt))):
                 physics.set_wheel_speeds(0.0, 0.0)
                 physics.step()
+            sunk = physics.deepest_penetration()
+            if sunk > self.robot.wheel_min_depth + SINK_TOLERANCE:
+                raise ValueError("robot {!r} sank {:.3f} m into the ground at rest ({} physics at {:g} Hz): its "
+                                 "contacts do not carry its weight; allowed: physics_engine bullet, or a lower "
+                                 "physics_rate".format(self.robot.name, sunk, self.config.physics_engine,
+                                                       self.physics_rate))
             (x, y, _), _ = self.pose()
             error = (loc.x - x, loc.y - y, shortest_angular_distance(self.yaw(), loc.yaw))
             if math.hypot(error[0], error[1]) <= SETTLE_TOLERANCE[0] and abs(error[2]) <= SETTLE_TOLERANCE[1]:
