@@ -1,4 +1,5 @@
 """The campaign's tables (campaign.report)."""
+import json
 import os
 
 from dynamic_drive.campaign.report import deviation_markdown, tables_markdown
@@ -55,3 +56,18 @@ def test_the_docs_validation_tables_are_the_ones_of_the_committed_thesis_campaig
     tables = validation_markdown(load_summary(os.path.join(docs, "thesis_campaign")))
     with open(os.path.join(docs, "validation.md")) as handle:
         assert tables in handle.read(), "docs/validation.md's tables are not docs/thesis_campaign/summary.csv's"
+
+
+def test_the_docs_engine_comparison_is_the_one_of_the_committed_engine_campaigns():
+    from dynamic_drive.campaign.validation import _agreement_markdown, agreements, validation_rows
+
+    docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
+    with open(os.path.join(docs, "validation.md")) as handle:
+        text = handle.read()
+    for engine in ("bullet", "ode"):
+        folder = os.path.join(docs, "engine_campaign", engine)
+        with open(os.path.join(folder, "campaign.json")) as handle:
+            assert json.load(handle)["physics_engine"] == engine
+        runs = load_summary(folder)
+        table = "\n".join(_agreement_markdown(agreements(validation_rows(runs))))
+        assert table in text, "docs/validation.md's {} table is not docs/engine_campaign/{}'s".format(engine, engine)

@@ -134,6 +134,8 @@ def convergence_rows(physics_engine: str = "bullet") -> List[Tuple[str, float, f
     return rows
 
 
+# (SOR, iterations) of ODE's quick step for the rest check: the inspection world's own first
+ODE_SOLVERS = ((0.5, 50), (1.3, 50), (0.5, 200), (1.0, 500))
 REST_POSES = (("agriculture", "location2"), ("inspection", "location3"), ("inspection", "location4"))
 
 
@@ -147,11 +149,20 @@ def drift_at_rest(sim: Simulation, seconds: float) -> Tuple[float, float]:
     return math.hypot(x - x0, y - y0), abs(shortest_angular_distance(yaw0, sim.yaw()))
 
 
-def rest_drift(world: str, location: str, physics_engine: str, seconds: float = 10.0) -> Tuple[float, float]:
-    """(m, rad) the Husky moves in ``seconds`` with zero commands after it has settled on a start pose."""
+def rest_drift(world: str, location: str, physics_engine: str, seconds: float = 10.0,
+               ode_solver: Optional[Tuple[float, int]] = None) -> Tuple[float, float]:
+    """(m, rad) the Husky moves in ``seconds`` with zero commands after it has settled on a start pose;
+    ``ode_solver``: (SOR, iterations) instead of the world's."""
+    from dynamic_drive.simulation.terrain import load_world
+
+    terrain = load_world(world)
+    if ode_solver is not None:
+        sor, iterations = ode_solver
+        terrain = dataclasses.replace(terrain, physics=dataclasses.replace(terrain.physics, sor=sor,
+                                                                           iterations=iterations))
     config = SimConfig(world=world, location=location, physics_engine=physics_engine,
                        disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
-    sim = Simulation(config)
+    sim = Simulation(config, terrain=terrain)
     try:
         return drift_at_rest(sim, seconds)
     finally:
@@ -222,6 +233,12 @@ def main(argv: Optional[List[str]] = None) -> None:
             print("| {} | {} | {} | {:.2f} | {:.1e} |".format(engine, world, location, 1000.0 * moved, turned))
         print("\n{}: base_link moved {:.2f} m in three turns on the spot at 0.3 rad/s".format(
             engine, turn_in_place_glide(engine)))
+        if engine == "ode":
+            print("\n| ODE SOR | iterations | location 4 at rest, moved in 10 s mm | turned, rad |")
+            print("|---|---|---|---|")
+            for solver in ODE_SOLVERS:
+                moved, turned = rest_drift("inspection", "location4", engine, ode_solver=solver)
+                print("| {} | {} | {:.2f} | {:.1e} |".format(*solver, 1000.0 * moved, turned))
         return
     if "--convergence" in args:
         print("| location | speed m/s | physics Hz | Teleop lateral m | at twice the rate | difference m |")
@@ -236,7 +253,11 @@ def main(argv: Optional[List[str]] = None) -> None:
     for robot in ROBOTS:
         for linear, angular in ((0.0, 0.5), (0.5, 0.5), (0.5, 0.1), (0.5, 0.02), (1.0, -0.3)):
             linear, angular = min(linear, ROBOTS[robot].max_linear), min(angular, ROBOTS[robot].max_angular)
-            achieved = flat_turn_rate(robot, linear, angular, physics_engine=engine)
+            try:
+                achieved = flat_turn_rate(robot, linear, angular, physics_engine=engine)
+            except ValueError:   # refused: it sinks in this engine
+                print("| {} | {} | {} | refused: sinks | - |".format(robot, linear, angular))
+                continue
             print("| {} | {} | {} | {:.4f} | {:.2f} |".format(robot, linear, angular, achieved, achieved / angular))
     print("\n| speed m/s | Turtlebot Teleop drift after 50 m, m | thesis Table 6 |")
     print("|---|---|---|")
