@@ -19,15 +19,18 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
                "docs/replay.md": ("replay_bag_tolerances",),
-               "docs/pose_sources.md": ("control2_gnss",)}
+               "docs/pose_sources.md": ("control2_gnss",),
+               "docs/reliability.md": ("control2_tilt",)}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
                    ("dynamic_drive.lockstep", "LockstepConfig"))
 # control2's GNSS pose source parameters: in docs/pose_sources.md, not the README's control2 table.
 CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynamic_drive.frames", "MountConfig"))
+# control2's tip-over guard: in docs/reliability.md.
+CONTROL2_TILT = (("dynamic_drive.control.tilt", "TiltConfig"),)
 # Tables of what is not a node: name -> (module, config class) pairs.
 OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
-                "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS}
+                "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS, "control2_tilt": CONTROL2_TILT}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
 
@@ -38,7 +41,8 @@ def table(node_type: str) -> str:
         configs = [_config(module, name) for module, name in OTHER_TABLES[node_type]]
     else:
         simulation_only = {_config(module, name) for module, name in SIMULATION_ONLY}
-        elsewhere = {_config(module, name) for module, name in CONTROL2_GNSS} if node_type == "control2" else set()
+        elsewhere = ({_config(module, name) for module, name in CONTROL2_GNSS + CONTROL2_TILT}
+                     if node_type == "control2" else set())
         configs = [c for c in importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS
                    if (c not in simulation_only or node_type == "pybullet_sim") and c not in elsewhere]
     return params.markdown_table([spec for config in configs for spec in params.specs(config)])

@@ -7,7 +7,8 @@ The intended line starts where control starts and runs along ``yaw_initial``. It
 to the left of the line (looking along it). Each tick the controller checks its inputs (:mod:`.inputs`) and the
 drive (:mod:`.drive`), asks the mode's law (:mod:`.laws`) for a command, and shapes it: every mode's angular
 command is rate limited (``max_angular_accel``) and saturated (``max_angular``). The command is a zero Twist
-when data is missing or stale, on e-stop, and after ``distance``.
+when data is missing or stale, on e-stop, while tilted past the tip-over guard's limits (:mod:`.tilt`), and
+after ``distance``.
 """
 import math
 from dataclasses import dataclass
@@ -31,7 +32,9 @@ from dynamic_drive.control.states import (
     ODOM_STALE,
     SPEED_ZERO,
     STOPPED,
+    TILT,
 )
+from dynamic_drive.control.tilt import TiltConfig, TiltGuard
 from dynamic_drive.geometry import along_line, angle_diff, is_finite, lateral_offset
 
 # Longest gap (s) between ticks that is integrated; a longer one (paused sim, suspended laptop) is skipped.
@@ -56,9 +59,11 @@ class ControlOutput:
 class StraightLineController:
     """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
 
-    def __init__(self, config: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None) -> None:
+    def __init__(self, config: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None,
+                 tilt: Optional[TiltConfig] = None) -> None:
         self.config = config if config is not None else ControlConfig()
         self.gnss_config = gnss if gnss is not None else GnssPoseConfig()
+        self.tilt = TiltGuard(tilt if tilt is not None else TiltConfig())
         self.e_stop = False
         self.clock_jumps_back = 0
         self.inputs = LatestInputs()
@@ -103,6 +108,8 @@ class StraightLineController:
     def on_euler(self, roll: float, pitch: float, yaw: float, now: float) -> None:
         """Orientation (rad) from euler_angles, received at ``now`` (s)."""
         self.inputs.on_euler(roll, pitch, yaw, now)
+        if is_finite(roll, pitch, yaw):
+            self.tilt.update(roll, pitch)
         if self.gnss is not None and is_finite(roll, pitch, yaw):
             self.gnss.on_attitude(roll, pitch, yaw)
 
@@ -171,6 +178,8 @@ class StraightLineController:
             reason = "~autostart is on (it drives along yaw_initial); goals and ~enable need it off"
         if not reason and self.e_stop:
             reason = "e_stop is on"
+        if not reason and self.tilt.tilted:
+            reason = "tilted beyond ~max_roll or ~max_pitch: " + self.tilt.describe()
         if not reason and (inputs.euler is None or not self._fresh(EULER_ANGLES, now)):
             reason = "no fresh orientation from euler_angles"
         position = self._position()
@@ -340,6 +349,8 @@ class StraightLineController:
         """Why this tick is a zero Twist ("" if it is not), in order of precedence."""
         if self.e_stop:
             return E_STOP
+        if self.tilt.tilted:
+            return TILT
         target = self.drive.target_distance(self.config)
         if self.finished or (target > 0.0 and distance >= target):
             self.finished = True

@@ -17,6 +17,7 @@ PHASES = (IDLE, STOPPED, STRAIGHT, DEVIATION, RECOVERING, REALIGNING, TRACKING)
 # Why a tick's command is a zero Twist, or why a drive ended.
 DISTANCE_REACHED = "distance_reached"
 E_STOP = "e_stop"
+TILT = "tilt"                # |roll| or |pitch| beyond ~max_roll / ~max_pitch (control.tilt)
 NO_YAW_INITIAL = "no_yaw_initial"
 EULER_ANGLES_STALE = "euler_angles_stale"
 ODOM_STALE = "odom_stale"
@@ -25,7 +26,7 @@ SPEED_ZERO = "speed_zero"
 CANCELLED = "cancelled"      # the goal was cancelled
 DISABLED = "disabled"        # ~enable false
 PREEMPTED = "preempted"      # a new goal or ~enable replaced it
-STOP_REASONS = (DISTANCE_REACHED, E_STOP, NO_YAW_INITIAL, EULER_ANGLES_STALE, ODOM_STALE, GNSS_STALE, SPEED_ZERO,
+STOP_REASONS = (DISTANCE_REACHED, E_STOP, TILT, NO_YAW_INITIAL, EULER_ANGLES_STALE, ODOM_STALE, GNSS_STALE, SPEED_ZERO,
                 CANCELLED, DISABLED, PREEMPTED)
 
 # A drive's states: IDLE (none; silent), DRIVING, HOLDING (zero Twists for ~stop_hold after a stop). With

@@ -44,6 +44,7 @@ from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
 from dynamic_drive.control.states import CANCELLED, DISABLED, DRIVING, HOLDING, IDLE, PREEMPTED
+from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.frames import MountConfig, StaticFrames
 from dynamic_drive.geometry import yaw_from_quaternion
 from dynamic_drive.lockstep import FIX_COUNT_TOPIC, FixSchedule, LockstepConfig
@@ -60,6 +61,7 @@ from dynamic_drive.nodes.common import (
     ClockTicks,
     LockstepInputs,
     PublishConfig,
+    fail_startup,
     load_config,
     lockstep_hello,
     make_publisher,
@@ -69,7 +71,7 @@ from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
 GNSS_CONFIGS = (GnssPoseConfig, MountConfig)
-CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (PublishConfig, LockstepConfig)
+CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (TiltConfig, PublishConfig, LockstepConfig)
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
@@ -78,7 +80,11 @@ class Control2Node:
     under one lock."""
 
     def __init__(self) -> None:
-        self.core = StraightLineController(load_config(ControlConfig), load_config(GnssPoseConfig))
+        try:
+            self.core = StraightLineController(load_config(ControlConfig), load_config(GnssPoseConfig),
+                                               load_config(TiltConfig))
+        except ValueError as error:   # limits that contradict each other (each alone was checked on loading)
+            fail_startup(str(error))
         self.lock = threading.Lock()
         self.last_stop_reason = ""
         self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
@@ -381,6 +387,7 @@ class Control2Node:
             on_fallback = core.on_gnss_fallback(now)
             gnss_counts = (gnss.accepted, dict(gnss.refused), gnss.last_sigma, gnss.last_status) if gnss else None
             state, reason = core.state, self.last_stop_reason
+            tilted, tilt = core.tilt.tilted, core.tilt.describe()
         level = diagnostic_msgs.msg.DiagnosticStatus
         if state == DRIVING and stale:
             stat.summary(level.ERROR, "driving on stale input: " + ", ".join(stale))
@@ -397,6 +404,7 @@ class Control2Node:
             stat.add("{} age (s)".format(name), "never" if age is None else "{:.3f}".format(age))
         stat.add("sensor_timeout (s)", str(cfg.sensor_timeout))
         stat.add("pose source", cfg.pose_source)
+        stat.add("tilt", ("beyond the limits: " if tilted else "") + tilt)
         if gnss_counts is not None:
             accepted, refused, sigma, status = gnss_counts
             stat.add("gnss fixes accepted", str(accepted))
@@ -406,6 +414,8 @@ class Control2Node:
             stat.add("gnss status", "none" if status is None else str(status))
             if state == DRIVING and on_fallback:
                 stat.summary(level.WARN, "driving on odometry from the last fix (~gnss_fallback odom)")
+        if tilted:
+            stat.summary(level.WARN, "tilted beyond ~max_roll or ~max_pitch: no drive until back inside")
         return stat
 
     def _on_shutdown(self) -> None:

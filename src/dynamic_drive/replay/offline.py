@@ -20,6 +20,7 @@ from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 from dynamic_drive import params
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
+from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.frames import MountConfig
 from dynamic_drive.geometry import is_finite, yaw_from_quaternion
 from dynamic_drive.orientation import NON_FINITE, OrientationConfig
@@ -42,17 +43,19 @@ class ReplayConfig:
     orientation: OrientationConfig = field(default_factory=OrientationConfig)
     mount: MountConfig = field(default_factory=MountConfig)
     gnss: GnssPoseConfig = field(default_factory=GnssPoseConfig)
+    tilt: TiltConfig = field(default_factory=TiltConfig)
 
     def with_params(self, assignments: Iterable[str]) -> "ReplayConfig":
         """This config with ``NAME=VALUE`` texts applied (ParameterError naming a bad one)."""
-        control, orientation, mount, gnss = params.assign([self.control, self.orientation, self.mount, self.gnss],
-                                                          list(assignments))
-        return ReplayConfig(control, orientation, mount, gnss)  # type: ignore[arg-type]   # assign keeps each type
+        control, orientation, mount, gnss, tilt = params.assign(
+            [self.control, self.orientation, self.mount, self.gnss, self.tilt], list(assignments))
+        return ReplayConfig(control, orientation, mount, gnss, tilt)  # type: ignore[arg-type]   # assign keeps types
 
     def as_dict(self) -> Dict[str, Dict[str, Any]]:
         """{node: {parameter: value}} as the summary reports them."""
         euler = dict(dataclasses.asdict(self.orientation), **dataclasses.asdict(self.mount))
-        control = dict(dataclasses.asdict(self.control), **dataclasses.asdict(self.gnss))
+        control = dict(dataclasses.asdict(self.control), **dataclasses.asdict(self.gnss),
+                       **dataclasses.asdict(self.tilt))
         return {"euler_angles": euler, "control2": control}
 
 
@@ -77,7 +80,7 @@ class BagReplay:
                                                Tuple[float, float, float]]] = ()) -> None:
         self.config = config
         self.emit = emit
-        self.pipeline = DrivePipeline(config.orientation, config.control, config.gnss, config.mount)
+        self.pipeline = DrivePipeline(config.orientation, config.control, config.gnss, config.mount, config.tilt)
         self.mount = self.pipeline.mount
         frames = list(static_frames)
         for parent, child, rotation, translation in frames:

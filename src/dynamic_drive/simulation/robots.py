@@ -181,6 +181,31 @@ def _inertia_xml(inertia: Inertia) -> str:
             f'izz="{izz:.6g}"/>')
 
 
+# Of the static tip-over angle, the part the tip-over guard allows (ours: a third kept for bumps and dynamics).
+TILT_MARGIN = 2.0 / 3.0
+
+
+def tip_over_angles(spec: RobotSpec) -> Tuple[float, float]:
+    """(roll, pitch) in rad at which the whole robot's centre of mass (the chassis' and the wheels' at their
+    axles) passes over the line its wheels and casters stand on, on the nearer side: the static tip-over angles
+    on a plane. 0 where the centre of mass is over that line already."""
+    wheels = spec.wheel_mass * len(spec.wheels())
+    mass = spec.chassis_mass + wheels
+    com = chassis_com(spec)
+    x, y = spec.chassis_mass * com[0] / mass, spec.chassis_mass * com[1] / mass
+    height = spec.wheel_radius + spec.chassis_mass * com[2] / mass   # above the ground
+    supports = list(spec.wheel_x) + [caster[0] for caster in spec.casters]
+    roll = math.atan2(max(0.0, spec.wheel_separation / 2.0 - abs(y)), height)
+    pitch = math.atan2(max(0.0, min(max(supports) - x, x - min(supports))), height)
+    return roll, pitch
+
+
+def tilt_limits(spec: RobotSpec) -> Tuple[float, float]:
+    """The tip-over guard's (max_roll, max_pitch) for ``spec``, rad: TILT_MARGIN of its tip-over angles."""
+    roll, pitch = tip_over_angles(spec)
+    return TILT_MARGIN * roll, TILT_MARGIN * pitch
+
+
 def chassis_spheres(spec: RobotSpec) -> List[Tuple[float, float, float, float]]:
     """(x, y, z, radius) in base_link of the spheres the chassis collides as, in m.
 
