@@ -21,6 +21,7 @@ catkin_python_setup()
 add_message_files(FILES
   ControllerState.msg
   EulerAngles.msg
+  SlipEstimate.msg
 )
 add_action_files(DIRECTORY action FILES
   DriveStraight.action

@@ -25,7 +25,8 @@ TABLE_FILES = {"README.md": ("euler_angles", "control2"),
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
                    ("dynamic_drive.lockstep", "LockstepConfig"))
 # control2's GNSS pose source parameters: in docs/pose_sources.md, not the README's control2 table.
-CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynamic_drive.frames", "MountConfig"))
+CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynamic_drive.frames", "MountConfig"),
+                 ("dynamic_drive.control.slip", "SlipConfig"))
 # control2's tip-over guard: in docs/reliability.md.
 CONTROL2_TILT = (("dynamic_drive.control.tilt", "TiltConfig"),)
 # Tables of what is not a node: name -> (module, config class) pairs.

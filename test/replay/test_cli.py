@@ -451,6 +451,13 @@ def test_line_mode_replays_on_the_bags_fixes_as_on_its_odometry(tmp_path):
     assert max(abs(a - b) for a, b in zip(lateral["odom"][100:], lateral["gnss"][100:])) < 0.02
     assert summary(on_odom)["messages"]["gnss"]["dropped"] == {"pose_source_is_not_gnss":
                                                                  s["messages"]["gnss"]["read"]}
+    # The side slip the fixes show, in outputs.bag and summary.json; none from odometry alone.
+    slips = read_events(os.path.join(on_gnss, "outputs.bag"), ["slip"])
+    assert len(slips) == len(lateral["gnss"]) and {e.text for e in slips} == {"gnss"}
+    assert sum(e.values[3] for e in slips) > 600 and s["slip"]["valid_ticks"] > 600
+    assert s["slip"]["max_abs_lateral_velocity"] < 0.2   # the fixes follow the odometry: no sliding
+    assert not read_events(os.path.join(on_odom, "outputs.bag"), ["slip"])
+    assert summary(on_odom)["slip"] == {"source": "odometry", "valid_ticks": 0, "max_abs_lateral_velocity": 0.0}
 
 
 def test_fixes_in_a_frame_without_transform_are_refused_by_name(tmp_path):

@@ -20,6 +20,7 @@ from dynamic_drive.control.drive import AB, HEADING_NOW, DriveEnd, DriveLifecycl
 from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, FIX, ODOM, LatestInputs
 from dynamic_drive.control.laws import LAWS, LawInputs, clamp, sign
+from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate, SlipEstimator
 from dynamic_drive.control.states import (
     DISTANCE_REACHED,
     DRIVING,
@@ -60,7 +61,7 @@ class StraightLineController:
     """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
 
     def __init__(self, config: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None,
-                 tilt: Optional[TiltConfig] = None) -> None:
+                 tilt: Optional[TiltConfig] = None, slip: Optional[SlipConfig] = None) -> None:
         self.config = config if config is not None else ControlConfig()
         self.gnss_config = gnss if gnss is not None else GnssPoseConfig()
         self.tilt = TiltGuard(tilt if tilt is not None else TiltConfig())
@@ -70,6 +71,7 @@ class StraightLineController:
         self.drive = DriveLifecycle(self.config.autostart)
         self.law = LAWS[self.config.mode]()
         self.gnss = GnssPose(self.gnss_config) if self.config.pose_source == "gnss" else None
+        self.slip = SlipEstimator(slip if slip is not None else SlipConfig())
         if self.gnss is not None:
             self.inputs.arrived[FIX] = None
         self._yaw_initial: Optional[float] = None
@@ -127,9 +129,19 @@ class StraightLineController:
         if self.gnss is None:
             return "pose_source is not gnss"
         reason = self.gnss.on_fix(fix, lever)
-        if not reason:
+        accepted = self.gnss.last_accepted()
+        if not reason and accepted is not None:
             self.inputs.arrived[FIX] = fix.arrival
+            stamp, east, north, odom = accepted
+            assert self.inputs.euler is not None   # a fix is refused before the first attitude
+            self.slip.on_fix(stamp, east, north, self.inputs.euler[2], odom)
         return reason
+
+    def slip_estimate(self, now: float) -> SlipEstimate:
+        """The side slip at ``now`` (control.slip): from the GNSS fixes, or not observable without them."""
+        if self.gnss is None:
+            return NOT_OBSERVABLE
+        return self.slip.estimate(now, self.config.sensor_timeout)
 
     def _position(self) -> Optional[Tuple[float, float]]:
         """The robot's position (m) in the pose source's frame: odom's, or GNSS's local ENU."""
@@ -314,6 +326,7 @@ class StraightLineController:
             self._last_step = None
             if self.gnss is not None:   # its fixes' stamps went back too: a new frame from the next fix
                 self.gnss.reset()
+                self.slip.reset()
                 self._origin = None
         dt = 0.0 if self._last_step is None else now - self._last_step
         if dt > MAX_STEP:

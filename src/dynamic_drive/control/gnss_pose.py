@@ -186,6 +186,13 @@ class GnssPose:
                 return x0 + share * (x1 - x0), y0 + share * (y1 - y0), h0 + share * angle_diff(h1, h0)
         return samples[-1][1:]
 
+    def last_accepted(self) -> Optional[Tuple[float, float, float, Optional[Tuple[float, float]]]]:
+        """The last accepted fix: (its stamp s, the base's east and north m, odometry's (x, y) m then or None)."""
+        anchor = self._anchor
+        if anchor is None:
+            return None
+        return anchor.stamp, anchor.east, anchor.north, None if anchor.odom is None else anchor.odom[:2]
+
     def last_fix_arrival(self) -> Optional[float]:
         """When the last accepted fix arrived (s), None before the first."""
         return None if self._anchor is None else self._anchor.arrival

@@ -43,6 +43,7 @@ from dynamic_drive.control.controller import ControlOutput, StraightLineControll
 from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
+from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate
 from dynamic_drive.control.states import CANCELLED, DISABLED, DRIVING, HOLDING, IDLE, PREEMPTED
 from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.frames import MountConfig, StaticFrames
@@ -56,6 +57,7 @@ from dynamic_drive.msg import (
     DriveStraightResult,
     EulerAngles,
 )
+from dynamic_drive.msg import SlipEstimate as SlipEstimateMsg
 from dynamic_drive.nodes.common import (
     WARN_PERIOD,
     ClockTicks,
@@ -70,7 +72,7 @@ from dynamic_drive.nodes.common import (
 from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
-GNSS_CONFIGS = (GnssPoseConfig, MountConfig)
+GNSS_CONFIGS = (GnssPoseConfig, MountConfig, SlipConfig)
 CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (TiltConfig, PublishConfig, LockstepConfig)
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
@@ -82,7 +84,7 @@ class Control2Node:
     def __init__(self) -> None:
         try:
             self.core = StraightLineController(load_config(ControlConfig), load_config(GnssPoseConfig),
-                                               load_config(TiltConfig))
+                                               load_config(TiltConfig), load_config(SlipConfig))
         except ValueError as error:   # limits that contradict each other (each alone was checked on loading)
             fail_startup(str(error))
         self.lock = threading.Lock()
@@ -92,6 +94,9 @@ class Control2Node:
         synchronous = load_config(PublishConfig).synchronous_publish
         self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
         self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
+        self.slip_pub = make_publisher("~slip", SlipEstimateMsg, 10, synchronous)
+        self.last_slip = NOT_OBSERVABLE
+        self.slip_warn = load_config(SlipConfig).slip_warn
         lockstep = load_config(LockstepConfig)
         # With ~lockstep, each tick waits for its inputs of that instant and says what it commanded, stamped
         # (dynamic_drive.lockstep): the simulator steps on when it has it.
@@ -294,12 +299,14 @@ class Control2Node:
             due = self._due_fixes(now) if self.lockstep is not None and self.core.gnss is not None else []
             refused = [self._take_fix(fix) for fix in due]
             out = self.core.step(now)
+            slip = self.core.slip_estimate(now)
+            self.last_slip = slip
             rejected = self.core.rejected_inputs
             end = self.core.take_end()
             goal, self.goal = self.goal, (None if end is not None else self.goal)
             line = self.core.line()
         if out.publish:
-            self._publish(out)
+            self._publish(out, slip)
         if self.stamped_pub is not None:   # every tick, idle or not: the lockstep simulator waits for it
             publish_stamped_command(self.stamped_pub, out.linear if out.publish else 0.0,
                                     out.angular if out.publish else 0.0, rospy.Time.from_sec(now))
@@ -327,7 +334,7 @@ class Control2Node:
         for reason in refused:
             self._warn_refused(reason)
 
-    def _publish(self, out: ControlOutput) -> None:
+    def _publish(self, out: ControlOutput, slip: SlipEstimate) -> None:
         twist = Twist()
         twist.linear.x, twist.angular.z = out.linear, out.angular
         self.cmd_pub.publish(twist)
@@ -337,6 +344,12 @@ class Control2Node:
         state.yaw_error, state.lateral_offset, state.distance = out.yaw_error, out.lateral_offset, out.distance
         state.linear, state.angular = out.linear, out.angular
         self.state_pub.publish(state)
+        estimate = SlipEstimateMsg()
+        estimate.header.stamp = state.header.stamp
+        estimate.header.frame_id = self.base_frame
+        estimate.lateral_velocity, estimate.slip_angle = slip.lateral_velocity, slip.slip_angle
+        estimate.longitudinal_slip, estimate.source, estimate.valid = slip.longitudinal_slip, slip.source, slip.valid
+        self.slip_pub.publish(estimate)
 
     def _draw(self, line: Optional[tuple]) -> None:
         """~line when the line changes (a new drive, its start from odometry, its end); ~path at most twice a
@@ -388,6 +401,7 @@ class Control2Node:
             gnss_counts = (gnss.accepted, dict(gnss.refused), gnss.last_sigma, gnss.last_status) if gnss else None
             state, reason = core.state, self.last_stop_reason
             tilted, tilt = core.tilt.tilted, core.tilt.describe()
+            slip = self.last_slip
         level = diagnostic_msgs.msg.DiagnosticStatus
         if state == DRIVING and stale:
             stat.summary(level.ERROR, "driving on stale input: " + ", ".join(stale))
@@ -405,6 +419,9 @@ class Control2Node:
         stat.add("sensor_timeout (s)", str(cfg.sensor_timeout))
         stat.add("pose source", cfg.pose_source)
         stat.add("tilt", ("beyond the limits: " if tilted else "") + tilt)
+        stat.add("slip", "{:+.3f} m/s sideways, angle {:+.3f} rad, longitudinal {:+.3f} ({}{})".format(
+            slip.lateral_velocity, slip.slip_angle, slip.longitudinal_slip, slip.source,
+            "" if slip.valid else ", not valid"))
         if gnss_counts is not None:
             accepted, refused, sigma, status = gnss_counts
             stat.add("gnss fixes accepted", str(accepted))
@@ -414,6 +431,9 @@ class Control2Node:
             stat.add("gnss status", "none" if status is None else str(status))
             if state == DRIVING and on_fallback:
                 stat.summary(level.WARN, "driving on odometry from the last fix (~gnss_fallback odom)")
+        if slip.valid and abs(slip.lateral_velocity) > self.slip_warn:
+            stat.summary(level.WARN, "sliding sideways at {:.2f} m/s (above ~slip_warn)".format(
+                abs(slip.lateral_velocity)))
         if tilted:
             stat.summary(level.WARN, "tilted beyond ~max_roll or ~max_pitch: no drive until back inside")
         return stat

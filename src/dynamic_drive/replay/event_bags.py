@@ -14,7 +14,7 @@ from sensor_msgs.msg import Imu
 from std_msgs.msg import Bool, Float64
 from tf2_msgs.msg import TFMessage
 
-from dynamic_drive.msg import ControllerState, EulerAngles
+from dynamic_drive.msg import ControllerState, EulerAngles, SlipEstimate
 from dynamic_drive.replay import wire
 from dynamic_drive.replay.events import Event
 from dynamic_drive.replay.ros1_bag import Bag1Reader, Bag1Writer
@@ -25,6 +25,7 @@ TOPICS: Dict[str, Tuple[str, Type[genpy.Message]]] = {
     "cmd_vel": ("/cmd_vel", Twist),
     "euler": ("/euler_angles", EulerAngles),
     "state": ("/control2/state", ControllerState),
+    "slip": ("/control2/slip", SlipEstimate),
     "yaw_initial": ("/yaw_initial", Float64),
     "odom": ("/odometry/ground_truth", Odometry),
     "e_stop": ("/e_stop", Bool),
@@ -49,6 +50,10 @@ def from_message(kind: str, msg: genpy.Message, time: float) -> Event:
     if kind == "state":
         return Event(time, kind, (msg.linear, msg.angular, msg.yaw_error, msg.lateral_offset, msg.distance),
                      msg.phase, reason=msg.stop_reason)
+    if kind == "slip":
+        return Event(time, kind, (msg.lateral_velocity, msg.slip_angle, msg.longitudinal_slip,
+                                  1.0 if msg.valid else 0.0), msg.source, stamp=msg.header.stamp.to_sec(),
+                     frame=msg.header.frame_id)
     if kind == "yaw_initial":
         return Event(time, kind, (msg.data,))
     if kind == "odom":

@@ -107,6 +107,8 @@ class BagReplay:
         self._phase_ticks: Counter = Counter()
         self._max_angular = 0.0
         self._max_lateral = 0.0
+        self._slip_valid = 0     # ticks with a valid side-slip estimate (pose_source gnss)
+        self._max_slip = 0.0     # m/s, the largest |lateral_velocity| among them
         self._last_state: Optional[Tuple[float, float]] = None   # (lateral m, distance m)
         self._handlers = {"imu": self._on_imu, "cmd": self._on_cmd, "odom": self._on_odom, "e_stop": self._on_e_stop,
                           "gnss": self._on_gnss}
@@ -218,6 +220,15 @@ class BagReplay:
         self._publish(Event(now, "state", (out.linear, out.angular, out.yaw_error, out.lateral_offset, out.distance),
                             out.phase, reason=out.stop_reason, time_ns=tick_ns))
         self._publish(Event(now, "cmd_vel", (out.linear, out.angular), time_ns=tick_ns))
+        controller = self.pipeline.controller
+        if controller is not None and controller.gnss is not None:   # only GNSS sees slip (control.slip)
+            slip = controller.slip_estimate(now)
+            self._publish(Event(now, "slip", (slip.lateral_velocity, slip.slip_angle, slip.longitudinal_slip,
+                                              1.0 if slip.valid else 0.0), slip.source, time_ns=tick_ns,
+                                frame=self.config.mount.base_frame))
+            if slip.valid:
+                self._slip_valid += 1
+                self._max_slip = max(self._max_slip, abs(slip.lateral_velocity))
         phase = out.phase if not out.stop_reason else out.phase + " (" + out.stop_reason + ")"
         since = (tick_ns - self.first_ns) / 1e9   # type: ignore[operator]   # set by the first feed
         self._phase_ticks[phase] += 1
@@ -271,6 +282,8 @@ class BagReplay:
             "phase_segments_total": self._segment_count,
             "max_abs_angular": self._max_angular,
             "lateral_offset": {"final": lateral, "max_abs": self._max_lateral},
+            "slip": {"source": "gnss" if self.config.control.pose_source == "gnss" else "odometry",
+                     "valid_ticks": self._slip_valid, "max_abs_lateral_velocity": self._max_slip},
             "distance": distance,
             "outputs": dict(sorted(self.outputs.items())),
             "parameters": self.config.as_dict(),

@@ -244,6 +244,13 @@ def encode_state(event: Event, mode: bytes) -> bytes:
                      _D[5].pack(yaw_error, lateral, distance, linear, angular)))
 
 
+def _slip(event: Event) -> bytes:
+    """SlipEstimate: values (lateral_velocity, slip_angle, longitudinal_slip, valid as 1/0), text the source."""
+    lateral, angle, ratio, valid = event.values
+    return b"".join((_header(event, event.frame or DEFAULT_FRAMES["euler"]), _D[3].pack(lateral, angle, ratio),
+                     encoded_string(event.text), b"\x01" if valid else b"\x00"))
+
+
 def _cmd_vel(event: Event) -> bytes:
     return _D[6].pack(event.values[0], 0.0, 0.0, 0.0, 0.0, event.values[1])
 
@@ -271,7 +278,7 @@ def _tf_static(event: Event) -> bytes:
 
 
 ENCODERS: Dict[str, Callable[[Event], bytes]] = {
-    "imu": _imu, "euler": _euler, "cmd_vel": _cmd_vel, "odom": _odom, "tf_static": _tf_static,
+    "imu": _imu, "euler": _euler, "cmd_vel": _cmd_vel, "odom": _odom, "tf_static": _tf_static, "slip": _slip,
     "yaw_initial": lambda e: _D[1].pack(e.values[0]), "e_stop": lambda e: b"\x01" if e.values[0] else b"\x00",
 }
 
