@@ -71,3 +71,12 @@ def test_the_docs_engine_comparison_is_the_one_of_the_committed_engine_campaigns
         runs = load_summary(folder)
         table = "\n".join(_agreement_markdown(agreements(validation_rows(runs))))
         assert table in text, "docs/validation.md's {} table is not docs/engine_campaign/{}'s".format(engine, engine)
+
+
+def test_the_docs_monte_carlo_intervals_are_the_committed_runs():
+    from dynamic_drive.campaign.validation import _intervals_markdown
+
+    docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
+    table = "\n".join(_intervals_markdown(load_summary(os.path.join(docs, "montecarlo_teleop")))).strip()
+    with open(os.path.join(docs, "validation.md")) as handle:
+        assert table and table in handle.read(), "docs/validation.md's intervals are not docs/montecarlo_teleop's"
