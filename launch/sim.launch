@@ -146,5 +146,5 @@
 
   <node if="$(eval arg('record') != '')" pkg="rosbag" type="record" name="record" output="log"
         launch-prefix="$(arg node_launch_prefix)"
-        args="-O $(arg record) /imu/data /cmd_vel /euler_angles /yaw_initial /control2/state /odometry/ground_truth /odometry/filtered /navsat/fix /pybullet_sim/start_pose"/>
+        args="-O $(arg record) /imu/data /cmd_vel /euler_angles /yaw_initial /control2/state /control2/slip /odometry/ground_truth /odometry/filtered /navsat/fix /pybullet_sim/start_pose"/>
 </launch>

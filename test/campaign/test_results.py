@@ -48,3 +48,17 @@ def test_the_pose_source_survives_the_csv(tmp_path):
                   str(tmp_path))
     (tmp_path / "summary.json").unlink()
     assert load_summary(str(tmp_path))[0].pose_source == "gnss-rtk"
+
+
+def test_the_slip_estimate_is_judged_in_one_second_means_against_the_truth():
+    from dynamic_drive.campaign.results import slip_error
+
+    # 50 Hz for 4 s: the truth slides at 0.1 m/s, the estimate reads 0.12 (and is not valid in the first second)
+    estimates = [(k / 50.0, 0.12, k >= 50) for k in range(200)]
+    truth = [(k / 50.0, 0.1) for k in range(200)]
+    share, rms, largest = slip_error(estimates, truth)
+    assert share == 0.75 and rms == pytest.approx(0.02) and largest == pytest.approx(0.12)
+    # noise that averages out over a second is no error; no valid estimate is no figure
+    noisy = [(k / 50.0, 0.1 + (0.05 if k % 2 else -0.05), True) for k in range(200)]
+    assert slip_error(noisy, truth)[1] == pytest.approx(0.0, abs=1e-12)
+    assert math.isnan(slip_error([(0.0, 0.0, False)], truth)[1])

@@ -70,9 +70,28 @@ def pose_markdown(runs: Sequence[RunSummary]) -> str:
                 "measured along the line reached the drive's first (the simulator then ran on to its sim-time "
                 "cap); its figures are where it stopped.\n".format(SHORT_OF_DISTANCE))
     out += "\nRTK with tilt correction against the target: " + "; ".join(verdicts) + ".\n"
+    out += slip_markdown([cells[key] for key in sorted(cells) if not cells[key].error
+                          or cells[key].error.startswith(SHORT_RUN)])
     if failed:
         out += "\nFailed runs, not in the table: " + "; ".join(failed) + "\n"
     return out
+
+
+def slip_markdown(runs: Sequence[RunSummary]) -> str:
+    """control2's side-slip estimate by location and pose source (control.slip), against the ground truth's
+    sideways speed in 1 s means (results.slip_error); empty where no run has estimates."""
+    rows = [r for r in runs if r.slip_valid_share == r.slip_valid_share]   # not NaN: the bag had estimates
+    if not rows:
+        return ""
+    lines = ["", "Side slip (control2's ~slip) against the ground truth's sideways speed, in 1 s means:", "",
+             "| location | pose source | estimates valid | largest sideways speed m/s | error RMS m/s |",
+             "|---|---|---|---|---|"]
+    for run in rows:
+        lines.append("| {} | {} | {:.0%} | {} | {} |".format(
+            run.location, LABELS.get(run.pose_source, run.pose_source), run.slip_valid_share,
+            "-" if run.slip_max != run.slip_max else "{:.3f}".format(run.slip_max),
+            "-" if run.slip_rms_error != run.slip_rms_error else "{:.3f}".format(run.slip_rms_error)))
+    return "\n".join(lines) + "\n"
 
 
 def plot_pose_sources(runs: Sequence[RunSummary], path: str) -> None:

@@ -46,6 +46,10 @@ class RunSummary:
     # a run of a thesis cell: x, y where it is as far along the thesis's start line as the thesis's final
     thesis_reading: List[float] = field(default_factory=list)
     pose_source: str = ""     # where control2's position came from (campaign.grid.POSE_SOURCES); "" for Teleop
+    # control2's side-slip estimate against the ground truth's sideways speed, in 1 s means (slip_error)
+    slip_valid_share: float = float("nan")   # of the run's estimates, the valid ones
+    slip_rms_error: float = float("nan")     # m/s
+    slip_max: float = float("nan")           # m/s, the largest |mean sideways speed| the estimate gave
 
 
 def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, float]],
@@ -77,6 +81,32 @@ def summarise(run: RunSummary, samples: Sequence[Tuple[float, float, float, floa
 CSV_KEYS = ("world", "location", "robot", "mode", "speed", "repeat", "seed", "distance_m", "final_lateral_m",
             "rms_lateral_m", "max_lateral_m", "start", "final", "expected_final", "sim_s", "wall_s", "bag", "error",
             "sweep", "sweep_value", "thesis_reading", "pose_source")
+
+
+SLIP_WINDOW = 1.0   # s: the slip estimate is judged in means over windows this long
+
+
+def slip_error(estimates: Sequence[Tuple[float, float, bool]], truth: Sequence[Tuple[float, float]],
+               window: float = SLIP_WINDOW) -> Tuple[float, float, float]:
+    """(share of valid estimates, RMS error m/s, largest |estimate| m/s) of side-slip estimates (t s, lateral
+    m/s, valid) against the true sideways speed (t s, m/s), both averaged over consecutive windows of
+    ``window`` s; a window counts where it has valid estimates and truth. NaN where none does."""
+    if not estimates:
+        return float("nan"), float("nan"), float("nan")
+    valid = [(t, v) for t, v, ok in estimates if ok]
+    bins: Dict[int, List[List[float]]] = {}
+    for t, v in valid:
+        bins.setdefault(int(math.floor(t / window)), [[], []])[0].append(v)
+    for t, v in truth:
+        key = int(math.floor(t / window))
+        if key in bins:
+            bins[key][1].append(v)
+    pairs = [(sum(e) / len(e), sum(g) / len(g)) for e, g in bins.values() if e and g]
+    share = len(valid) / len(estimates)
+    if not pairs:
+        return share, float("nan"), float("nan")
+    rms = math.sqrt(sum((e - g) ** 2 for e, g in pairs) / len(pairs))
+    return share, rms, max(abs(e) for e, _ in pairs)
 
 
 def finite_mean(values: Sequence[float]) -> Optional[float]:

@@ -14,7 +14,7 @@ from typing import Dict, List, Optional, TextIO, Tuple
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, POSE_SOURCES, RunSpec
-from dynamic_drive.campaign.results import RunSummary, summarise
+from dynamic_drive.campaign.results import RunSummary, slip_error, summarise
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.geometry import Line, yaw_from_quaternion
 from dynamic_drive.simulation.trajectory_file import read_trajectory
@@ -48,6 +48,31 @@ def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]
     finally:
         reader.close()
     return samples, start
+
+
+def read_slip(path: str) -> Tuple[List[Tuple[float, float, bool]], List[Tuple[float, float]]]:
+    """control2's side-slip estimates (t, lateral m/s, valid) and the ground truth's sideways speed (t, m/s: its
+    twist is in base_link) of a run's bag."""
+    from nav_msgs.msg import Odometry
+
+    from dynamic_drive.msg import SlipEstimate
+    from dynamic_drive.replay.ros1_bag import Bag1Reader
+
+    estimates, truth = [], []
+    reader = Bag1Reader(path)
+    try:
+        topics = {c.id: c.topic for c in reader.connections
+                  if c.topic in ("/control2/slip", "/odometry/ground_truth")}
+        for connection, _, raw in reader.messages(list(topics)):
+            if topics[connection] == "/control2/slip":
+                slip = SlipEstimate().deserialize(raw)
+                estimates.append((slip.header.stamp.to_sec(), slip.lateral_velocity, slip.valid))
+            else:
+                odometry = Odometry().deserialize(raw)
+                truth.append((odometry.header.stamp.to_sec(), odometry.twist.twist.linear.y))
+    finally:
+        reader.close()
+    return estimates, truth
 
 
 class Runner:
@@ -156,6 +181,8 @@ class Runner:
                 summary.error = summary.error or "bag has no start pose"
                 return summary
             summarise(summary, samples, start)
+            if spec.pose_source:
+                summary.slip_valid_share, summary.slip_rms_error, summary.slip_max = slip_error(*read_slip(bag))
             if not summary.error and summary.distance_m < spec.distance - SHORT_OF_DISTANCE:
                 summary.error = SHORT_RUN + "{:.2f} m along of its {:.2f} m (the run's sim-time cap)".format(
                     summary.distance_m, spec.distance)
