@@ -26,13 +26,25 @@ class SimHoldsStart(unittest.TestCase):
 
     def test_bad_pacing_parameters_are_refused_naming_them(self):
         cases = ((["_wait_for_subscribers:=imu/data:2,cmd_vel:1"], "~wait_for_subscribers"),
-                 (["_clock_rate:=5", "_max_lag:=0.1"], "~clock_rate"))
+                 (["_clock_rate:=5", "_max_lag:=0.1"], "~clock_rate"),
+                 (["_physics_engine:=gazebo"], "~physics_engine"),
+                 (["_physics_engine:=ode", "_gui:=true"], "~gui"),
+                 # ODE's contacts cannot carry the 875 kg tracked robot: refused while it settles, not sunk
+                 (["_physics_engine:=ode", "_robot:=tracked"], "physics_rate"))
         for index, (params, fragment) in enumerate(cases):
             proc = subprocess.run(["rosrun", "dynamic_drive", "pybullet_sim", "__name:=bad_sim_{}".format(index)]
                                   + params, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
             self.assertEqual(proc.returncode, 2, proc.stdout)
             self.assertIn(fragment, proc.stdout)
             self.assertIn("allowed", proc.stdout)
+
+    def test_the_ode_physics_runs_a_husky_through_the_node(self):
+        proc = subprocess.run(["rosrun", "dynamic_drive", "pybullet_sim", "__name:=ode_sim", "_physics_engine:=ode",
+                               "_world:=inspection", "_location:=location3", "_duration:=2.0",
+                               "_real_time_factor:=0.0"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              timeout=120)
+        self.assertEqual(proc.returncode, 0, proc.stdout)
+        self.assertIn("simulated", proc.stdout)
 
 
 if __name__ == "__main__":
