@@ -20,7 +20,7 @@ TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
                "docs/replay.md": ("replay_bag_tolerances",),
                "docs/pose_sources.md": ("control2_gnss",),
-               "docs/reliability.md": ("control2_tilt",)}
+               "docs/reliability.md": ("control2_tilt", "control2_terrain")}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
                    ("dynamic_drive.lockstep", "LockstepConfig"))
@@ -29,9 +29,12 @@ CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynami
                  ("dynamic_drive.control.slip", "SlipConfig"))
 # control2's tip-over guard: in docs/reliability.md.
 CONTROL2_TILT = (("dynamic_drive.control.tilt", "TiltConfig"),)
+# control2's speed policy: in docs/reliability.md too.
+CONTROL2_TERRAIN = (("dynamic_drive.control.speed_policy", "SpeedPolicyConfig"),)
 # Tables of what is not a node: name -> (module, config class) pairs.
 OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
-                "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS, "control2_tilt": CONTROL2_TILT}
+                "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS, "control2_tilt": CONTROL2_TILT,
+                "control2_terrain": CONTROL2_TERRAIN}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
 
@@ -42,7 +45,7 @@ def table(node_type: str) -> str:
         configs = [_config(module, name) for module, name in OTHER_TABLES[node_type]]
     else:
         simulation_only = {_config(module, name) for module, name in SIMULATION_ONLY}
-        elsewhere = ({_config(module, name) for module, name in CONTROL2_GNSS + CONTROL2_TILT}
+        elsewhere = ({_config(module, name) for module, name in CONTROL2_GNSS + CONTROL2_TILT + CONTROL2_TERRAIN}
                      if node_type == "control2" else set())
         configs = [c for c in importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS
                    if (c not in simulation_only or node_type == "pybullet_sim") and c not in elsewhere]

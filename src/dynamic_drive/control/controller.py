@@ -21,6 +21,7 @@ from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, FIX, ODOM, LatestInputs
 from dynamic_drive.control.laws import LAWS, LawInputs, clamp, sign
 from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate, SlipEstimator
+from dynamic_drive.control.speed_policy import SpeedPolicyConfig, TerrainSpeed
 from dynamic_drive.control.states import (
     DISTANCE_REACHED,
     DRIVING,
@@ -61,7 +62,8 @@ class StraightLineController:
     """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
 
     def __init__(self, config: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None,
-                 tilt: Optional[TiltConfig] = None, slip: Optional[SlipConfig] = None) -> None:
+                 tilt: Optional[TiltConfig] = None, slip: Optional[SlipConfig] = None,
+                 speed_policy: Optional[SpeedPolicyConfig] = None) -> None:
         self.config = config if config is not None else ControlConfig()
         self.gnss_config = gnss if gnss is not None else GnssPoseConfig()
         self.tilt = TiltGuard(tilt if tilt is not None else TiltConfig())
@@ -72,6 +74,10 @@ class StraightLineController:
         self.law = LAWS[self.config.mode]()
         self.gnss = GnssPose(self.gnss_config) if self.config.pose_source == "gnss" else None
         self.slip = SlipEstimator(slip if slip is not None else SlipConfig())
+        self.terrain_speed = TerrainSpeed(speed_policy if speed_policy is not None else SpeedPolicyConfig())
+        refusal = self.terrain_speed.check(self.config.speed)
+        if refusal:
+            raise params.ParameterError(refusal)
         if self.gnss is not None:
             self.inputs.arrived[FIX] = None
         self._yaw_initial: Optional[float] = None
@@ -112,6 +118,7 @@ class StraightLineController:
         self.inputs.on_euler(roll, pitch, yaw, now)
         if is_finite(roll, pitch, yaw):
             self.tilt.update(roll, pitch)
+            self.terrain_speed.on_attitude(roll, pitch, now)
         if self.gnss is not None and is_finite(roll, pitch, yaw):
             self.gnss.on_attitude(roll, pitch, yaw)
 
@@ -190,6 +197,8 @@ class StraightLineController:
             reason = "~autostart is on (it drives along yaw_initial); goals and ~enable need it off"
         if not reason and self.e_stop:
             reason = "e_stop is on"
+        if not reason:
+            reason = self.terrain_speed.check(request.speed or self.config.speed)
         if not reason and self.tilt.tilted:
             reason = "tilted beyond ~max_roll or ~max_pitch: " + self.tilt.describe()
         if not reason and (inputs.euler is None or not self._fresh(EULER_ANGLES, now)):
@@ -283,6 +292,7 @@ class StraightLineController:
         self._last_step: Optional[float] = None
         self._line_direction = None     # the line's direction in odom (None: yaw_initial's)
         self.law.reset()
+        self.terrain_speed.reset()
 
     def _line_frame(self) -> Optional[Tuple[float, float]]:
         """(along, lateral) of the odom position in the line frame, m, or None without odom/origin."""
@@ -348,7 +358,10 @@ class StraightLineController:
         if reason:
             return self._stopped(reason, yaw_error, lateral, distance)
         assert euler is not None and self._yaw_initial is not None   # _stop_reason checked both
-        tick = LawInputs(now, dt, self._speed(), euler[0], euler[2], self._yaw_initial, yaw_error, lateral)
+        slip = self.slip_estimate(now)
+        speed = self.terrain_speed.speed(self._speed(), euler[0], euler[1],
+                                         slip.lateral_velocity if slip.valid else 0.0, dt)
+        tick = LawInputs(now, dt, speed, euler[0], euler[2], self._yaw_initial, yaw_error, lateral)
         linear, angular = self.law.command(tick, cfg)
         if dt > 0.0:   # rate limit against the previous command
             angular = self._last_angular + clamp(angular - self._last_angular, cfg.max_angular_accel * dt)

@@ -9,7 +9,7 @@ import math
 from dataclasses import dataclass
 from typing import Optional
 
-from dynamic_drive.params import param
+from dynamic_drive.params import ParameterError, param
 
 
 @dataclass(frozen=True)
@@ -31,7 +31,7 @@ class TiltGuard:
 
     def __init__(self, config: TiltConfig) -> None:
         if config.tilt_hysteresis >= min(config.max_roll, config.max_pitch):
-            raise ValueError("parameter ~tilt_hysteresis = {}: not below ~max_roll and ~max_pitch; allowed: "
+            raise ParameterError("parameter ~tilt_hysteresis = {}: not below ~max_roll and ~max_pitch; allowed: "
                              "smaller than both".format(config.tilt_hysteresis))
         self.config = config
         self.tilted = False

@@ -44,6 +44,7 @@ from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
 from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate
+from dynamic_drive.control.speed_policy import SpeedPolicyConfig
 from dynamic_drive.control.states import CANCELLED, DISABLED, DRIVING, HOLDING, IDLE, PREEMPTED
 from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.frames import MountConfig, StaticFrames
@@ -73,7 +74,7 @@ from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
 GNSS_CONFIGS = (GnssPoseConfig, MountConfig, SlipConfig)
-CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (TiltConfig, PublishConfig, LockstepConfig)
+CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (TiltConfig, SpeedPolicyConfig, PublishConfig, LockstepConfig)
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
@@ -84,7 +85,8 @@ class Control2Node:
     def __init__(self) -> None:
         try:
             self.core = StraightLineController(load_config(ControlConfig), load_config(GnssPoseConfig),
-                                               load_config(TiltConfig), load_config(SlipConfig))
+                                               load_config(TiltConfig), load_config(SlipConfig),
+                                               load_config(SpeedPolicyConfig))
         except ValueError as error:   # limits that contradict each other (each alone was checked on loading)
             fail_startup(str(error))
         self.lock = threading.Lock()

@@ -1,0 +1,123 @@
+"""The drive's speed on the terrain it meets (thesis 6.1: "changing the robot's speed depends on the type of
+terrain"). ROS-free.
+
+``~speed_policy constant`` (the default, the thesis's behaviour) drives at the drive's speed. ``terrain`` scales
+it down, one law for every mode: each of five terrain measures x_i gives a factor
+
+    f_i = 1 - (1 - min_speed / |speed|) * clamp(x_i / x_i_full, 0, 1)
+
+(1 on level, smooth, gripping ground; min_speed / |speed| at x_i_full and beyond), the commanded speed is
+``speed`` times the smallest f_i, and it changes by at most ``speed_accel`` m/s^2. The measures, all from what
+control2 already has:
+
+* climbing: the pitch against the direction of travel (REP-103: pitch positive nose down; uphill when driving
+  forward is negative pitch), rad, against ``pitch_up_full``;
+* descending: the same the other way, against ``pitch_down_full`` (a separate limit: a slope mower brakes
+  downhill on its tracks' grip, uphill on its power);
+* roll, |rad|, against ``roll_full``;
+* slip: the side-slip estimate's |lateral_velocity| (control.slip; 0 while it is not valid), m/s, against
+  ``slip_full``;
+* roughness: the RMS over ``roughness_window`` s of roll's and pitch's change from one orientation to the next,
+  rad, against ``roughness_full`` (the IMU's vibration: a rough track shakes the attitude tick to tick, a smooth
+  slope does not).
+"""
+import math
+from collections import deque
+from dataclasses import dataclass
+from typing import Deque, Optional, Tuple
+
+from dynamic_drive.params import param
+
+SPEED_POLICIES = ("constant", "terrain")
+
+
+@dataclass(frozen=True)
+class SpeedPolicyConfig:
+    """control2's ``~speed_policy`` and the terrain law's parameters."""
+
+    speed_policy: str = param("constant", "constant: the drive's speed throughout (the thesis's); terrain: scaled "
+                                          "down with pitch, roll, slip and roughness (docs/reliability.md)",
+                              choices=SPEED_POLICIES)
+    min_speed: float = param(0.2, "terrain policy: the slowest it drives, m/s (not above the drive's speed)",
+                             0.0, 5.0, min_exclusive=True)
+    pitch_up_full: float = param(0.35, "terrain policy: climbing pitch (rad) at which it is down to min_speed; "
+                                       "ours: 20 deg, under half the Husky's tip-over pitch", 0.0, 1.5,
+                                 min_exclusive=True)
+    pitch_down_full: float = param(0.26, "terrain policy: descending pitch (rad) at which it is down to min_speed; "
+                                         "ours: 15 deg, braking downhill needs grip to spare", 0.0, 1.5,
+                                   min_exclusive=True)
+    roll_full: float = param(0.26, "terrain policy: |roll| (rad) at which it is down to min_speed; ours: 15 deg, "
+                                   "about half the tip-over guard's ~max_roll", 0.0, 1.5,
+                             min_exclusive=True)
+    slip_full: float = param(0.2, "terrain policy: estimated sideways speed (m/s) at which it is down to "
+                                  "min_speed", 0.0, 10.0, min_exclusive=True)
+    roughness_full: float = param(0.02, "terrain policy: RMS change of roll and pitch between orientations (rad) at "
+                                        "which it is down to min_speed", 0.0, 1.0, min_exclusive=True)
+    roughness_window: float = param(1.0, "terrain policy: the span the roughness is taken over, s", 0.1, 10.0)
+    speed_accel: float = param(0.5, "terrain policy: rate limit of the commanded speed, m/s^2", 0.0, 100.0,
+                               min_exclusive=True)
+
+
+def clamp01(value: float) -> float:
+    return 0.0 if value <= 0.0 else 1.0 if value >= 1.0 else value
+
+
+class TerrainSpeed:
+    """The terrain law: feed it orientations (:meth:`on_attitude`); :meth:`speed` gives each tick's speed."""
+
+    def __init__(self, config: SpeedPolicyConfig) -> None:
+        self.config = config
+        self._changes: Deque[Tuple[float, float]] = deque()   # (t, squared change of roll and pitch)
+        self._last: Optional[Tuple[float, float]] = None
+        self._commanded: Optional[float] = None   # m/s, the last speed given
+        self.factors: Tuple[float, ...] = (1.0,) * 5   # climbing, descending, roll, slip, roughness: the last
+
+    def reset(self) -> None:
+        """A new drive starts from its speed."""
+        self._commanded = None
+
+    def check(self, speed: float) -> str:
+        """Why this policy cannot drive at ``speed`` m/s ("" if it can)."""
+        if self.config.speed_policy == "terrain" and speed != 0.0 and self.config.min_speed > abs(speed):
+            return ("parameter ~min_speed = {} above the drive's speed {}: allowed: at most |speed|".format(
+                self.config.min_speed, speed))
+        return ""
+
+    def on_attitude(self, roll: float, pitch: float, now: float) -> None:
+        """An orientation (rad) at ``now`` (s); non-finite ones are ignored."""
+        if not (math.isfinite(roll) and math.isfinite(pitch)):
+            return
+        if self._last is not None:
+            d_roll, d_pitch = roll - self._last[0], pitch - self._last[1]
+            self._changes.append((now, d_roll * d_roll + d_pitch * d_pitch))
+        self._last = (roll, pitch)
+        while self._changes and self._changes[0][0] < now - self.config.roughness_window:
+            self._changes.popleft()
+
+    def roughness(self) -> float:
+        """RMS change of roll and pitch between orientations over the window, rad."""
+        if not self._changes:
+            return 0.0
+        return math.sqrt(sum(c for _, c in self._changes) / len(self._changes))
+
+    def speed(self, speed: float, roll: float, pitch: float, lateral_slip: float, dt: float) -> float:
+        """The commanded speed (m/s, the sign of ``speed``) for a drive at ``speed`` on this tick: ``roll``,
+        ``pitch`` rad, ``lateral_slip`` m/s (0 when not known), ``dt`` s since the last tick."""
+        cfg = self.config
+        if cfg.speed_policy == "constant" or speed == 0.0:
+            return speed
+        direction = 1.0 if speed > 0.0 else -1.0
+        climb = -pitch * direction   # nose up while driving forward: climbing
+        floor = 1.0 - min(cfg.min_speed / abs(speed), 1.0)
+        measures = ((max(climb, 0.0), cfg.pitch_up_full), (max(-climb, 0.0), cfg.pitch_down_full),
+                    (abs(roll), cfg.roll_full), (abs(lateral_slip), cfg.slip_full),
+                    (self.roughness(), cfg.roughness_full))
+        self.factors = tuple(1.0 - floor * clamp01(value / full) for value, full in measures)
+        target = abs(speed) * min(self.factors)
+        if not math.isfinite(target):
+            target = cfg.min_speed
+        if self._commanded is not None and dt > 0.0:
+            step = cfg.speed_accel * dt
+            target = min(max(target, self._commanded - step), self._commanded + step)
+        self._commanded = target
+        return direction * target

@@ -1,0 +1,74 @@
+"""The terrain speed policy (control.speed_policy) and control2's core driving with it."""
+import math
+
+import pytest
+
+from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.controller import StraightLineController
+from dynamic_drive.control.drive import DriveRequest
+from dynamic_drive.control.speed_policy import SpeedPolicyConfig, TerrainSpeed
+from dynamic_drive.params import ParameterError
+
+TERRAIN = SpeedPolicyConfig(speed_policy="terrain", min_speed=0.2, pitch_up_full=0.4, pitch_down_full=0.2,
+                            roll_full=0.3, slip_full=0.2, roughness_full=0.02, speed_accel=100.0)
+
+
+def test_constant_is_the_drives_speed_whatever_the_terrain():
+    law = TerrainSpeed(SpeedPolicyConfig())
+    assert law.speed(1.0, 0.5, -0.5, 1.0, 0.02) == 1.0
+
+
+@pytest.mark.parametrize("roll, pitch, slip, expected", [
+    (0.0, 0.0, 0.0, 1.0),                       # level: the drive's speed
+    (0.0, -0.2, 0.0, 1.0 - 0.8 * 0.5),          # climbing (nose up, forward) half way to pitch_up_full
+    (0.0, 0.1, 0.0, 1.0 - 0.8 * 0.5),           # descending half way to pitch_down_full (a tighter limit)
+    (-0.45, 0.0, 0.0, 0.2),                     # rolled past roll_full: min_speed
+    (0.1, -0.1, 0.15, 1.0 - 0.8 * 0.75),        # the smallest factor wins: the slip's
+])
+def test_each_measure_scales_the_speed_down_to_min_speed_and_the_smallest_factor_wins(roll, pitch, slip, expected):
+    law = TerrainSpeed(TERRAIN)
+    assert law.speed(1.0, roll, pitch, slip, 0.02) == pytest.approx(expected)
+
+
+def test_in_reverse_climbing_is_nose_down_and_the_sign_stays():
+    law = TerrainSpeed(TERRAIN)
+    assert law.speed(-1.0, 0.0, 0.2, 0.0, 0.02) == pytest.approx(-(1.0 - 0.8 * 0.5))   # uphill backwards
+
+
+def test_a_shaking_attitude_is_rough_ground():
+    law = TerrainSpeed(TERRAIN)
+    for k in range(50):   # 1 s at 50 Hz, roll flipping by 0.02 rad each time
+        law.on_attitude(0.01 if k % 2 else -0.01, 0.0, k * 0.02)
+    assert law.roughness() == pytest.approx(0.02)
+    assert law.speed(1.0, 0.0, 0.0, 0.0, 0.02) == pytest.approx(0.2)
+    law.on_attitude(float("nan"), 0.0, 1.0)   # ignored
+    assert law.roughness() == pytest.approx(0.02)
+
+
+def test_the_speed_changes_no_faster_than_speed_accel():
+    law = TerrainSpeed(SpeedPolicyConfig(speed_policy="terrain", min_speed=0.2, roll_full=0.3, speed_accel=0.5))
+    assert law.speed(1.0, 0.0, 0.0, 0.0, 0.02) == 1.0
+    assert law.speed(1.0, 0.5, 0.0, 0.0, 0.02) == pytest.approx(1.0 - 0.5 * 0.02)
+    law.reset()                                   # a new drive starts from its target
+    assert law.speed(1.0, 0.5, 0.0, 0.0, 0.02) == pytest.approx(0.2)
+
+
+def test_a_min_speed_above_the_drives_is_refused_naming_it():
+    with pytest.raises(ParameterError, match="~min_speed"):
+        StraightLineController(ControlConfig(speed=0.1), speed_policy=TERRAIN)
+    ctrl = StraightLineController(ControlConfig(speed=0.5, mode="pid"), speed_policy=TERRAIN)
+    ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
+    assert "~min_speed" in ctrl.start(DriveRequest(distance=1.0, speed=0.1), 0.0)
+
+
+@pytest.mark.parametrize("mode", ["thesis", "pid", "line", "listing"])
+def test_every_mode_drives_slower_up_a_slope_with_the_terrain_policy(mode):
+    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=1.0), speed_policy=TERRAIN)
+    ctrl.set_yaw_initial(0.0)
+    t = 0.0
+    for _ in range(5):
+        ctrl.on_euler(0.0, -0.2, 0.0, t)   # climbing
+        ctrl.on_odom(t, 0.0, t)
+        out = ctrl.step(t)
+        t += 0.02
+    assert out.linear == pytest.approx(0.6) and math.isfinite(out.angular)
