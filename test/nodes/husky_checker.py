@@ -32,7 +32,9 @@ class HuskyProfile(unittest.TestCase):
         rospy.Subscriber("/euler_angles", EulerAngles, lambda m: cls.yaws.append(m.yaw))
         rospy.Subscriber("/odometry/filtered", Odometry, cls._on_odom)
         cls.client = actionlib.SimpleActionClient("/control2/drive", DriveStraightAction)
-        if not cls.client.wait_for_server(rospy.Duration(60.0)):
+        cls.raw_client = actionlib.ActionClient("/control2/drive", DriveStraightAction)
+        if not (cls.client.wait_for_server(rospy.Duration(60.0))
+                and cls.raw_client.wait_for_server(rospy.Duration(30.0))):
             raise RuntimeError("no /control2/drive action server")
         rospy.wait_for_service("/control2/enable", 30.0)
         cls.enable = rospy.ServiceProxy("/control2/enable", SetBool)
@@ -82,10 +84,14 @@ class HuskyProfile(unittest.TestCase):
         for goal in (DriveStraightGoal(distance=float("nan")), DriveStraightGoal(distance=0.0),
                      DriveStraightGoal(distance=1.0, speed=9.0),
                      DriveStraightGoal(distance=1.0, line=DriveStraightGoal.AB, a=Point(1, 1, 0), b=Point(1, 1, 0))):
-            self.client.send_goal(goal)
-            self.assertTrue(self.client.wait_for_result(rospy.Duration(10.0)))
-            self.assertEqual(self.client.get_state(), GoalStatus.REJECTED, goal)
-            self.assertTrue(self.client.get_goal_status_text(), "rejected without a reason")
+            # actionlib's ActionClient, not the simple one: a goal rejected at once can have its transition come
+            # before SimpleActionClient has taken the handle it is for, which it then drops as "not tracking".
+            handle = self.raw_client.send_goal(goal)
+            deadline = time.monotonic() + 10.0
+            while handle.get_comm_state() != actionlib.CommState.DONE and time.monotonic() < deadline:
+                time.sleep(0.02)
+            self.assertEqual(handle.get_goal_status(), GoalStatus.REJECTED, goal)
+            self.assertTrue(handle.get_goal_status_text(), "rejected without a reason")
         self.wait_sim(0.5)
         self.assertEqual(self.control_since(before), [], "a rejected goal was driven")
 
