@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 import threading
 import time
-from typing import Dict, List, Optional, TextIO, Tuple
+from typing import Dict, Iterator, List, Optional, TextIO, Tuple
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, POSE_SOURCES, RunSpec
@@ -23,30 +23,35 @@ SHORT_OF_DISTANCE = 0.5   # m: a run that ends this much short of its distance h
 SHORT_RUN = "stopped "    # how such a run's error begins
 
 
+def _bag_messages(path: str, wanted: Tuple[str, ...]) -> Iterator[Tuple[str, bytes]]:
+    """(topic, serialised message) of a bag's messages on the ``wanted`` topics, in the bag's order."""
+    from dynamic_drive.replay.ros1_bag import Bag1Reader
+
+    reader = Bag1Reader(path)
+    try:
+        topics = {c.id: c.topic for c in reader.connections if c.topic in wanted}
+        for connection, _, raw in reader.messages(list(topics)):
+            yield topics[connection], raw
+    finally:
+        reader.close()
+
+
 def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
     """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag (rosbag record's)."""
     from geometry_msgs.msg import PoseStamped
     from nav_msgs.msg import Odometry
 
-    from dynamic_drive.replay.ros1_bag import Bag1Reader
-
     samples = []
     start = None
-    reader = Bag1Reader(path)
-    try:
-        topics = {c.id: c.topic for c in reader.connections
-                  if c.topic in ("/odometry/ground_truth", "/pybullet_sim/start_pose")}
-        for connection, _, raw in reader.messages(list(topics)):
-            if topics[connection] == "/pybullet_sim/start_pose":
-                pose = PoseStamped().deserialize(raw).pose
-                q = pose.orientation
-                start = (pose.position.x, pose.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
-            else:
-                odometry = Odometry().deserialize(raw)
-                p, q = odometry.pose.pose.position, odometry.pose.pose.orientation
-                samples.append((odometry.header.stamp.to_sec(), p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w)))
-    finally:
-        reader.close()
+    for topic, raw in _bag_messages(path, ("/odometry/ground_truth", "/pybullet_sim/start_pose")):
+        if topic == "/pybullet_sim/start_pose":
+            pose = PoseStamped().deserialize(raw).pose
+            q = pose.orientation
+            start = (pose.position.x, pose.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+        else:
+            odometry = Odometry().deserialize(raw)
+            p, q = odometry.pose.pose.position, odometry.pose.pose.orientation
+            samples.append((odometry.header.stamp.to_sec(), p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w)))
     return samples, start
 
 
@@ -56,22 +61,15 @@ def read_slip(path: str) -> Tuple[List[Tuple[float, float, bool]], List[Tuple[fl
     from nav_msgs.msg import Odometry
 
     from dynamic_drive.msg import SlipEstimate
-    from dynamic_drive.replay.ros1_bag import Bag1Reader
 
     estimates, truth = [], []
-    reader = Bag1Reader(path)
-    try:
-        topics = {c.id: c.topic for c in reader.connections
-                  if c.topic in ("/control2/slip", "/odometry/ground_truth")}
-        for connection, _, raw in reader.messages(list(topics)):
-            if topics[connection] == "/control2/slip":
-                slip = SlipEstimate().deserialize(raw)
-                estimates.append((slip.header.stamp.to_sec(), slip.lateral_velocity, slip.valid))
-            else:
-                odometry = Odometry().deserialize(raw)
-                truth.append((odometry.header.stamp.to_sec(), odometry.twist.twist.linear.y))
-    finally:
-        reader.close()
+    for topic, raw in _bag_messages(path, ("/control2/slip", "/odometry/ground_truth")):
+        if topic == "/control2/slip":
+            slip = SlipEstimate().deserialize(raw)
+            estimates.append((slip.header.stamp.to_sec(), slip.lateral_velocity, slip.valid))
+        else:
+            odometry = Odometry().deserialize(raw)
+            truth.append((odometry.header.stamp.to_sec(), odometry.twist.twist.linear.y))
     return estimates, truth
 
 
