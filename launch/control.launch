@@ -9,6 +9,7 @@
   <arg name="pose_source" default="odom" doc="odom | gnss: where line mode's position comes from (docs/pose_sources.md)"/>
   <arg name="gnss_tilt_correction" default="true" doc="pose_source gnss: the antenna's lever arm taken out with roll and pitch too"/>
   <arg name="gnss_max_sigma" default="0.5" doc="pose_source gnss: fixes with a larger horizontal sigma (m) are refused"/>
+  <arg name="speed_policy" default="constant" doc="constant | terrain: the speed scaled down with the slope, roll, slip and roughness (docs/reliability.md)"/>
   <arg name="e_stop_topic" default="e_stop"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
@@ -54,6 +55,7 @@
     <param name="pose_source" value="$(arg pose_source)"/>
     <param name="gnss_tilt_correction" value="$(arg gnss_tilt_correction)"/>
     <param name="gnss_max_sigma" value="$(arg gnss_max_sigma)"/>
+    <param name="speed_policy" value="$(arg speed_policy)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="gain" value="$(arg gain)"/>

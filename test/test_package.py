@@ -178,3 +178,12 @@ def test_sim_launch_feeds_control2_the_pose_a_robot_has_unless_ground_truth_is_a
     assert params["/pybullet_sim/gnss"] == "float"
     wanted = params["/pybullet_sim/wait_for_subscribers"]
     assert (odom + ":1") in wanted and ("odometry/ground_truth" in wanted) == (pose_source == "ground_truth")
+
+
+@pytest.mark.parametrize("physics_engine, speed_policy", [("bullet", "constant"), ("ode", "terrain")])
+def test_sim_launch_passes_the_physics_engine_and_the_speed_policy_on(monkeypatch, physics_engine, speed_policy):
+    config = _sim_launch(monkeypatch, "mode:=line", "physics_engine:=" + physics_engine,
+                         "speed_policy:=" + speed_policy)
+    params = {name: p.value for name, p in config.params.items()}
+    assert params["/pybullet_sim/physics_engine"] == physics_engine
+    assert params["/control2/speed_policy"] == speed_policy
