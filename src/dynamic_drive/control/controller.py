@@ -16,7 +16,15 @@ from typing import Any, Mapping, Optional, Tuple
 
 from dynamic_drive import params
 from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
-from dynamic_drive.control.drive import AB, HEADING_NOW, DriveEnd, DriveLifecycle, DriveRequest, check_request
+from dynamic_drive.control.drive import (
+    AB,
+    HEADING_NOW,
+    DriveEnd,
+    DriveLifecycle,
+    DriveRequest,
+    check_request,
+    requested_speed,
+)
 from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, FIX, ODOM, LatestInputs
 from dynamic_drive.control.laws import LAWS, LawInputs, clamp, sign
@@ -198,7 +206,7 @@ class StraightLineController:
         if not reason and self.e_stop:
             reason = "e_stop is on"
         if not reason:
-            reason = self.terrain_speed.check(request.speed or self.config.speed)
+            reason = self.terrain_speed.check(requested_speed(request, self.config))
         if not reason and self.tilt.tilted:
             reason = "tilted beyond ~max_roll or ~max_pitch: " + self.tilt.describe()
         if not reason and (inputs.euler is None or not self._fresh(EULER_ANGLES, now)):

@@ -43,6 +43,11 @@ class DriveEnd:
         return self.stop_reason == DISTANCE_REACHED
 
 
+def requested_speed(request: DriveRequest, cfg: ControlConfig) -> float:
+    """The speed ``request`` drives at, m/s (signed): its own, else ~speed."""
+    return request.speed or cfg.speed
+
+
 def check_request(request: DriveRequest, cfg: ControlConfig, unlimited: bool = False) -> str:
     """Why ``request`` cannot be driven under ``cfg`` ("" if it can): every bad goal is refused before it moves.
     ``unlimited``: an infinite distance is allowed (~enable with ~distance 0), not for a goal."""
@@ -55,7 +60,7 @@ def check_request(request: DriveRequest, cfg: ControlConfig, unlimited: bool = F
         return "distance must be > 0 m"
     if abs(request.speed) > MAX_GOAL_SPEED:
         return "|speed| {:g} m/s is above the limit of {:g} m/s".format(abs(request.speed), MAX_GOAL_SPEED)
-    if (request.speed or cfg.speed) == 0.0:
+    if requested_speed(request, cfg) == 0.0:
         return "speed 0 and ~speed 0: nothing would move"
     if request.line not in LINE_KINDS:
         return "line {} is not HEADING_NOW (0), HEADING (1) or AB (2)".format(request.line)
@@ -102,7 +107,7 @@ class DriveLifecycle:
 
     def speed(self, cfg: ControlConfig) -> float:
         """The drive's speed, m/s (signed): its request's, else ~speed."""
-        return self.request.speed if self.request is not None and self.request.speed else cfg.speed
+        return cfg.speed if self.request is None else requested_speed(self.request, cfg)
 
     def target_distance(self, cfg: ControlConfig) -> float:
         """How far the drive goes along its line, m (0: unlimited, autostart with ~distance 0)."""
