@@ -127,8 +127,8 @@ class StraightLineController:
         if is_finite(roll, pitch, yaw):
             self.tilt.update(roll, pitch)
             self.terrain_speed.on_attitude(roll, pitch, now)
-        if self.gnss is not None and is_finite(roll, pitch, yaw):
-            self.gnss.on_attitude(roll, pitch, yaw)
+            if self.gnss is not None:
+                self.gnss.on_attitude(roll, pitch, yaw)
 
     def on_odom(self, x: float, y: float, now: float, yaw: Optional[float] = None) -> None:
         """Position (m) and, if known, heading (rad) in the odom frame. A drive's line is kept in the odom frame
@@ -144,11 +144,12 @@ class StraightLineController:
         if self.gnss is None:
             return "pose_source is not gnss"
         reason = self.gnss.on_fix(fix, lever)
-        accepted = self.gnss.last_accepted()
-        if not reason and accepted is not None:
+        if not reason:
             self.inputs.arrived[FIX] = fix.arrival
+            accepted = self.gnss.last_accepted()
+            # an accepted fix is the last accepted one, and no fix is accepted before the first attitude
+            assert accepted is not None and self.inputs.euler is not None
             stamp, east, north, odom = accepted
-            assert self.inputs.euler is not None   # a fix is refused before the first attitude
             self.slip.on_fix(stamp, east, north, self.inputs.euler[2], odom)
         return reason
 

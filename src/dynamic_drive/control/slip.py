@@ -26,7 +26,6 @@ from dynamic_drive.geometry import angle_diff
 from dynamic_drive.params import param
 
 MIN_SPEED = 0.05   # m/s of ground speed below which the slip angle and ratio are undefined (given as 0)
-HISTORY = 10.0     # s of accepted fixes kept
 
 
 @dataclass(frozen=True)
@@ -81,7 +80,8 @@ class SlipEstimator:
         if self._samples and stamp <= self._samples[-1].stamp:
             return
         self._samples.append(_Sample(stamp, east, north, yaw, odom))
-        while self._samples and self._samples[0].stamp < stamp - HISTORY:
+        # Only the fixes of the last slip_window are ever used: the oldest of them begins the estimate's span.
+        while self._samples[0].stamp < stamp - self.config.slip_window:
             self._samples.popleft()
 
     def estimate(self, now: float, max_age: float) -> SlipEstimate:
@@ -89,12 +89,7 @@ class SlipEstimator:
         old at ``now`` and the fixes span at least half the window."""
         if not self._samples:
             return SlipEstimate(0.0, 0.0, 0.0, "gnss", False)
-        last = self._samples[-1]
-        first = last
-        for sample in self._samples:   # the oldest within the window
-            if sample.stamp >= last.stamp - self.config.slip_window:
-                first = sample
-                break
+        first, last = self._samples[0], self._samples[-1]
         span = last.stamp - first.stamp
         if span < 0.5 * self.config.slip_window or now - last.stamp > max_age:
             return SlipEstimate(0.0, 0.0, 0.0, "gnss", False)

@@ -70,7 +70,6 @@ class TerrainSpeed:
         self._changes: Deque[Tuple[float, float]] = deque()   # (t, squared change of roll and pitch)
         self._last: Optional[Tuple[float, float]] = None
         self._commanded: Optional[float] = None   # m/s, the last speed given
-        self.factors: Tuple[float, ...] = (1.0,) * 5   # climbing, descending, roll, slip, roughness: the last
 
     def reset(self) -> None:
         """A new drive starts from its speed."""
@@ -112,8 +111,7 @@ class TerrainSpeed:
         measures = ((max(climb, 0.0), cfg.pitch_up_full), (max(-climb, 0.0), cfg.pitch_down_full),
                     (abs(roll), cfg.roll_full), (abs(lateral_slip), cfg.slip_full),
                     (self.roughness(), cfg.roughness_full))
-        self.factors = tuple(1.0 - floor * clamp01(value / full) for value, full in measures)
-        target = abs(speed) * min(self.factors)
+        target = abs(speed) * min(1.0 - floor * clamp01(value / full) for value, full in measures)
         if not math.isfinite(target):
             target = cfg.min_speed
         if self._commanded is not None and dt > 0.0:

@@ -98,7 +98,6 @@ class Control2Node:
         self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
         self.slip_pub = make_publisher("~slip", SlipEstimateMsg, 10, synchronous)
         self.last_slip = NOT_OBSERVABLE
-        self.slip_warn = load_config(SlipConfig).slip_warn
         lockstep = load_config(LockstepConfig)
         # With ~lockstep, each tick waits for its inputs of that instant and says what it commanded, stamped
         # (dynamic_drive.lockstep): the simulator steps on when it has it.
@@ -433,7 +432,7 @@ class Control2Node:
             stat.add("gnss status", "none" if status is None else str(status))
             if state == DRIVING and on_fallback:
                 stat.summary(level.WARN, "driving on odometry from the last fix (~gnss_fallback odom)")
-        if slip.valid and abs(slip.lateral_velocity) > self.slip_warn:
+        if slip.valid and abs(slip.lateral_velocity) > self.core.slip.config.slip_warn:
             stat.summary(level.WARN, "sliding sideways at {:.2f} m/s (above ~slip_warn)".format(
                 abs(slip.lateral_velocity)))
         if tilted:
