@@ -4,14 +4,10 @@ import math
 
 import pytest
 
-from dynamic_drive.simulation.calibration import drift_at_rest, flat_turn_rate
-from dynamic_drive.simulation.drive import TrackDisturbance
+from dynamic_drive.simulation.calibration import drift_at_rest, flat_turn_rate, quiet_config
 from dynamic_drive.simulation.robots import ROBOTS
-from dynamic_drive.simulation.sensors import SILENT_IMU
 from dynamic_drive.simulation.terrain import build_terrain
-from dynamic_drive.simulation.world import SimConfig, Simulation
-
-QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
+from dynamic_drive.simulation.world import Simulation
 
 
 @pytest.mark.parametrize("engine, world, location", [
@@ -22,7 +18,7 @@ QUIET = dict(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", im
 def test_the_husky_at_rest_on_the_thesiss_start_poses_holds(engine, world, location):
     # The slip-proportional tyre force this replaced let it creep 4.4 cm (location 2) and 7.7 cm (location 4)
     # in 10 s; Coulomb friction below mu x N holds it, and the start is the table's pose.
-    sim = Simulation(SimConfig(world=world, location=location, physics_engine=engine, **QUIET))
+    sim = Simulation(quiet_config(world=world, location=location, physics_engine=engine))
     try:
         (x, y, _), _ = sim.pose()
         loc = sim.location
@@ -45,7 +41,7 @@ def test_a_slope_steeper_than_the_friction_allows_slides_and_one_below_holds(rob
     # Facing up a plane with the brakes on: Coulomb friction holds while the grade (tan of the slope) is below
     # mu (Husky 1.0, Turtlebot 0.1), and the robot slides down once it is above.
     for grade, slid in ((holds, False), (slides, True)):
-        sim = Simulation(SimConfig(world="slope", robot=robot, physics_engine=engine, **QUIET), terrain=slope(grade))
+        sim = Simulation(quiet_config(world="slope", robot=robot, physics_engine=engine), terrain=slope(grade))
         try:
             moved, _ = drift_at_rest(sim, 2.0)
             assert (moved > 0.05) == slid, "{} on a {:.0%} grade moved {:.4f} m".format(robot, grade, moved)

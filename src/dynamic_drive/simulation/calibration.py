@@ -5,7 +5,7 @@ it (docs/simulator.md)."""
 import argparse
 import dataclasses
 import math
-from typing import List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
 
 from angles import shortest_angular_distance
 
@@ -16,11 +16,16 @@ from dynamic_drive.simulation.sensors import SILENT_IMU
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
 
+def quiet_config(**fields: Any) -> SimConfig:
+    """A SimConfig of ``fields`` without disturbances or IMU noise: what the contacts alone do."""
+    return SimConfig(disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU,
+                     **fields)
+
+
 def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6.0,
                    physics_engine: str = "bullet") -> float:
     """Achieved mean yaw rate (rad/s) on flat ground for a command, measured over the last half of the run."""
-    config = SimConfig(world="empty", robot=robot, disturbance=TrackDisturbance(0.0, 0.0, 0.0),
-                       imu_model="custom", imu_noise=SILENT_IMU, physics_engine=physics_engine)
+    config = quiet_config(world="empty", robot=robot, physics_engine=physics_engine)
     sim = Simulation(config)
     try:
         rate = sim.physics_rate
@@ -160,9 +165,7 @@ def rest_drift(world: str, location: str, physics_engine: str, seconds: float = 
         sor, iterations = ode_solver
         terrain = dataclasses.replace(terrain, physics=dataclasses.replace(terrain.physics, sor=sor,
                                                                            iterations=iterations))
-    config = SimConfig(world=world, location=location, physics_engine=physics_engine,
-                       disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
-    sim = Simulation(config, terrain=terrain)
+    sim = Simulation(quiet_config(world=world, location=location, physics_engine=physics_engine), terrain=terrain)
     try:
         return drift_at_rest(sim, seconds)
     finally:
@@ -172,9 +175,7 @@ def rest_drift(world: str, location: str, physics_engine: str, seconds: float = 
 def turn_in_place_glide(physics_engine: str, angular: float = 0.3, turns: float = 3.0) -> float:
     """How far (m) base_link moves while the Husky turns ``turns`` times on the spot at ``angular`` rad/s on flat
     ground (husky/husky issue 105: in Gazebo 1-1.5 m after three turns at 0.3 rad/s)."""
-    config = SimConfig(world="empty", robot="husky", physics_engine=physics_engine,
-                       disturbance=TrackDisturbance(0.0, 0.0, 0.0), imu_model="custom", imu_noise=SILENT_IMU)
-    sim = Simulation(config)
+    sim = Simulation(quiet_config(world="empty", robot="husky", physics_engine=physics_engine))
     try:
         x0, y0, _ = sim.position()
         turned, previous = 0.0, sim.yaw()

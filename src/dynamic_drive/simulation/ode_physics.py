@@ -116,7 +116,7 @@ class OdeRobot:
         self._ray_top = top + RAY_MARGIN
         self._ray = lib.dCreateRay(None, top - bottom + 2.0 * RAY_MARGIN)
         self._hits = (api.ContactGeom * MAX_COLLIDE_RETURNS)()
-        self._contact = api.Contact()
+        self._contact = api.Contact()   # ctypes zeroes it: bounce, bounce_vel, slip1 and slip2 stay 0
         self._geoms: List[_Geom] = []
         self._offsets: List[Tuple[int, Vector]] = []   # (body, its origin in the chassis body's frame)
         self._hinges: List[Tuple[int, Vector]] = []     # (joint, its axis in the chassis body's frame)
@@ -227,7 +227,6 @@ class OdeRobot:
         lib, hits, contact, dt = self.lib, self._hits, self._contact, self.dt
         size = ctypes.sizeof(api.ContactGeom)
         s = contact.surface
-        s.bounce = s.bounce_vel = s.slip1 = s.slip2 = 0.0
         deepest = 0.0
         for item in self._geoms:
             count = lib.dCollide(item.geom, self.terrain, MAX_COLLIDE_RETURNS, hits, size)

@@ -100,7 +100,6 @@ class Simulation:
             raise ValueError("parameter ~physics_rate = {}: too low; allowed: 0 (the world's own) or {} to 5000 "
                              "Hz".format(config.physics_rate, MIN_PHYSICS_RATE))
         self.physics_rate = rate
-        self.solver_iterations = config.solver_iterations
         self.dt = 1.0 / rate
         self.time = 0.0
         self.steps = 0
@@ -117,8 +116,8 @@ class Simulation:
             if config.start_pose:
                 x, y, yaw = parse_start_pose(config.start_pose)
                 self.location = dataclasses.replace(self.location, x=x, y=y, yaw=yaw)
-        self.friction = config.friction or self.robot.friction
-        self.physics = make_physics(config.physics_engine, self.terrain, self.robot, self.friction, self.dt,
+        friction = config.friction or self.robot.friction
+        self.physics = make_physics(config.physics_engine, self.terrain, self.robot, friction, self.dt,
                                     config.solver_iterations, config.contact_threshold, config.gui)
         self.drive = DiffDriveController(self.robot, config.cmd_timeout or self.robot.cmd_timeout,
                                          config.max_linear or None, config.disturbance, seed=config.seed)
