@@ -3,6 +3,7 @@ campaign. ROS-free (matplotlib, no display needed).
 
 Every figure is of the base's true position (ground truth) against the run's line, whatever the controller was
 fed; the pose source is what control2 was given (campaign.grid.POSE_SOURCES)."""
+import math
 import os
 from typing import Dict, List, Optional, Sequence, Tuple
 
@@ -80,7 +81,7 @@ def pose_markdown(runs: Sequence[RunSummary]) -> str:
 def slip_markdown(runs: Sequence[RunSummary]) -> str:
     """control2's side-slip estimate by location and pose source (control.slip), against the ground truth's
     sideways speed in 1 s means (results.slip_error); empty where no run has estimates."""
-    rows = [r for r in runs if r.slip_valid_share == r.slip_valid_share]   # not NaN: the bag had estimates
+    rows = [r for r in runs if not math.isnan(r.slip_valid_share)]   # NaN: the bag had no estimates
     if not rows:
         return ""
     lines = ["", "Side slip (control2's ~slip) against the ground truth's sideways speed, in 1 s means:", "",
@@ -89,8 +90,8 @@ def slip_markdown(runs: Sequence[RunSummary]) -> str:
     for run in rows:
         lines.append("| {} | {} | {:.0%} | {} | {} |".format(
             run.location, LABELS.get(run.pose_source, run.pose_source), run.slip_valid_share,
-            "-" if run.slip_max != run.slip_max else "{:.3f}".format(run.slip_max),
-            "-" if run.slip_rms_error != run.slip_rms_error else "{:.3f}".format(run.slip_rms_error)))
+            "-" if math.isnan(run.slip_max) else "{:.3f}".format(run.slip_max),
+            "-" if math.isnan(run.slip_rms_error) else "{:.3f}".format(run.slip_rms_error)))
     return "\n".join(lines) + "\n"
 
 
