@@ -77,7 +77,7 @@ def test_time_jumping_back_waits_for_fresh_data():
     ctrl.on_euler(0.0, 0.0, 0.0, 100.0)
     assert ctrl.step(100.0).linear == 0.5
     back = ctrl.step(3.0)                       # bag looped
-    assert back.linear == 0.0 and ctrl.clock_jumps_back == 1
+    assert back.linear == 0.0 and ctrl.clock.jumps_back == 1
     ctrl.on_euler(0.0, 0.0, 0.0, 3.01)
     assert ctrl.step(3.02).linear == 0.5
 
@@ -88,7 +88,7 @@ def test_nan_inputs_are_ignored():
     ctrl.on_odom(float("nan"), 0.0, 0.01)
     ctrl.set_yaw_initial(float("nan"))
     out = ctrl.step(0.02)
-    assert ctrl.rejected_inputs == 3 and math.isfinite(out.angular)
+    assert ctrl.inputs.rejected == 3 and math.isfinite(out.angular)
 
 
 def test_reconfigure_validates_and_rejects_non_live_changes():
@@ -473,3 +473,4 @@ def test_a_stale_position_dead_reckons_on_from_the_last_fresh_one_not_from_the_s
         assert out.stop_reason == "" and out.linear == 0.5
     # 6 m where the odometry last was, while it is still fresh (0.2 s), then 0.5 m/s for the 0.2 s since
     assert out.distance == pytest.approx(6.0 + 0.5 * 0.2, abs=0.02)
+

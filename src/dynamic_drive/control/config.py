@@ -1,7 +1,9 @@
 """The parameters of control2's core: one declaration each (name, default, meaning, range), from which the
 node's ~params, cfg/Control2.cfg and the README's table derive."""
 from dataclasses import dataclass
+from typing import Any, Mapping
 
+from dynamic_drive import params
 from dynamic_drive.params import param
 
 CONTROL_MODES = ("thesis", "pid", "line", "listing")
@@ -55,3 +57,12 @@ class ControlConfig:
 # offers exactly these.
 LIVE_PARAMS = ("speed", "gain", "tolerance", "max_recovery_heading", "kp", "ki", "kd", "k_cross", "k_soft",
                "k_heading", "ki_cross", "k_roll")
+
+
+def reconfigured(config: ControlConfig, changes: Mapping[str, Any]) -> ControlConfig:
+    """``config`` with live ``changes`` (only LIVE_PARAMS, each validated). Raises ParameterError on a bad value
+    or a name that cannot change while running."""
+    unknown = set(changes) - set(LIVE_PARAMS)
+    if unknown:
+        raise params.ParameterError("not changeable while running: " + ", ".join(sorted(unknown)))
+    return params.replace(config, **changes)

@@ -4,9 +4,10 @@ ROS-free. REP-103: x forward, y left, z up; yaw counter-clockwise positive; rad,
 (``now``, s, wall or sim clock); nothing here reads a clock.
 
 The intended line starts where control starts and runs along ``yaw_initial``. Its lateral offset is positive
-to the left of the line (looking along it). Each tick the controller checks its inputs (:mod:`.inputs`) and the
-drive (:mod:`.drive`), asks the mode's law (:mod:`.laws`) for a command, and shapes it: every mode's angular
-command is rate limited (``max_angular_accel``) and saturated (``max_angular``). The command is a zero Twist
+to the left of the line (looking along it; :mod:`.line_progress`). Each tick the controller checks its inputs
+(:mod:`.inputs`) and the drive (:mod:`.drive`), asks the mode's law (:mod:`.laws`) for a command, and shapes it
+(:mod:`.shaping`): every mode's angular command is rate limited (``max_angular_accel``) and saturated
+(``max_angular``). The command is a zero Twist
 when data is missing or stale, on e-stop, while tilted past the tip-over guard's limits (:mod:`.tilt`), and
 after ``distance``.
 """
@@ -15,10 +16,9 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Optional, Tuple
 
 from dynamic_drive import params
-from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
+from dynamic_drive.control.config import ControlConfig, reconfigured
 from dynamic_drive.control.drive import (
     AB,
-    HEADING_NOW,
     DriveEnd,
     DriveLifecycle,
     DriveRequest,
@@ -26,10 +26,12 @@ from dynamic_drive.control.drive import (
     requested_speed,
 )
 from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
-from dynamic_drive.control.inputs import EULER_ANGLES, LatestInputs
-from dynamic_drive.control.laws import LAWS, LawInputs, clamp, sign
+from dynamic_drive.control.inputs import EULER_ANGLES, LatestInputs, TickClock
+from dynamic_drive.control.laws import LAWS, LawInputs, sign
+from dynamic_drive.control.line_progress import LineProgress
 from dynamic_drive.control.position import PositionSource
-from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate, SlipEstimator
+from dynamic_drive.control.shaping import CommandShaper
+from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate
 from dynamic_drive.control.speed_policy import SpeedPolicyConfig, TerrainSpeed
 from dynamic_drive.control.states import (
     DISTANCE_REACHED,
@@ -46,10 +48,7 @@ from dynamic_drive.control.states import (
     TILT,
 )
 from dynamic_drive.control.tilt import TiltConfig, TiltGuard
-from dynamic_drive.geometry import along_line, angle_diff, is_finite, lateral_offset
-
-# Longest gap (s) between ticks that is integrated; a longer one (paused sim, suspended laptop) is skipped.
-MAX_STEP = 1.0
+from dynamic_drive.geometry import angle_diff, is_finite
 
 
 @dataclass
@@ -77,7 +76,7 @@ class StraightLineController:
         self.config = config if config is not None else ControlConfig()
         self.tilt = TiltGuard(tilt if tilt is not None else TiltConfig())
         self.e_stop = False
-        self.clock_jumps_back = 0
+        self.clock = TickClock()
         self.inputs = LatestInputs()
         self.drive = DriveLifecycle(self.config.autostart)
         self.law = LAWS[self.config.mode]()
@@ -88,10 +87,8 @@ class StraightLineController:
         refusal = self.terrain_speed.check(self.config.speed)
         if refusal:
             raise params.ParameterError(refusal)
-        self._yaw_initial: Optional[float] = None
-        self._fresh_along: Optional[Tuple[float, float]] = None
-        self._origin: Optional[Tuple[float, float]] = None
-        self._line_direction: Optional[float] = None
+        self.progress = LineProgress(self.pose)
+        self.shaper = CommandShaper()
         self._restart()
 
     @property
@@ -109,16 +106,6 @@ class StraightLineController:
         """The GNSS pose source (``~pose_source gnss``), else None."""
         return self.pose.gnss
 
-    @property
-    def slip(self) -> SlipEstimator:
-        """The side-slip estimator (fed by the fixes)."""
-        return self.pose.slip
-
-    @property
-    def rejected_inputs(self) -> int:
-        """How many inputs were NaN/inf (ignored)."""
-        return self.inputs.rejected
-
     # -- inputs ------------------------------------------------------------------------------------------
     def set_yaw_initial(self, yaw_initial: float) -> None:
         """euler_angles' yaw_initial (rad). With ``autostart`` it is the heading of the line, and a new value
@@ -128,8 +115,8 @@ class StraightLineController:
             return
         if not self.config.autostart:
             return
-        if self._yaw_initial is None or yaw_initial != self._yaw_initial:
-            self._yaw_initial = yaw_initial
+        if self.progress.heading is None or yaw_initial != self.progress.heading:
+            self.progress.heading = yaw_initial
             self._restart()
 
     def on_euler(self, roll: float, pitch: float, yaw: float, now: float,
@@ -160,38 +147,25 @@ class StraightLineController:
         """The side slip at ``now`` (control.slip): from the GNSS fixes, or not observable without them."""
         return self.pose.slip_estimate(now, self.config.sensor_timeout)
 
-    def on_gnss_fallback(self, now: float) -> bool:
-        """Whether a gnss drive is going on odometry alone now (no fresh fix, ~gnss_fallback odom)."""
-        return self.pose.on_fallback(now, self.config.sensor_timeout)
-
     def _position_fresh(self, now: float) -> bool:
         return self.pose.fresh(now, self.config.sensor_timeout)
 
-    def needed_inputs(self) -> Tuple[str, ...]:
-        """The inputs a drive needs fresh: orientation, and in line mode the position (odometry or fixes)."""
-        if self.config.mode != "line":
-            return (EULER_ANGLES,)
-        return (EULER_ANGLES, self.pose.input_name)
-
     def stale_inputs(self, now: float) -> Tuple[str, ...]:
-        """The needed inputs that are not fresh at ``now`` (missing, older than ~sensor_timeout; fixes: also
-        covered by ~gnss_fallback's odometry)."""
-        return tuple(name for name in self.needed_inputs()
+        """The inputs a drive needs (orientation, and in line mode the position: odometry or fixes) that are not
+        fresh at ``now`` (missing, older than ~sensor_timeout; fixes: also covered by ~gnss_fallback's odometry)."""
+        needed = (EULER_ANGLES, self.pose.input_name) if self.config.mode == "line" else (EULER_ANGLES,)
+        return tuple(name for name in needed
                      if not (self._position_fresh(now) if name == self.pose.input_name else self._fresh(name, now)))
 
     def _fresh(self, name: str, now: float) -> bool:
         return self.inputs.fresh(name, now, self.config.sensor_timeout)
 
     # -- drives (without autostart) ----------------------------------------------------------------------
-    def check_request(self, request: DriveRequest, unlimited: bool = False) -> str:
-        """Why ``request`` cannot be driven ("" if it can): :func:`.drive.check_request` under this config."""
-        return check_request(request, self.config, unlimited)
-
     def start(self, request: DriveRequest, now: float, unlimited: bool = False) -> str:
         """Begin driving ``request`` (a running drive is replaced); returns why not ("" when started).
         ``unlimited`` allows an infinite distance (check_request)."""
         inputs = self.inputs
-        reason = self.check_request(request, unlimited)
+        reason = check_request(request, self.config, unlimited)
         if not reason and self.config.autostart:
             reason = "~autostart is on (it drives along yaw_initial); goals and ~enable need it off"
         if not reason and self.e_stop:
@@ -210,25 +184,11 @@ class StraightLineController:
         if reason:
             return reason
         assert inputs.euler is not None
-        imu_yaw = inputs.euler[2]
-        # The IMU's and odom's headings may have different references: the line's direction in odom is the odom
-        # heading now, turned as far as the requested heading is from the IMU's heading now. GNSS's frame is
-        # ENU, as the IMU's heading is taken to be.
-        offset = (imu_yaw - inputs.odom_yaw) if (odom_fresh and self.gnss is None and inputs.odom_yaw is not None) \
-            else 0.0
-        if request.line == AB:
-            direction = math.atan2(request.b[1] - request.a[1], request.b[0] - request.a[0])
-            heading = direction + offset
-        else:
-            heading = imu_yaw if request.line == HEADING_NOW else request.heading
-            direction = heading - offset
-        self._yaw_initial = heading
+        # The IMU's and odom's headings may have different references; GNSS's frame is ENU, as the IMU's heading
+        # is taken to be.
+        odom_yaw = inputs.odom_yaw if (odom_fresh and self.gnss is None) else None
         self._restart()
-        self._line_direction = direction
-        if request.line == AB:
-            self._origin = request.a
-        elif odom_fresh:
-            self._origin = position
+        self.progress.begin(request, inputs.euler[2], odom_yaw, position if odom_fresh else None)
         self.drive.begin(request)
         return ""
 
@@ -242,11 +202,11 @@ class StraightLineController:
         """The line being driven, for drawing: (its start (m, odom frame), its direction (rad, odom frame), the
         distance to drive along it (m; negative in reverse; 0 unlimited)), or None when not driving or before
         odometry gave its start (and once its distance is reached)."""
-        if self.drive.state != DRIVING or self.finished or self._origin is None or self._yaw_initial is None:
+        origin, direction = self.progress.origin, self.progress.line_direction()
+        if self.drive.state != DRIVING or self.finished or origin is None or direction is None:
             return None
-        direction = self._yaw_initial if self._line_direction is None else self._line_direction
         target = self.drive.target_distance(self.config)
-        return self._origin, direction, (target if math.isfinite(target) else 0.0) * sign(self._speed())
+        return origin, direction, (target if math.isfinite(target) else 0.0) * sign(self.drive.speed(self.config))
 
     def take_end(self) -> Optional[DriveEnd]:
         """The end of the last drive, once (the node reports it as the goal's result)."""
@@ -254,27 +214,12 @@ class StraightLineController:
 
     def _end(self, reason: str, distance: float, lateral: float, now: float) -> None:
         self.drive.end(reason, distance, lateral, now, self.config.stop_hold)
-        self._last_linear = self._last_angular = 0.0
+        self.shaper.halt()
 
     def _progress(self, now: float) -> Tuple[Optional[Tuple[float, float]], float, float]:
-        """(the odom line frame, or None without fresh odom; distance along, m; lateral offset, m) of the drive
-        now: from odometry where it is fresh (the lateral offset only in line mode), else dead-reckoned."""
-        frame = self._line_frame() if self._position_fresh(now) else None
-        if frame is not None:
-            distance = abs(frame[0])
-            # dead reckoning goes on from here while the position is stale: the commanded speed runs ahead of the
-            # robot's (its acceleration, its wheels' slip), and over a whole drive that would end it early
-            self._fresh_along = (distance, self._distance_dr)
-        elif self._fresh_along is not None:
-            along, reckoned = self._fresh_along
-            distance = along + abs(self._distance_dr - reckoned)
-        else:
-            distance = abs(self._distance_dr)
-        lateral = frame[1] if (frame is not None and self.config.mode == "line") else self._lateral_dr
-        return frame, distance, lateral
-
-    def _speed(self) -> float:
-        return self.drive.speed(self.config)
+        """(the odom line frame, or None without a fresh position; distance along, m; lateral offset, m) of the
+        drive now (the measured lateral offset only in line mode: :meth:`.LineProgress.progress`)."""
+        return self.progress.progress(self._position_fresh(now), self.config.mode == "line")
 
     def set_e_stop(self, stop: bool) -> None:
         """Latched: True stops the robot until False is received."""
@@ -282,42 +227,22 @@ class StraightLineController:
 
     def reconfigure(self, changes: Mapping[str, Any]) -> ControlConfig:
         """Apply live changes (only LIVE_PARAMS). Raises ParameterError and keeps the old config on a bad value."""
-        unknown = set(changes) - set(LIVE_PARAMS)
-        if unknown:
-            raise params.ParameterError("not changeable while running: " + ", ".join(sorted(unknown)))
-        self.config = params.replace(self.config, **changes)
+        self.config = reconfigured(self.config, changes)
         return self.config
 
     # -- state ---------------------------------------------------------------------------------------------
     def _restart(self) -> None:
-        """A new line: forget offset, distance, the law's state and the command."""
+        """A new line: forget its start, offset and distance, the law's state and the command."""
         self.finished = False
-        self._lateral_dr = 0.0          # dead-reckoned lateral offset, m
-        self._distance_dr = 0.0         # dead-reckoned distance, m
-        # (distance along the line, dead-reckoned distance) at the last fresh position, m
-        self._fresh_along = None
-        self._origin = None             # odom position where this line starts
-        self._last_linear = 0.0
-        self._last_angular = 0.0
-        self._last_step: Optional[float] = None
-        self._line_direction = None     # the line's direction in odom (None: yaw_initial's)
+        self.progress.restart()
+        self.shaper.halt()
+        self.clock.reset()
         self.law.reset()
         self.terrain_speed.reset()
 
-    def _line_frame(self) -> Optional[Tuple[float, float]]:
-        """(along, lateral) of the odom position in the line frame, m, or None without odom/origin."""
-        position = self.pose.position()
-        if position is None or self._origin is None or self._yaw_initial is None:
-            return None
-        x, y = position
-        direction = self._yaw_initial if self._line_direction is None else self._line_direction
-        start = (self._origin[0], self._origin[1], direction)
-        return along_line(x, y, start), lateral_offset(x, y, start)
-
     def _stopped(self, reason: str, yaw_error: float, lateral: float, distance: float,
                  now: float) -> ControlOutput:
-        self._last_linear = 0.0
-        self._last_angular = 0.0
+        self.shaper.halt()
         self.law.halt()
         return ControlOutput(0.0, 0.0, self.config.mode, STOPPED, reason, yaw_error, lateral, distance,
                              slip=self.slip_estimate(now))
@@ -343,44 +268,31 @@ class StraightLineController:
     def _drive(self, now: float) -> ControlOutput:
         """One tick of a drive: the command, or a zero Twist with the reason to stop."""
         cfg, euler = self.config, self.inputs.euler
-        if self._last_step is not None and now < self._last_step:
-            self.clock_jumps_back += 1
+        dt, went_back = self.clock.tick(now)
+        if went_back:
             self.inputs.forget_arrivals()
-            self._last_step = None
             if self.pose.clock_went_back():   # a new GNSS frame from the next fix
-                self._origin = None
-        dt = 0.0 if self._last_step is None else now - self._last_step
-        if dt > MAX_STEP:
-            dt = 0.0
-        self._last_step = now
+                self.progress.origin = None
 
         # Integrate what the robot was told over the last period (before deciding the next command).
+        heading = self.progress.heading
         yaw_error = 0.0
-        if self._yaw_initial is not None and euler is not None:
-            yaw_error = angle_diff(euler[2], self._yaw_initial)
-        if dt > 0.0 and self._last_linear != 0.0:
-            self._lateral_dr += self._last_linear * math.sin(yaw_error) * dt
-            self._distance_dr += self._last_linear * math.cos(yaw_error) * dt
-        if self._origin is None and self._yaw_initial is not None:
-            self._origin = self.pose.position()
+        if heading is not None and euler is not None:
+            yaw_error = angle_diff(euler[2], heading)
+        self.progress.dead_reckon(self.shaper.linear, yaw_error, dt)
+        self.progress.anchor()
         frame, distance, lateral = self._progress(now)
 
         reason = self._stop_reason(frame, distance, now)
         if reason:
             return self._stopped(reason, yaw_error, lateral, distance, now)
-        assert euler is not None and self._yaw_initial is not None   # _stop_reason checked both
+        assert euler is not None and heading is not None   # _stop_reason checked both
         slip = self.slip_estimate(now)
-        drive_speed = self._speed()
+        drive_speed = self.drive.speed(self.config)
         speed = self.terrain_speed.speed(drive_speed, euler[0], euler[1],
                                          slip.lateral_velocity if slip.valid else 0.0, dt)
-        tick = LawInputs(now, dt, speed, euler[0], euler[2], self._yaw_initial, yaw_error, lateral, drive_speed)
-        linear, angular = self.law.command(tick, cfg)
-        if dt > 0.0:   # rate limit against the previous command
-            angular = self._last_angular + clamp(angular - self._last_angular, cfg.max_angular_accel * dt)
-        angular = clamp(angular, cfg.max_angular)
-        if not math.isfinite(angular):  # unreachable with finite inputs; never let it reach the motors
-            angular = 0.0
-        self._last_linear, self._last_angular = linear, angular
+        tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral, drive_speed)
+        linear, angular = self.shaper.shape(*self.law.command(tick, cfg), dt, cfg)
         return ControlOutput(linear, angular, cfg.mode, self.law.phase, "", yaw_error, lateral, distance,
                              slip=slip)
 
@@ -394,12 +306,12 @@ class StraightLineController:
         if self.finished or (target > 0.0 and distance >= target):
             self.finished = True
             return DISTANCE_REACHED
-        if self._yaw_initial is None:
+        if self.progress.heading is None:
             return NO_YAW_INITIAL
         if not self._fresh(EULER_ANGLES, now):
             return EULER_ANGLES_STALE
         if self.config.mode == "line" and frame is None:
             return ODOM_STALE if self.gnss is None else GNSS_STALE
-        if self._speed() == 0.0:
+        if self.drive.speed(self.config) == 0.0:
             return SPEED_ZERO
         return ""

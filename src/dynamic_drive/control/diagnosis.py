@@ -35,9 +35,9 @@ def diagnose(core: StraightLineController, now: float, stop_reason: str, goal: s
     findings = [(OK, "driving" if driving else "holding after a stop" if state == HOLDING else "idle")]
     if driving and stale:
         findings.append((ERROR, "driving on stale input: " + ", ".join(stale)))
-    if driving and gnss is not None and core.on_gnss_fallback(now):
+    if driving and gnss is not None and core.pose.on_fallback(now, cfg.sensor_timeout):
         findings.append((WARN, "driving on odometry from the last fix (~gnss_fallback odom)"))
-    if slip.valid and abs(slip.lateral_velocity) > core.slip.config.slip_warn:
+    if slip.valid and abs(slip.lateral_velocity) > core.pose.slip.config.slip_warn:
         findings.append((WARN, "sliding sideways at {:.2f} m/s (above ~slip_warn)".format(abs(slip.lateral_velocity))))
     if tilt.tilted:
         findings.append((WARN, "tilted beyond ~max_roll or ~max_pitch: no drive until back inside"))

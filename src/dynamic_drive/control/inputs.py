@@ -6,6 +6,9 @@ from dynamic_drive.geometry import is_finite
 
 EULER_ANGLES, ODOM, FIX = "euler_angles", "odom", "fix"   # the inputs, by the topic they come on
 
+# Longest gap (s) between ticks that is integrated; a longer one (paused sim, suspended laptop) is skipped.
+MAX_STEP = 1.0
+
 
 class LatestInputs:
     """The newest finite value of each input; a NaN/inf one is counted in ``rejected`` and ignored."""
@@ -45,3 +48,26 @@ class LatestInputs:
         """The clock went backwards (bag loop, sim reset): what arrived "later" than now is stale; wait for new."""
         for name in self.arrived:
             self.arrived[name] = None
+
+
+class TickClock:
+    """The controller's ticks on the node's clock (s): the step since the last one, and the clock going back."""
+
+    def __init__(self) -> None:
+        self.last: Optional[float] = None
+        self.jumps_back = 0
+
+    def reset(self) -> None:
+        """A new line: the next tick has no step before it."""
+        self.last = None
+
+    def tick(self, now: float) -> Tuple[float, bool]:
+        """(the step to integrate, s: 0 at the first tick, after a jump back or a gap over MAX_STEP; whether the
+        clock went back since the last tick)."""
+        went_back = self.last is not None and now < self.last
+        if went_back:
+            self.jumps_back += 1
+            self.last = None
+        dt = 0.0 if self.last is None else now - self.last
+        self.last = now
+        return (0.0 if dt > MAX_STEP else dt), went_back

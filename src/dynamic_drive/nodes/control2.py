@@ -301,7 +301,7 @@ class Control2Node:
             refused = [self._take_fix(fix) for fix in due]
             out = self.core.step(now)
             slip = self.last_slip = out.slip
-            rejected = self.core.rejected_inputs
+            rejected = self.core.inputs.rejected
             end = self.core.take_end()
             goal, self.goal = self.goal, (None if end is not None else self.goal)
             line = self.core.line()
