@@ -78,6 +78,134 @@ CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (TiltConfig, SpeedPolicyConfig, Publ
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
+class LineDrawing:
+    """control2's view of the drive for rviz, in odometry's frame: ``~line`` (visualization_msgs/Marker, latched:
+    the line being driven, deleted when the drive ends) and ``~path`` (nav_msgs/Path: the positions driven along
+    it, 10 per metre at most). Odometry's callback and the timer share it under its own lock."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.line_pub = rospy.Publisher("~line", Marker, queue_size=1, latch=True)
+        self.path_pub = rospy.Publisher("~path", Path, queue_size=1)
+        self.drawn_line: Optional[tuple] = None
+        self.path = PathDecimator()
+        self.path_changed = False
+        self.path_published = -math.inf
+        self.odom_frame = "odom"
+        self.odom_z = 0.0   # m: the line is drawn at the height odometry had when it was drawn
+
+    def on_odom(self, frame_id: str, x: float, y: float, z: float) -> None:
+        """An odometry position (m): odometry's frame and height for the line, a point of the path."""
+        with self.lock:
+            self.odom_frame = frame_id or self.odom_frame
+            self.odom_z = z if math.isfinite(z) else 0.0
+            if self.drawn_line is not None and self.path.add(x, y, z):
+                self.path_changed = True
+
+    def draw(self, line: Optional[tuple]) -> None:
+        """~line when the line changes (a new drive, its start from odometry, its end); ~path at most twice a
+        second while it grows."""
+        now = rospy.get_time()
+        if line != self.drawn_line:
+            marker = Marker()
+            # Stamp 0: drawn with the latest transform of its frame (the line is fixed in odometry's frame; at the
+            # stamp of its drawing, rviz may not have the transform yet and drops a latched marker for good).
+            marker.header.stamp, marker.header.frame_id = rospy.Time(0), self.odom_frame
+            marker.ns, marker.id, marker.type = "control2_line", 0, Marker.LINE_STRIP
+            if line is None:
+                marker.action = Marker.DELETE
+            else:
+                origin, direction, length = line
+                for x, y, z in line_points(origin, direction, length, self.odom_z):
+                    marker.points.append(Point(x, y, z))
+                marker.action, marker.scale.x = Marker.ADD, 0.05
+                marker.color.r, marker.color.g, marker.color.b, marker.color.a = LINE_COLOUR
+                marker.pose.orientation.w = 1.0
+            self.line_pub.publish(marker)
+            with self.lock:
+                self.drawn_line = line
+                if line is not None:
+                    self.path.clear()
+        if (self.path_changed and (now - self.path_published >= 0.5 or now < self.path_published)
+                and self.path_pub.get_num_connections()):   # building it costs: only for a listener
+            path = Path()
+            path.header.stamp, path.header.frame_id = rospy.Time.now(), self.odom_frame
+            with self.lock:
+                points = list(self.path.points)
+                self.path_changed = False
+            for x, y, z in points:
+                pose = PoseStamped()
+                pose.header = path.header
+                pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = x, y, z
+                pose.pose.orientation.w = 1.0
+                path.poses.append(pose)
+            self.path_pub.publish(path)
+            self.path_published = now
+
+
+class LockstepFixes:
+    """Lockstep with GNSS: each tick takes the fixes the simulator had sent by it (the count it publishes on
+    FIX_COUNT_TOPIC, stamped with the tick), so that every run takes the same fixes at the same tick (a fix's own
+    topic races the tick's inputs). Shares the node's lock."""
+
+    def __init__(self, lock: threading.Lock, timeout: float) -> None:
+        self.schedule: FixSchedule[FixInput] = FixSchedule()
+        self.arrived = threading.Condition(lock)
+        self.timeout = timeout   # wall s
+        rospy.Subscriber(FIX_COUNT_TOPIC, PointStamped, self._on_fix_count, queue_size=100, tcp_nodelay=True)
+
+    def received(self, fix: FixInput) -> None:
+        """A fix has arrived (under the lock)."""
+        self.schedule.received(fix)
+        self.arrived.notify_all()
+
+    def _on_fix_count(self, msg: PointStamped) -> None:
+        with self.arrived:
+            self.schedule.sent(msg.header.stamp.to_nsec(), int(msg.point.x))
+            self.arrived.notify_all()
+
+    def due(self, now: float) -> List[FixInput]:
+        """(Under the lock) the fixes the simulator had sent by the tick at ``now`` (s), once all have arrived (at
+        most ``timeout`` wall s), their arrival set to the tick."""
+        tick_ns = rospy.Time.from_sec(now).to_nsec()
+        deadline = time.monotonic() + self.timeout
+        while not self.schedule.ready(tick_ns) and not rospy.is_shutdown():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0.0:
+                rospy.logwarn_throttle(WARN_PERIOD, "control2: lockstep: the fixes of %.3f s did not all arrive", now)
+                break
+            self.arrived.wait(remaining)
+        return [dataclasses.replace(fix, arrival=now) for fix in self.schedule.take(tick_ns)]
+
+
+class DriveOutputs:
+    """What control2 publishes each tick of a drive: ``cmd_vel``, ``~state`` and ``~slip`` (in ``base_frame``)."""
+
+    def __init__(self, synchronous: bool, base_frame: str) -> None:
+        self.cmd = make_publisher("cmd_vel", Twist, 1, synchronous)
+        self.state = make_publisher("~state", ControllerState, 10, synchronous)
+        self.slip = make_publisher("~slip", SlipEstimateMsg, 10, synchronous)
+        self.base_frame = base_frame
+
+    def publish(self, out: ControlOutput, slip: SlipEstimate) -> None:
+        """The tick's command, its state and the side slip behind it."""
+        twist = Twist()
+        twist.linear.x, twist.angular.z = out.linear, out.angular
+        self.cmd.publish(twist)
+        state = ControllerState()
+        state.header.stamp = rospy.Time.now()
+        state.mode, state.phase, state.stop_reason = out.mode, out.phase, out.stop_reason
+        state.yaw_error, state.lateral_offset, state.distance = out.yaw_error, out.lateral_offset, out.distance
+        state.linear, state.angular = out.linear, out.angular
+        self.state.publish(state)
+        estimate = SlipEstimateMsg()
+        estimate.header.stamp = rospy.Time.from_sec(slip.stamp) if slip.valid else state.header.stamp
+        estimate.header.frame_id = self.base_frame
+        estimate.lateral_velocity, estimate.slip_angle = slip.lateral_velocity, slip.slip_angle
+        estimate.longitudinal_slip, estimate.source, estimate.valid = slip.longitudinal_slip, slip.source, slip.valid
+        self.slip.publish(estimate)
+
+
 class Control2Node:
     """rospy wiring around StraightLineController. Callbacks, the action server and the timer share the core
     under one lock."""
@@ -93,37 +221,25 @@ class Control2Node:
         self.last_stop_reason = ""
         self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
         cfg = self.core.config
-        synchronous = load_config(PublishConfig).synchronous_publish
-        self.cmd_pub = make_publisher("cmd_vel", Twist, 1, synchronous)
-        self.state_pub = make_publisher("~state", ControllerState, 10, synchronous)
-        self.slip_pub = make_publisher("~slip", SlipEstimateMsg, 10, synchronous)
+        self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
+        self.outputs = DriveOutputs(load_config(PublishConfig).synchronous_publish, self.base_frame)
         self.last_slip = NOT_OBSERVABLE
         lockstep = load_config(LockstepConfig)
         # With ~lockstep, each tick waits for its inputs of that instant and says what it commanded, stamped
         # (dynamic_drive.lockstep): the simulator steps on when it has it.
         self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
-        self.line_pub = rospy.Publisher("~line", Marker, queue_size=1, latch=True)
-        self.path_pub = rospy.Publisher("~path", Path, queue_size=1)
-        self.drawn_line: Optional[tuple] = None
-        self.path = PathDecimator()
-        self.path_changed = False
-        self.path_published = -math.inf
-        self.odom_frame = "odom"
-        self.odom_z = 0.0   # m: the line is drawn at the height odometry had when it was drawn
+        self.drawing = LineDrawing()
         rospy.Subscriber("yaw_initial", Float64, self._on_yaw_initial, queue_size=1)
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("e_stop", Bool, self._on_e_stop, queue_size=1)
-        self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
         self.frames = StaticFrames()
-        self.fix_schedule: FixSchedule[FixInput] = FixSchedule()   # lockstep: which fixes each tick takes
-        self.fix_arrived = threading.Condition(self.lock)
+        self.lockstep_fixes = None
         if cfg.pose_source == "gnss":
             rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=100, tcp_nodelay=True)
             rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
             if self.lockstep is not None:
-                rospy.Subscriber(FIX_COUNT_TOPIC, PointStamped, self._on_fix_count, queue_size=100,
-                                 tcp_nodelay=True)
+                self.lockstep_fixes = LockstepFixes(self.lock, self.lockstep.timeout)
         self.reconfigure = ReconfigureServer(Control2Config, self._on_reconfigure)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("control2")
@@ -166,10 +282,7 @@ class Control2Node:
         yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w) if (q.x, q.y, q.z, q.w) != (0.0, 0.0, 0.0, 0.0) else None
         with self.lock:
             self.core.on_odom(p.x, p.y, now, yaw)
-            self.odom_frame = msg.header.frame_id or self.odom_frame
-            self.odom_z = p.z if math.isfinite(p.z) else 0.0
-            if self.drawn_line is not None and self.path.add(p.x, p.y, p.z):
-                self.path_changed = True
+        self.drawing.on_odom(msg.header.frame_id, p.x, p.y, p.z)
         if self.lockstep is not None:
             self.lockstep.heard(ODOM, now)
 
@@ -187,31 +300,11 @@ class Control2Node:
                        msg.latitude, msg.longitude, msg.altitude, covariance[0], covariance[4],
                        msg.position_covariance_type)
         with self.lock:
-            if self.lockstep is not None:
-                self.fix_schedule.received(fix)
-                self.fix_arrived.notify_all()
+            if self.lockstep_fixes is not None:
+                self.lockstep_fixes.received(fix)
                 return
             reason = self._take_fix(fix)
         self._warn_refused(reason)
-
-    def _on_fix_count(self, msg: PointStamped) -> None:
-        with self.lock:
-            self.fix_schedule.sent(msg.header.stamp.to_nsec(), int(msg.point.x))
-            self.fix_arrived.notify_all()
-
-    def _due_fixes(self, now: float) -> List[FixInput]:
-        """Lockstep (under the lock): the fixes the simulator had sent by this tick, once all have arrived (at
-        most ~lockstep_timeout wall s), their arrival set to the tick."""
-        assert self.lockstep is not None
-        tick_ns = rospy.Time.from_sec(now).to_nsec()
-        deadline = time.monotonic() + self.lockstep.timeout
-        while not self.fix_schedule.ready(tick_ns) and not rospy.is_shutdown():
-            remaining = deadline - time.monotonic()
-            if remaining <= 0.0:
-                rospy.logwarn_throttle(WARN_PERIOD, "control2: lockstep: the fixes of %.3f s did not all arrive", now)
-                break
-            self.fix_arrived.wait(remaining)
-        return [dataclasses.replace(fix, arrival=now) for fix in self.fix_schedule.take(tick_ns)]
 
     def _take_fix(self, fix: FixInput) -> str:
         """Hand a fix to the core with its antenna's mount (under the lock); why it was refused."""
@@ -297,7 +390,7 @@ class Control2Node:
         if self.lockstep is not None:
             self.lockstep.wait(now, (EULER_ANGLES, ODOM))
         with self.lock:
-            due = self._due_fixes(now) if self.lockstep is not None and self.core.gnss is not None else []
+            due = self.lockstep_fixes.due(now) if self.lockstep_fixes is not None else []
             refused = [self._take_fix(fix) for fix in due]
             out = self.core.step(now)
             slip = self.last_slip = out.slip
@@ -306,11 +399,11 @@ class Control2Node:
             goal, self.goal = self.goal, (None if end is not None else self.goal)
             line = self.core.line()
         if out.publish:
-            self._publish(out, slip)
+            self.outputs.publish(out, slip)
         if self.stamped_pub is not None:   # every tick, idle or not: the lockstep simulator waits for it
             publish_stamped_command(self.stamped_pub, out.linear if out.publish else 0.0,
                                     out.angular if out.publish else 0.0, rospy.Time.from_sec(now))
-        self._draw(line)
+        self.drawing.draw(line)
         if goal is not None:
             if end is None:
                 goal.publish_feedback(DriveStraightFeedback(distance=out.distance, lateral_offset=out.lateral_offset,
@@ -334,63 +427,6 @@ class Control2Node:
         for reason in refused:
             self._warn_refused(reason)
 
-    def _publish(self, out: ControlOutput, slip: SlipEstimate) -> None:
-        twist = Twist()
-        twist.linear.x, twist.angular.z = out.linear, out.angular
-        self.cmd_pub.publish(twist)
-        state = ControllerState()
-        state.header.stamp = rospy.Time.now()
-        state.mode, state.phase, state.stop_reason = out.mode, out.phase, out.stop_reason
-        state.yaw_error, state.lateral_offset, state.distance = out.yaw_error, out.lateral_offset, out.distance
-        state.linear, state.angular = out.linear, out.angular
-        self.state_pub.publish(state)
-        estimate = SlipEstimateMsg()
-        estimate.header.stamp = rospy.Time.from_sec(slip.stamp) if slip.valid else state.header.stamp
-        estimate.header.frame_id = self.base_frame
-        estimate.lateral_velocity, estimate.slip_angle = slip.lateral_velocity, slip.slip_angle
-        estimate.longitudinal_slip, estimate.source, estimate.valid = slip.longitudinal_slip, slip.source, slip.valid
-        self.slip_pub.publish(estimate)
-
-    def _draw(self, line: Optional[tuple]) -> None:
-        """~line when the line changes (a new drive, its start from odometry, its end); ~path at most twice a
-        second while it grows."""
-        now = rospy.get_time()
-        if line != self.drawn_line:
-            marker = Marker()
-            # Stamp 0: drawn with the latest transform of its frame (the line is fixed in odometry's frame; at the
-            # stamp of its drawing, rviz may not have the transform yet and drops a latched marker for good).
-            marker.header.stamp, marker.header.frame_id = rospy.Time(0), self.odom_frame
-            marker.ns, marker.id, marker.type = "control2_line", 0, Marker.LINE_STRIP
-            if line is None:
-                marker.action = Marker.DELETE
-            else:
-                origin, direction, length = line
-                for x, y, z in line_points(origin, direction, length, self.odom_z):
-                    marker.points.append(Point(x, y, z))
-                marker.action, marker.scale.x = Marker.ADD, 0.05
-                marker.color.r, marker.color.g, marker.color.b, marker.color.a = LINE_COLOUR
-                marker.pose.orientation.w = 1.0
-            self.line_pub.publish(marker)
-            with self.lock:
-                self.drawn_line = line
-                if line is not None:
-                    self.path.clear()
-        if (self.path_changed and (now - self.path_published >= 0.5 or now < self.path_published)
-                and self.path_pub.get_num_connections()):   # building it costs: only for a listener
-            path = Path()
-            path.header.stamp, path.header.frame_id = rospy.Time.now(), self.odom_frame
-            with self.lock:
-                points = list(self.path.points)
-                self.path_changed = False
-            for x, y, z in points:
-                pose = PoseStamped()
-                pose.header = path.header
-                pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = x, y, z
-                pose.pose.orientation.w = 1.0
-                path.poses.append(pose)
-            self.path_pub.publish(path)
-            self.path_published = now
-
     def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
         now = rospy.get_time()
         with self.lock:
@@ -406,7 +442,7 @@ class Control2Node:
         with self.lock:
             moving = self.core.state != IDLE or self.core.config.autostart
         if moving:
-            self.cmd_pub.publish(Twist())   # the last word to the motors is "stop"; an idle node says nothing
+            self.outputs.cmd.publish(Twist())   # the last word to the motors is "stop"; an idle node says nothing
 
 
 def main() -> None:
