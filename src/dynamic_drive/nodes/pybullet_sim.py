@@ -102,6 +102,200 @@ def _ros_time(seconds: float) -> rospy.Time:
     return rospy.Time.from_sec(seconds)
 
 
+class SimSensors:
+    """What the simulator's robot tells the graph: its sensors at their instants (IMU, odometries, fixes, /tf), its
+    mounts on /tf_static, its start pose, the terrain for rviz, and the ground truth kept for ~trajectory_file."""
+
+    def __init__(self, sim: Simulation, outputs: SimOutputConfig, lockstep: bool) -> None:
+        self.sim, self.outputs = sim, outputs
+        # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
+        # per message that took much of the stepping loop's time (docs/simulator.md). Writing
+        # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
+        # behind slows the simulation down instead of losing messages.
+        self.publishers = {topic: make_publisher(topic, msg_class, None, synchronous=True)
+                           for topic, msg_class in PUBLISHED_TOPICS.items()}
+        self.imu_pub = self.publishers["imu/data"]
+        self.truth_pub = self.publishers["odometry/ground_truth"]
+        self.wheel_odom_pub = self.publishers["husky_velocity_controller/odom"]
+        self.filtered_pub = self.publishers["odometry/filtered"]
+        self.navsat_pub, self.tf_pub = self.publishers["navsat/fix"], self.publishers["/tf"]
+        self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
+        self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
+        self._publish_mounts()
+        self.lock = threading.Lock()
+        self.terrain_published = False
+        self.terrain_pub = rospy.Publisher("~terrain", Marker, queue_size=1, latch=True,
+                                           subscriber_listener=_OnSubscribe(self._publish_terrain))
+        self.trajectory: List[Tuple[float, float, float, float]] = []   # ground truth for ~trajectory_file
+        self.gnss = (None if outputs.gnss == "none" else
+                     GnssReceiver(RECEIVERS[outputs.gnss], LocalEnu(*WORLD_DATUM), seed=sim.config.seed + 2))
+        self.fix_rate = self.gnss.receiver.rate if self.gnss is not None else 0.0   # Hz; 0: no fixes
+        self.fixes: List[Fix] = []   # measured, not yet arrived (the receiver's latency)
+        self.fixes_published = 0
+        # Lockstep: at each tick, how many fixes have gone out (x), stamped with the tick, so that control2 takes
+        # the same fixes at the same tick in every run (a fix's own topic races the tick's inputs).
+        self.fix_count_pub = (rospy.Publisher(FIX_COUNT_TOPIC, PointStamped, queue_size=100, tcp_nodelay=True)
+                              if self.gnss is not None and lockstep else None)
+        self.fused = FusedOdometry()
+        self.imu_heading = (0.0, 0.0)   # the last published IMU message's yaw (rad) and yaw rate (rad/s)
+        self._publish_start_pose()
+
+    def publish_fix_count(self, now: float) -> None:
+        """Lockstep, at a tick: how many fixes have gone out by ``now`` (none without a receiver)."""
+        if self.fix_count_pub is not None:
+            count = PointStamped()
+            count.header.stamp, count.point.x = _ros_time(now), float(self.fixes_published)
+            self.fix_count_pub.publish(count)
+
+    def _publish_mounts(self) -> None:
+        """/tf_static (latched): the IMU's mount on the robot, fixed and unrotated (what euler_angles needs to
+        turn an imu_link orientation into base_link's), and the GNSS antenna's (its lever arm, for control2)."""
+        mounts = []
+        robot = self.sim.robot
+        for child, xyz in ((self.outputs.imu_frame, robot.imu_xyz), ("navsat_link", robot.antenna_xyz)):
+            mount = TransformStamped()
+            mount.header.stamp = rospy.Time(0)
+            mount.header.frame_id, mount.child_frame_id = self.outputs.base_frame, child
+            t = mount.transform.translation
+            t.x, t.y, t.z = xyz
+            mount.transform.rotation.w = 1.0
+            mounts.append(mount)
+        self.tf_static_pub.publish(TFMessage(mounts))
+
+    def _publish_terrain(self) -> None:
+        """~terrain, once (latched), when rviz first subscribes: a few hundred thousand points take a while."""
+        with self.lock:
+            if self.terrain_published:
+                return
+            self.terrain_published = True
+        terrain = self.sim.terrain
+        triangles = terrain_triangles(terrain.xs, terrain.ys, terrain.heights,
+                                      None if terrain.mesh is None else terrain.mesh.triangles)
+        marker = Marker()
+        marker.header.frame_id = "world"
+        marker.ns, marker.id, marker.type, marker.action = "terrain", 0, Marker.TRIANGLE_LIST, Marker.ADD
+        marker.pose.orientation.w = 1.0
+        marker.scale.x = marker.scale.y = marker.scale.z = 1.0
+        marker.color.r, marker.color.g, marker.color.b, marker.color.a = TERRAIN_COLOUR
+        marker.points = [Point(float(x), float(y), float(z)) for x, y, z in triangles.reshape(-1, 3)]
+        self.terrain_pub.publish(marker)
+        rospy.loginfo("pybullet_sim: ~terrain published (%d triangles)", len(triangles))
+
+    def _publish_start_pose(self) -> None:
+        pose = PoseStamped()
+        pose.header.frame_id = "world"
+        (pose.pose.position.x, pose.pose.position.y, pose.pose.position.z), q = self.sim.pose()
+        o = pose.pose.orientation
+        o.x, o.y, o.z, o.w = q
+        self.start_pub.publish(pose)
+        self.start_pose = (pose.pose.position.x, pose.pose.position.y, yaw_from_quaternion(*q))
+        self.start_pose_z = pose.pose.position.z   # m: odom's height in the world
+
+    def publish_imu(self, now: float) -> None:
+        msg = self.imu_message(now)
+        o = msg.orientation
+        self.imu_heading = (yaw_from_quaternion(o.x, o.y, o.z, o.w), msg.angular_velocity.z)
+        self.imu_pub.publish(msg)
+
+    def imu_message(self, now: float) -> Imu:
+        reading = self.sim.imu()
+        msg = Imu()
+        msg.header.stamp, msg.header.frame_id = _ros_time(now), self.outputs.imu_frame
+        o = msg.orientation
+        o.x, o.y, o.z, o.w = reading.orientation
+        msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = reading.angular_velocity
+        a = msg.linear_acceleration
+        a.x, a.y, a.z = reading.linear_acceleration
+        msg.orientation_covariance = reading.orientation_covariance
+        msg.angular_velocity_covariance = reading.angular_velocity_covariance
+        msg.linear_acceleration_covariance = reading.linear_acceleration_covariance
+        return msg
+
+    def _odometry(self, now: float, child: str) -> Odometry:
+        msg = Odometry()
+        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _ros_time(now), self.outputs.odom_frame, child
+        return msg
+
+    def publish_odometry(self, now: float) -> None:
+        sim = self.sim
+        base = self.outputs.base_frame
+        truth = self._odometry(now, base)
+        truth.header.frame_id = "world"
+        (x, y, z), q = sim.pose()
+        if self.outputs.trajectory_file and (not self.trajectory or now > self.trajectory[-1][0]):
+            self.trajectory.append((now, x, y, yaw_from_quaternion(*q)))
+        pose = truth.pose.pose
+        pose.position.x, pose.position.y, pose.position.z = x, y, z
+        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
+        (vx, vy, vz), (wx, wy, wz) = sim.velocity()
+        # Odometry twist is in child_frame_id: rotate the world velocity into base_link.
+        inverse = quat_conjugate(q)
+        t = truth.twist.twist
+        t.linear.x, t.linear.y, t.linear.z = rotate(inverse, (vx, vy, vz))
+        t.angular.x, t.angular.y, t.angular.z = rotate(inverse, (wx, wy, wz))
+        self.truth_pub.publish(truth)
+        if not (self.wheel_odom_pub.get_num_connections() or self.tf_pub.get_num_connections()
+                or self.filtered_pub.get_num_connections()):
+            return   # nobody listens (the campaign's graph without them): building the messages costs the loop
+
+        odom = sim.odometry
+        wheel = self._odometry(now, base)
+        wp = wheel.pose.pose
+        wp.position.x, wp.position.y = odom.x, odom.y
+        wp.orientation.z, wp.orientation.w = math.sin(odom.yaw / 2.0), math.cos(odom.yaw / 2.0)
+        wheel.twist.twist.linear.x, wheel.twist.twist.angular.z = odom.linear, odom.angular
+        wheel.pose.covariance[0] = wheel.pose.covariance[7] = 1e-3
+        wheel.pose.covariance[35] = 1e-2
+        self.wheel_odom_pub.publish(wheel)
+
+        fused = self.fused.update(now, (odom.x, odom.y, odom.yaw), self.imu_heading[0], odom.linear,
+                                  self.imu_heading[1])
+        filtered = self._odometry(now, base)
+        fp = filtered.pose.pose
+        fp.position.x, fp.position.y = fused.x, fused.y
+        fp.orientation.z, fp.orientation.w = math.sin(fused.yaw / 2.0), math.cos(fused.yaw / 2.0)
+        filtered.twist.twist.linear.x, filtered.twist.twist.angular.z = fused.linear, fused.angular
+        filtered.pose.covariance[0], filtered.pose.covariance[7], filtered.pose.covariance[35] = fused.variances
+        self.filtered_pub.publish(filtered)
+
+        # odom -> base_link at odometry/filtered's x, y, yaw (robot_localization publishes it on a Husky), with the
+        # true height, roll and pitch; world -> odom: the localisation the robot does not have, from ground truth
+        # (REP-105), odom level at the start's height (frames.odom_tree).
+        localisation, transform = TransformStamped(), TransformStamped()
+        localisation.header.stamp, localisation.header.frame_id = filtered.header.stamp, "world"
+        localisation.child_frame_id = self.outputs.odom_frame
+        transform.header, transform.child_frame_id = filtered.header, base
+        for message, (xyz, rotation) in zip((localisation, transform),
+                                            odom_tree((x, y, z), q, fused.x, fused.y, fused.yaw, self.start_pose_z)):
+            t, r = message.transform.translation, message.transform.rotation
+            t.x, t.y, t.z = xyz
+            r.x, r.y, r.z, r.w = rotation
+        self.tf_pub.publish(TFMessage([localisation, transform]))
+
+    def measure_fix(self, now: float) -> None:
+        """The receiver's fix of this instant, from the antenna's true position (it moves with roll and pitch),
+        kept until its latency has passed."""
+        (x, y, z), q = self.sim.pose()
+        arm = rotate(q, self.sim.robot.antenna_xyz)
+        assert self.gnss is not None
+        self.fixes.append(self.gnss.measure(now, x + arm[0], y + arm[1], z + arm[2]))
+
+    def publish_fixes(self, now: float) -> None:
+        """navsat/fix: each fix whose latency has passed, stamped with the instant it measured, as a receiver's
+        driver stamps it."""
+        while self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
+            fix = self.fixes.pop(0)
+            msg = NavSatFix()
+            msg.header.stamp, msg.header.frame_id = _ros_time(fix.stamp), "navsat_link"
+            msg.status.status, msg.status.service = fix.status, NavSatStatus.SERVICE_GPS
+            msg.latitude, msg.longitude, msg.altitude = fix.latitude, fix.longitude, fix.altitude
+            east, north, up = fix.variances
+            msg.position_covariance = [east, 0.0, 0.0, 0.0, north, 0.0, 0.0, 0.0, up]
+            msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
+            self.navsat_pub.publish(msg)
+            self.fixes_published += 1
+
+
 class PybulletSimNode:
     """Steps the Simulation and publishes its sensors on sim time."""
 
@@ -133,24 +327,8 @@ class PybulletSimNode:
         self.stopping = False
         self.left_terrain = False
         self.header_checked: Dict[str, bool] = {}
-        # Synchronous publishers (queue_size=None): rospy's queued publish ends in time.sleep(0), a thread switch
-        # per message that took much of the stepping loop's time (docs/simulator.md). Writing
-        # directly also keeps the order of /clock and sensor messages, and a subscriber that falls far
-        # behind slows the simulation down instead of losing messages.
-        self.publishers = {topic: make_publisher(topic, msg_class, None, synchronous=True)
-                           for topic, msg_class in PUBLISHED_TOPICS.items()}
-        self.clock_pub, self.imu_pub = self.publishers["/clock"], self.publishers["imu/data"]
-        self.truth_pub = self.publishers["odometry/ground_truth"]
-        self.wheel_odom_pub = self.publishers["husky_velocity_controller/odom"]
-        self.filtered_pub = self.publishers["odometry/filtered"]
-        self.navsat_pub, self.tf_pub = self.publishers["navsat/fix"], self.publishers["/tf"]
-        self.start_pub = rospy.Publisher("~start_pose", PoseStamped, queue_size=1, latch=True)
-        self.tf_static_pub = rospy.Publisher("/tf_static", TFMessage, queue_size=1, latch=True)
-        self._publish_mounts()
-        self.terrain_published = False
-        self.terrain_pub = rospy.Publisher("~terrain", Marker, queue_size=1, latch=True,
-                                           subscriber_listener=_OnSubscribe(self._publish_terrain))
-        self.trajectory: List[Tuple[float, float, float, float]] = []   # ground truth for ~trajectory_file
+        self.sensors = SimSensors(self.sim, self.outputs, self.lockstep.lockstep)
+        self.clock_pub = self.sensors.publishers["/clock"]
         self.stamped_cmds = StampedCommands()   # lockstep: the commands heard, by their tick
         self.lockstep_misses = 0
         self.stamped_sub = None
@@ -165,17 +343,6 @@ class PybulletSimNode:
             rospy.Subscriber(topic, rospy.AnyMsg, self._on_sync_message, callback_args=topic, queue_size=1,
                              tcp_nodelay=True)
         rospy.on_shutdown(self._on_shutdown)
-        self.gnss = (None if self.outputs.gnss == "none" else
-                     GnssReceiver(RECEIVERS[self.outputs.gnss], LocalEnu(*WORLD_DATUM), seed=config.seed + 2))
-        self.fixes: List[Fix] = []   # measured, not yet arrived (the receiver's latency)
-        self.fixes_published = 0
-        # Lockstep: at each tick, how many fixes have gone out (x), stamped with the tick, so that control2 takes
-        # the same fixes at the same tick in every run (a fix's own topic races the tick's inputs).
-        self.fix_count_pub = (rospy.Publisher(FIX_COUNT_TOPIC, PointStamped, queue_size=100, tcp_nodelay=True)
-                              if self.gnss is not None and self.lockstep.lockstep else None)
-        self.fused = FusedOdometry()
-        self.imu_heading = (0.0, 0.0)   # the last published IMU message's yaw (rad) and yaw rate (rad/s)
-        self._publish_start_pose()
         loc = self.sim.location
         rospy.loginfo("pybullet_sim: %s on %s at %s (%.2f, %.2f, yaw %.4f), real_time_factor %g", config.robot,
                       config.world, loc.name, loc.x, loc.y, loc.yaw, pacing.real_time_factor)
@@ -192,13 +359,13 @@ class PybulletSimNode:
         timeout = self.pacing.start_timeout
         if timeout <= 0.0 or not (self.wanted_subscribers or self.sync_topics or self.stamped_sub):
             return
-        imu = self._imu_message(0.0)
+        imu = self.sensors.imu_message(0.0)
         deadline = time.monotonic() + timeout
         while not self.stopping and not rospy.core.is_shutdown():
             with self.lock:
                 missing = ["{} (not heard)".format(t) for t in self.pacer.unheard(self.sync_topics)]
             for topic, count in self.wanted_subscribers.items():
-                connected = self.publishers[topic].get_num_connections()
+                connected = self.sensors.publishers[topic].get_num_connections()
                 if connected < count:
                     missing.append("{} ({}/{} subscribers)".format(topic, connected, count))
             if self.stamped_sub is not None:
@@ -208,8 +375,8 @@ class PybulletSimNode:
                     missing.append("cmd_vel_stamped (the driving node's first word: lockstep)")
             # Published after the check as well: a subscriber that has just connected gets the t = 0 messages.
             self.clock_pub.publish(Clock(clock=_ros_time(0.0)))
-            self.imu_pub.publish(imu)
-            self._publish_odometry(0.0)
+            self.sensors.publishers["imu/data"].publish(imu)
+            self.sensors.publish_odometry(0.0)
             if not missing:
                 return
             if time.monotonic() > deadline:
@@ -239,10 +406,7 @@ class PybulletSimNode:
                 if not behind or remaining <= 0.0:
                     break
                 self.input_arrived.wait(remaining)
-        if self.fix_count_pub is not None:
-            count = PointStamped()
-            count.header.stamp, count.point.x = _ros_time(now), float(self.fixes_published)
-            self.fix_count_pub.publish(count)
+        self.sensors.publish_fix_count(now)
         self.clock_pub.publish(Clock(clock=_ros_time(now)))
         tick_ns = _ros_time(now).to_nsec()
         with self.input_arrived:
@@ -305,56 +469,12 @@ class PybulletSimNode:
     def _on_shutdown(self) -> None:
         self.stopping = True
 
-    def _publish_mounts(self) -> None:
-        """/tf_static (latched): the IMU's mount on the robot, fixed and unrotated (what euler_angles needs to
-        turn an imu_link orientation into base_link's), and the GNSS antenna's (its lever arm, for control2)."""
-        mounts = []
-        robot = self.sim.robot
-        for child, xyz in ((self.outputs.imu_frame, robot.imu_xyz), ("navsat_link", robot.antenna_xyz)):
-            mount = TransformStamped()
-            mount.header.stamp = rospy.Time(0)
-            mount.header.frame_id, mount.child_frame_id = self.outputs.base_frame, child
-            t = mount.transform.translation
-            t.x, t.y, t.z = xyz
-            mount.transform.rotation.w = 1.0
-            mounts.append(mount)
-        self.tf_static_pub.publish(TFMessage(mounts))
-
-    def _publish_terrain(self) -> None:
-        """~terrain, once (latched), when rviz first subscribes: a few hundred thousand points take a while."""
-        with self.lock:
-            if self.terrain_published:
-                return
-            self.terrain_published = True
-        terrain = self.sim.terrain
-        triangles = terrain_triangles(terrain.xs, terrain.ys, terrain.heights,
-                                      None if terrain.mesh is None else terrain.mesh.triangles)
-        marker = Marker()
-        marker.header.frame_id = "world"
-        marker.ns, marker.id, marker.type, marker.action = "terrain", 0, Marker.TRIANGLE_LIST, Marker.ADD
-        marker.pose.orientation.w = 1.0
-        marker.scale.x = marker.scale.y = marker.scale.z = 1.0
-        marker.color.r, marker.color.g, marker.color.b, marker.color.a = TERRAIN_COLOUR
-        marker.points = [Point(float(x), float(y), float(z)) for x, y, z in triangles.reshape(-1, 3)]
-        self.terrain_pub.publish(marker)
-        rospy.loginfo("pybullet_sim: ~terrain published (%d triangles)", len(triangles))
-
-    def _publish_start_pose(self) -> None:
-        pose = PoseStamped()
-        pose.header.frame_id = "world"
-        (pose.pose.position.x, pose.pose.position.y, pose.pose.position.z), q = self.sim.pose()
-        o = pose.pose.orientation
-        o.x, o.y, o.z, o.w = q
-        self.start_pub.publish(pose)
-        self.start_pose = (pose.pose.position.x, pose.pose.position.y, yaw_from_quaternion(*q))
-        self.start_pose_z = pose.pose.position.z   # m: odom's height in the world
-
     def run(self) -> None:
         """Step until shutdown (or ~duration), publishing at each sensor's rate on the sim clock."""
         pacing, out, sim = self.pacing, self.outputs, self.sim
         lockstep = self.lockstep.lockstep
         schedule = StepSchedule({CLOCK: pacing.clock_rate, IMU: out.imu_rate, ODOM: out.odom_rate,
-                                 FIX: self.gnss.receiver.rate if self.gnss is not None else 0.0,
+                                 FIX: self.sensors.fix_rate,
                                  TICK: pacing.lockstep_rate if lockstep else 0.0})
         rtf = pacing.real_time_factor
         end_at = None   # sim time at which to stop, once end_distance is reached
@@ -380,13 +500,13 @@ class PybulletSimNode:
             if CLOCK in due and not lockstep:
                 self.clock_pub.publish(Clock(clock=_ros_time(now)))
             if IMU in due:
-                self._publish_imu(now)
+                self.sensors.publish_imu(now)
             if ODOM in due:
-                self._publish_odometry(now)
+                self.sensors.publish_odometry(now)
             if FIX in due:
-                self._measure_fix(now)
-            if self.fixes:
-                self._publish_fixes(now)
+                self.sensors.measure_fix(now)
+            if self.sensors.fixes:
+                self.sensors.publish_fixes(now)
             if TICK in due:
                 self._lockstep_tick(now, IMU in due)
             elif CLOCK in due and lockstep:
@@ -415,115 +535,11 @@ class PybulletSimNode:
                     time.sleep(lag)
         wall = time.monotonic() - wall_start
         if self.outputs.trajectory_file:
-            write_trajectory(self.outputs.trajectory_file, self.start_pose, self.trajectory)
+            write_trajectory(self.outputs.trajectory_file, self.sensors.start_pose, self.sensors.trajectory)
         rospy.loginfo("pybullet_sim: simulated %.2f s in %.2f s wall (real-time factor %.2f)%s", sim.time, wall,
                       sim.time / wall if wall > 0 else float("inf"),
                       ", lockstep, {} ticks without their command".format(self.lockstep_misses) if lockstep else "")
         sim.close()
-
-    def _publish_imu(self, now: float) -> None:
-        msg = self._imu_message(now)
-        o = msg.orientation
-        self.imu_heading = (yaw_from_quaternion(o.x, o.y, o.z, o.w), msg.angular_velocity.z)
-        self.imu_pub.publish(msg)
-
-    def _imu_message(self, now: float) -> Imu:
-        reading = self.sim.imu()
-        msg = Imu()
-        msg.header.stamp, msg.header.frame_id = _ros_time(now), self.outputs.imu_frame
-        o = msg.orientation
-        o.x, o.y, o.z, o.w = reading.orientation
-        msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = reading.angular_velocity
-        a = msg.linear_acceleration
-        a.x, a.y, a.z = reading.linear_acceleration
-        msg.orientation_covariance = reading.orientation_covariance
-        msg.angular_velocity_covariance = reading.angular_velocity_covariance
-        msg.linear_acceleration_covariance = reading.linear_acceleration_covariance
-        return msg
-
-    def _odometry(self, now: float, child: str) -> Odometry:
-        msg = Odometry()
-        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = _ros_time(now), self.outputs.odom_frame, child
-        return msg
-
-    def _publish_odometry(self, now: float) -> None:
-        sim = self.sim
-        base = self.outputs.base_frame
-        truth = self._odometry(now, base)
-        truth.header.frame_id = "world"
-        (x, y, z), q = sim.pose()
-        if self.outputs.trajectory_file and (not self.trajectory or now > self.trajectory[-1][0]):
-            self.trajectory.append((now, x, y, yaw_from_quaternion(*q)))
-        pose = truth.pose.pose
-        pose.position.x, pose.position.y, pose.position.z = x, y, z
-        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = q
-        (vx, vy, vz), (wx, wy, wz) = sim.velocity()
-        # Odometry twist is in child_frame_id: rotate the world velocity into base_link.
-        inverse = quat_conjugate(q)
-        t = truth.twist.twist
-        t.linear.x, t.linear.y, t.linear.z = rotate(inverse, (vx, vy, vz))
-        t.angular.x, t.angular.y, t.angular.z = rotate(inverse, (wx, wy, wz))
-        self.truth_pub.publish(truth)
-        if not (self.wheel_odom_pub.get_num_connections() or self.tf_pub.get_num_connections()
-                or self.filtered_pub.get_num_connections()):
-            return   # nobody listens (the campaign's graph without them): building the messages costs the loop
-
-        odom = sim.odometry
-        wheel = self._odometry(now, base)
-        wp = wheel.pose.pose
-        wp.position.x, wp.position.y = odom.x, odom.y
-        wp.orientation.z, wp.orientation.w = math.sin(odom.yaw / 2.0), math.cos(odom.yaw / 2.0)
-        wheel.twist.twist.linear.x, wheel.twist.twist.angular.z = odom.linear, odom.angular
-        wheel.pose.covariance[0] = wheel.pose.covariance[7] = 1e-3
-        wheel.pose.covariance[35] = 1e-2
-        self.wheel_odom_pub.publish(wheel)
-
-        fused = self.fused.update(now, (odom.x, odom.y, odom.yaw), self.imu_heading[0], odom.linear,
-                                  self.imu_heading[1])
-        filtered = self._odometry(now, base)
-        fp = filtered.pose.pose
-        fp.position.x, fp.position.y = fused.x, fused.y
-        fp.orientation.z, fp.orientation.w = math.sin(fused.yaw / 2.0), math.cos(fused.yaw / 2.0)
-        filtered.twist.twist.linear.x, filtered.twist.twist.angular.z = fused.linear, fused.angular
-        filtered.pose.covariance[0], filtered.pose.covariance[7], filtered.pose.covariance[35] = fused.variances
-        self.filtered_pub.publish(filtered)
-
-        # odom -> base_link at odometry/filtered's x, y, yaw (robot_localization publishes it on a Husky), with the
-        # true height, roll and pitch; world -> odom: the localisation the robot does not have, from ground truth
-        # (REP-105), odom level at the start's height (frames.odom_tree).
-        localisation, transform = TransformStamped(), TransformStamped()
-        localisation.header.stamp, localisation.header.frame_id = filtered.header.stamp, "world"
-        localisation.child_frame_id = self.outputs.odom_frame
-        transform.header, transform.child_frame_id = filtered.header, base
-        for message, (xyz, rotation) in zip((localisation, transform),
-                                            odom_tree((x, y, z), q, fused.x, fused.y, fused.yaw, self.start_pose_z)):
-            t, r = message.transform.translation, message.transform.rotation
-            t.x, t.y, t.z = xyz
-            r.x, r.y, r.z, r.w = rotation
-        self.tf_pub.publish(TFMessage([localisation, transform]))
-
-    def _measure_fix(self, now: float) -> None:
-        """The receiver's fix of this instant, from the antenna's true position (it moves with roll and pitch),
-        kept until its latency has passed."""
-        (x, y, z), q = self.sim.pose()
-        arm = rotate(q, self.sim.robot.antenna_xyz)
-        assert self.gnss is not None
-        self.fixes.append(self.gnss.measure(now, x + arm[0], y + arm[1], z + arm[2]))
-
-    def _publish_fixes(self, now: float) -> None:
-        """navsat/fix: each fix whose latency has passed, stamped with the instant it measured, as a receiver's
-        driver stamps it."""
-        while self.fixes and self.fixes[0].arrival <= now + TickCounter.SLACK:
-            fix = self.fixes.pop(0)
-            msg = NavSatFix()
-            msg.header.stamp, msg.header.frame_id = _ros_time(fix.stamp), "navsat_link"
-            msg.status.status, msg.status.service = fix.status, NavSatStatus.SERVICE_GPS
-            msg.latitude, msg.longitude, msg.altitude = fix.latitude, fix.longitude, fix.altitude
-            east, north, up = fix.variances
-            msg.position_covariance = [east, 0.0, 0.0, 0.0, north, 0.0, 0.0, 0.0, up]
-            msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
-            self.navsat_pub.publish(msg)
-            self.fixes_published += 1
 
 
 def main() -> None:
