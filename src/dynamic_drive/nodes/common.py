@@ -19,6 +19,23 @@ from dynamic_drive.params import Config, ParameterError, param
 WARN_PERIOD = 5.0   # s between repeated (throttled) warnings of one kind, in every node
 
 
+class Throttle:
+    """Whether a repeated warning is due: the first time, then once ``period`` s of the node's clock have passed
+    (or the clock went back). rospy.logwarn_throttle decides per call site by inspecting the caller's frame and
+    statting its source file, on every call: too costly on paths taken at every tick or message."""
+
+    def __init__(self, period: float = WARN_PERIOD) -> None:
+        self.period = period
+        self.last: Optional[float] = None
+
+    def due(self, now: float) -> bool:
+        """Whether to warn at ``now`` (s); if so, the next warning is due ``period`` s later."""
+        if self.last is not None and 0.0 <= now - self.last < self.period:
+            return False
+        self.last = now
+        return True
+
+
 def load_config(config_class: Type[Config]) -> Config:
     """Read ``~name`` for every parameter of ``config_class``, validate, and exit (status 2) with a message
     naming a bad parameter."""

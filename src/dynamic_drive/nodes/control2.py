@@ -64,6 +64,7 @@ from dynamic_drive.nodes.common import (
     ClockTicks,
     LockstepInputs,
     PublishConfig,
+    Throttle,
     fail_startup,
     load_config,
     lockstep_hello,
@@ -188,18 +189,28 @@ class DriveOutputs:
         self.base_frame = base_frame
 
     def publish(self, out: ControlOutput, slip: SlipEstimate) -> None:
-        """The tick's command, its state and the side slip behind it."""
+        """The tick's command, and for their listeners its state and the side slip behind it (messages that
+        nobody receives would still be built at every tick)."""
         twist = Twist()
         twist.linear.x, twist.angular.z = out.linear, out.angular
         self.cmd.publish(twist)
+        stamp = rospy.Time.now()
+        if self.state.get_num_connections():
+            self._publish_state(out, stamp)
+        if self.slip.get_num_connections():
+            self._publish_slip(slip, stamp)
+
+    def _publish_state(self, out: ControlOutput, stamp: rospy.Time) -> None:
         state = ControllerState()
-        state.header.stamp = rospy.Time.now()
+        state.header.stamp = stamp
         state.mode, state.phase, state.stop_reason = out.mode, out.phase, out.stop_reason
         state.yaw_error, state.lateral_offset, state.distance = out.yaw_error, out.lateral_offset, out.distance
         state.linear, state.angular = out.linear, out.angular
         self.state.publish(state)
+
+    def _publish_slip(self, slip: SlipEstimate, stamp: rospy.Time) -> None:
         estimate = SlipEstimateMsg()
-        estimate.header.stamp = rospy.Time.from_sec(slip.stamp) if slip.valid else state.header.stamp
+        estimate.header.stamp = rospy.Time.from_sec(slip.stamp) if slip.valid else stamp
         estimate.header.frame_id = self.base_frame
         estimate.lateral_velocity, estimate.slip_angle = slip.lateral_velocity, slip.slip_angle
         estimate.longitudinal_slip, estimate.source, estimate.valid = slip.longitudinal_slip, slip.source, slip.valid
@@ -219,6 +230,8 @@ class Control2Node:
             fail_startup(str(error))
         self.lock = threading.Lock()
         self.last_stop_reason = ""
+        self.stop_warning, self.rejected_warning = Throttle(), Throttle()   # the timer's repeated warnings
+        self.rejected_warned = 0   # how many rejected inputs the last warning counted
         self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
         cfg = self.core.config
         self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
@@ -419,11 +432,12 @@ class Control2Node:
                     goal.set_aborted(result, end.stop_reason)
         if out.stop_reason and out.stop_reason != self.last_stop_reason:
             rospy.loginfo("control2: zero Twist (%s)", out.stop_reason)
-        elif out.stop_reason and out.publish:
-            rospy.logwarn_throttle(WARN_PERIOD, "control2: zero Twist (%s)", out.stop_reason)
+        elif out.stop_reason and out.publish and self.stop_warning.due(now):
+            rospy.logwarn("control2: zero Twist (%s)", out.stop_reason)
         self.last_stop_reason = out.stop_reason
-        if rejected:
-            rospy.logwarn_throttle(WARN_PERIOD, "control2: ignored %d inputs with NaN/inf", rejected)
+        if rejected > self.rejected_warned and self.rejected_warning.due(now):
+            rospy.logwarn("control2: ignored %d inputs with NaN/inf", rejected)
+            self.rejected_warned = rejected
         for reason in refused:
             self._warn_refused(reason)
 

@@ -23,7 +23,14 @@ from tf2_msgs.msg import TFMessage
 from dynamic_drive.frames import MountConfig
 from dynamic_drive.lockstep import LockstepConfig
 from dynamic_drive.msg import EulerAngles
-from dynamic_drive.nodes.common import WARN_PERIOD, LockstepInputs, PublishConfig, load_config, make_publisher
+from dynamic_drive.nodes.common import (
+    WARN_PERIOD,
+    LockstepInputs,
+    PublishConfig,
+    Throttle,
+    load_config,
+    make_publisher,
+)
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
 from dynamic_drive.pipeline import DrivePipeline
@@ -60,6 +67,7 @@ class EulerAnglesNode:
         self.base_frame = self.pipeline.mount.base_frame
         self.frames_lock = threading.Lock()
         self.warned_empty_frame = False
+        self.transform_warning, self.drop_warning = Throttle(), Throttle()   # per IMU message: kept cheap
         self.last_yaw = float("nan")
         synchronous = load_config(PublishConfig).synchronous_publish
         self.euler_pub = make_publisher("euler_angles", EulerAngles, 100, synchronous)
@@ -134,16 +142,15 @@ class EulerAnglesNode:
         now = self._imu_time(msg)
         with self.frames_lock:
             result = self.pipeline.on_imu_message(frame, q.x, q.y, q.z, q.w, msg.orientation_covariance[0], now)
-        if result is None and self.core.last_rejected == NO_TRANSFORM:
-            rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: no static transform %s -> %s on /tf_static: IMU "
-                                   "messages dropped (%d so far). Publish the IMU's mount on /tf_static (the robot's "
-                                   "robot_state_publisher, or a static transform), or set ~base_frame:=%s if the "
-                                   "robot's attitude is the IMU frame's own", self.base_frame, frame,
-                                   self.core.rejected[NO_TRANSFORM], frame)
-            return
         if result is None:
-            rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: dropped IMU messages %s",
-                                   dict(self.core.rejected))
+            if self.core.last_rejected == NO_TRANSFORM:
+                if self.transform_warning.due(now):
+                    rospy.logwarn("euler_angles: no static transform %s -> %s on /tf_static: IMU messages dropped (%d "
+                                  "so far). Publish the IMU's mount on /tf_static (the robot's robot_state_publisher, "
+                                  "or a static transform), or set ~base_frame:=%s if the robot's attitude is the IMU "
+                                  "frame's own", self.base_frame, frame, self.core.rejected[NO_TRANSFORM], frame)
+            elif self.drop_warning.due(now):
+                rospy.logwarn("euler_angles: dropped IMU messages %s", dict(self.core.rejected))
             return
         self.rate_diag.tick()
         if result.yaw_initial_captured:
