@@ -54,8 +54,11 @@ def sign(value: float) -> float:
 
 
 def clamp(value: float, limit: float) -> float:
-    """``value`` limited to [-limit, limit]."""
-    return max(-limit, min(limit, value))
+    """``value`` limited to [-limit, limit] (NaN: ``limit``). Comparisons, not min/max: it runs several times a
+    tick."""
+    if value < limit:
+        return value if value > -limit else -limit
+    return limit
 
 
 class LawInputs(NamedTuple):

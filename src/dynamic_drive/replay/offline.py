@@ -117,6 +117,8 @@ class BagReplay:
         self._slip_valid = 0     # ticks with a valid side-slip estimate (pose_source gnss)
         self._max_slip = 0.0     # m/s, the largest |lateral_velocity| among them
         self._last_state: Optional[Tuple[float, float]] = None   # (lateral m, distance m)
+        controller = self.pipeline.controller
+        self._publishes_slip = controller is not None and controller.gnss is not None   # only GNSS sees slip
         self._handlers = {"imu": self._on_imu, "cmd": self._on_cmd, "odom": self._on_odom, "e_stop": self._on_e_stop,
                           "gnss": self._on_gnss}
 
@@ -227,8 +229,7 @@ class BagReplay:
         self._publish(Event(now, "state", (out.linear, out.angular, out.yaw_error, out.lateral_offset, out.distance),
                             out.phase, reason=out.stop_reason, time_ns=tick_ns))
         self._publish(Event(now, "cmd_vel", (out.linear, out.angular), time_ns=tick_ns))
-        controller = self.pipeline.controller
-        if controller is not None and controller.gnss is not None:   # only GNSS sees slip (control.slip)
+        if self._publishes_slip:
             slip = out.slip
             self._publish(Event(now, "slip", (slip.lateral_velocity, slip.slip_angle, slip.longitudinal_slip,
                                               1.0 if slip.valid else 0.0), slip.source, time_ns=tick_ns,
@@ -246,8 +247,10 @@ class BagReplay:
             self._segment_count += 1
             if len(self._segments) < MAX_SEGMENTS:
                 self._segments.append({"phase": phase, "start": since, "ticks": 1})
-        self._max_angular = max(self._max_angular, abs(out.angular))
-        self._max_lateral = max(self._max_lateral, abs(out.lateral_offset))
+        if abs(out.angular) > self._max_angular:
+            self._max_angular = abs(out.angular)
+        if abs(out.lateral_offset) > self._max_lateral:
+            self._max_lateral = abs(out.lateral_offset)
         self._last_state = (out.lateral_offset, out.distance)
         s = self.series
         s.tick_time.append(since)

@@ -113,7 +113,10 @@ class Bag1Writer:
     def _new_chunk(self) -> None:
         self._chunk: List[bytes] = []
         self._chunk_size = 0
-        self._chunk_index: Dict[int, List[Tuple[int, int]]] = {}   # connection -> (time ns, offset) per message
+        # connection -> its messages' index entries (time secs, nsecs, offset in the chunk), packed as written
+        self._chunk_index: Dict[int, List[bytes]] = {}
+        self._chunk_start: Optional[int] = None   # the chunk's earliest receive time, ns
+        self._chunk_end = 0                       # its latest, ns
         self._chunk_new_connections: set = set()
 
     def write(self, connection: int, time_ns: int, data: bytes) -> None:
@@ -125,9 +128,13 @@ class Bag1Writer:
                 self._chunk.append(_record(*self._connections[connection]))
                 self._chunk_size += len(self._chunk[-1])
                 self._chunk_new_connections.add(connection)
-        index.append((time_ns, self._chunk_size))
         secs, nsecs = divmod(time_ns, 1000000000)
-        record = self._prefix[connection] + _TIME_LENGTH.pack(secs, nsecs, len(data)) + data
+        index.append(_TIME_LENGTH.pack(secs, nsecs, self._chunk_size))
+        if self._chunk_start is None or time_ns < self._chunk_start:
+            self._chunk_start = time_ns
+        if time_ns > self._chunk_end:
+            self._chunk_end = time_ns
+        record = b"".join((self._prefix[connection], _TIME_LENGTH.pack(secs, nsecs, len(data)), data))
         self._chunk.append(record)
         self._chunk_size += len(record)
         if self._chunk_size >= self.CHUNK_SIZE:
@@ -136,8 +143,7 @@ class Bag1Writer:
     def _flush_chunk(self) -> None:
         if not self._chunk:
             return
-        times = [t for entries in self._chunk_index.values() for t, _ in entries]
-        start, end = (min(times), max(times)) if times else (0, 0)
+        start, end = (self._chunk_start, self._chunk_end) if self._chunk_start is not None else (0, 0)
         data = b"".join(self._chunk)
         stored = bz2.compress(data) if self._compress else data
         position = self._file.tell()
@@ -150,8 +156,7 @@ class Bag1Writer:
             counts[connection] = len(entries)
             header = _header_bytes([("op", b"\x04"), ("ver", _U32.pack(1)), ("conn", _U32.pack(connection)),
                                    ("count", _U32.pack(len(entries)))])
-            body = b"".join(_TIME_LENGTH.pack(*divmod(t, 1000000000), offset) for t, offset in entries)
-            self._file.write(_record(header, body))
+            self._file.write(_record(header, b"".join(entries)))
         self._chunks.append((position, start, end, counts))
         self._new_chunk()
 
