@@ -13,6 +13,7 @@ from dynamic_drive.control.laws import (
     ListingLaw,
     PidLaw,
     ThesisLaw,
+    clamp,
 )
 from dynamic_drive.control.states import DEVIATION, RECOVERING, STRAIGHT, TRACKING
 
@@ -88,3 +89,8 @@ def test_line_modes_roll_feed_forward_keeps_its_uphill_velocity_when_the_terrain
     assert at_speed == pytest.approx(math.copysign(cfg.k_roll * math.sin(roll), drive_speed))
     slowed = LineLaw().command(tick(dt=0.0, speed=drive_speed / 4, roll=roll, drive_speed=drive_speed), cfg)[1]
     assert slowed == pytest.approx(4 * at_speed)   # a quarter of the speed: four times the heading uphill
+
+
+def test_clamp_limits_both_ways_and_takes_a_nan_to_the_limit():
+    assert (clamp(0.3, 1.0), clamp(1.5, 1.0), clamp(-1.5, 1.0), clamp(-1.0, 1.0)) == (0.3, 1.0, -1.0, -1.0)
+    assert clamp(math.nan, 1.0) == 1.0 and clamp(math.inf, 1.0) == 1.0 and clamp(-math.inf, 1.0) == -1.0
