@@ -1,9 +1,9 @@
 """The line a drive follows and how far along and off it the robot is.
 
-ROS-free. REP-103/105: the line starts at ``origin`` (m, odom frame, x forward y left) and runs along
-``direction`` (rad, odom frame, counter-clockwise from x). ``heading`` is the same line's direction in the
-IMU's yaw reference (``yaw_initial``): the laws steer by it. The lateral offset is positive to the left of the
-line, looking along it.
+ROS-free. REP-103/105: the line starts at ``origin`` (m) and runs along ``direction`` (rad, counter-clockwise
+from x), both in the position's frame (odom, or with GNSS its local ENU; :mod:`.position`). ``heading`` is the
+same line's direction in the IMU's yaw reference (``yaw_initial``): the laws steer by it. The lateral offset is
+positive to the left of the line, looking along it.
 
 Where the position is fresh, progress is read from it; between fresh positions (and without any) it is
 dead-reckoned from the commanded speed and the yaw error, carried on from the last fresh reading.
@@ -29,8 +29,8 @@ class LineProgress:
     def restart(self) -> None:
         """A new line from the next position: forget its start, direction and the dead-reckoned progress (the
         heading is kept)."""
-        self.origin: Optional[Point] = None        # m, odom: where the line starts
-        self.direction: Optional[float] = None     # rad, odom (None: the heading's)
+        self.origin: Optional[Point] = None        # m, the position's frame: where the line starts
+        self.direction: Optional[float] = None     # rad, the position's frame (None: the heading's)
         self.reckoned_lateral = 0.0                # m, dead-reckoned lateral offset
         self.reckoned_distance = 0.0               # m, dead-reckoned distance
         # (distance along the line, dead-reckoned distance) at the last fresh position, m
@@ -38,8 +38,8 @@ class LineProgress:
 
     def begin(self, request: DriveRequest, imu_yaw: float, odom_yaw: Optional[float],
               position: Optional[Point]) -> None:
-        """A drive's line, from ``request``: its heading and direction, starting at A or at ``position`` (m, odom;
-        None: at the next position). ``imu_yaw`` and ``odom_yaw`` (rad) are the robot's heading now in the IMU's
+        """A drive's line, from ``request``: its heading and direction, starting at A or at ``position`` (m; None: at
+        the next position). ``imu_yaw`` and ``odom_yaw`` (rad) are the robot's heading now in the IMU's
         and in odom's reference (None: odom shares the IMU's): the line's direction in odom is the odom heading
         now, turned as far as the requested heading is from the IMU's heading now."""
         offset = 0.0 if odom_yaw is None else imu_yaw - odom_yaw
