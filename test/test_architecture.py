@@ -1,0 +1,62 @@
+"""docs/architecture.md: its module map is every module of src/dynamic_drive/ as it is now
+(tools/module_map.py), and every module, class and file the page names exists."""
+import os
+import re
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import module_map  # noqa: E402  (tools/module_map.py)
+
+
+def page():
+    with open(module_map.PAGE) as handle:
+        return handle.read()
+
+
+def test_the_module_map_lists_every_module_with_its_docstrings_first_sentence():
+    assert module_map.page_map(page()) == module_map.table(), \
+        "docs/architecture.md's module map is stale: python tools/module_map.py --write"
+
+
+def test_the_map_has_a_row_for_each_module_file():
+    names = [dotted for dotted, _ in module_map.modules()]
+    files = [os.path.relpath(os.path.join(folder, name), module_map.SOURCE)
+             for folder, _, found in os.walk(module_map.SOURCE) if "__pycache__" not in folder
+             for name in found if name.endswith(".py")]
+    assert len(names) == len(set(names)) == len(files)
+    assert "control.line_progress" in names and "nodes.control2" in names
+
+
+def test_the_first_sentence_stops_at_a_full_stop_before_a_capital_not_inside_numbers(tmp_path):
+    module = tmp_path / "example.py"
+    module.write_text('"""Its formulas (eqs. 4.4-4.8) and GNSS. ROS-free.\n\nMore."""\n')
+    assert module_map.first_sentence(str(module)) == "Its formulas (eqs. 4.4-4.8) and GNSS."
+
+
+def test_every_code_name_on_the_page_outside_the_map_exists():
+    """`module.Class.method`, `Class` and `module` names in the prose are there in src/dynamic_drive/."""
+    text = page()
+    prose = text[:text.index(module_map.BEGIN)]
+    everything = []
+    for folder, _, found in os.walk(module_map.SOURCE):
+        for name in found:
+            if name.endswith(".py"):
+                with open(os.path.join(folder, name)) as handle:
+                    everything.append(handle.read())
+    source = "\n".join(everything)
+    modules = {dotted for dotted, _ in module_map.modules()}
+    checked = 0
+    for name in re.findall(r"`([A-Za-z_][A-Za-z0-9_.]*)`", prose):
+        if name.endswith(".py"):   # a module's file
+            assert name[:-3].replace(".", "/").rpartition("/")[2] in {m.rpartition(".")[2] for m in modules}, name
+            continue
+        parts = name.split(".")
+        known = max((k for k in range(len(parts) + 1) if ".".join(parts[:k]) in modules), default=0)
+        if known == 0 and not parts[0][0].isupper():
+            continue   # a topic, a parameter or a word
+        for part in parts[known:]:
+            assert re.search(r"(class|def) {}\b".format(part), source), "{} (in {}) is not in the code".format(
+                part, name)
+        checked += 1
+    assert checked >= 20
