@@ -78,12 +78,19 @@ def fit_track_bias(robot: str = "turtlebot3", probe: float = 1e-3) -> float:
     return sum(k * (t - d) for k, t, d in zip(slopes, targets, offsets)) / sum(k * k for k in slopes)
 
 
+def shifted_start(start: Tuple[float, float, float], left: float, turn: float) -> Tuple[float, float, float]:
+    """``start`` (x m, y m, yaw rad) moved ``left`` m to the left of its line and turned ``turn`` rad."""
+    x, y, yaw = start
+    return x - left * math.sin(yaw), y + left * math.cos(yaw), yaw + turn
+
+
 def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solver_iterations: int = 0,
-                   physics_engine: str = "bullet") -> float:
+                   physics_engine: str = "bullet", start_shift: Tuple[float, float] = (0.0, 0.0)) -> float:
     """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
     at a constant ``speed`` (m/s), read where it is as far along the thesis's start line as the thesis's final;
     its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own;
-    ``solver_iterations`` 0: the simulator's default (Bullet's; ODE takes the world's)."""
+    ``solver_iterations`` 0: the simulator's default (Bullet's; ODE takes the world's); ``start_shift``: the start
+    moved (m to the left of the start line, rad counter-clockwise), the lateral still from the thesis's line."""
     from dynamic_drive.campaign.thesis import TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
     from dynamic_drive.campaign.validation import reading_at
     from dynamic_drive.geometry import lateral_offset
@@ -91,7 +98,8 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
     world, robot, _, _ = THESIS_LOCATIONS[location]
     start = THESIS_START[location][speed][TELEOP_COLUMN]
     along = thesis_along(location, speed, TELEOP_COLUMN)
-    config = SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate, start=start,
+    config = SimConfig(world=world, location=location, robot=robot, physics_rate=physics_rate,
+                       start=shifted_start(start, *start_shift),
                        physics_engine=physics_engine)
     if solver_iterations:
         config = dataclasses.replace(config, solver_iterations=solver_iterations)
@@ -237,14 +245,36 @@ def sensitivity_rows(location: str = "location2", speed: float = 0.8053) -> List
             for iterations, factor in SENSITIVITY]
 
 
+# (m to the left, rad) by which the start-sensitivity check moves a Teleop cell's start: a millimetre and a tenth
+# of a milliradian, below what the start's settling (5 mm, 5e-4 rad) and any table's digits can tell apart
+START_SHIFTS = ((0.0, 0.0), (0.001, 0.0), (-0.001, 0.0), (0.0, 1e-4), (0.0, -1e-4))
+
+
+def start_sensitivity_rows(speed: float = 0.8053, physics_engine: str = "bullet"
+                           ) -> List[Tuple[str, float, List[float]]]:
+    """(location, physics rate Hz, the Teleop laterals m from each of START_SHIFTS' starts) of the cell at
+    ``speed`` on locations 2-4, at the world's physics rate: how far a run's final moves for a start no
+    measurement could tell from the table's, beside how far it moves when the rate doubles (convergence_rows)."""
+    from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
+    from dynamic_drive.simulation.terrain import load_world
+
+    rows = []
+    for location in ("location2", "location3", "location4"):
+        rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
+        rows.append((location, rate, [teleop_lateral(location, speed, rate, physics_engine=physics_engine,
+                                                     start_shift=shift) for shift in START_SHIFTS]))
+    return rows
+
+
 def main(argv: Optional[List[str]] = None) -> None:
     """``python -m dynamic_drive.simulation.calibration``: commanded vs achieved yaw rate on flat ground, and the
     Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
     bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it;
-    ``--sensitivity``: one Teleop cell under other solver iterations and physics rates; ``--rest``: the Husky at
-    rest on the start poses of locations 2-4, and turning on the spot; ``--cross-slope``: the Husky driven straight
-    across a uniform 22 % cross slope in both engines. ``--physics-engine ode``: in ODE (``--fit-turtlebot3``
-    and ``--sensitivity`` are Bullet's)."""
+    ``--sensitivity``: one Teleop cell under other solver iterations and physics rates; ``--start-sensitivity``:
+    a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth of a milliradian;
+    ``--rest``: the Husky at rest on the start poses of locations 2-4, and turning on the spot; ``--cross-slope``:
+    the Husky driven straight across a uniform 22 % cross slope in both engines. ``--physics-engine ode``: in ODE
+    (``--fit-turtlebot3`` and ``--sensitivity`` are Bullet's)."""
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("--physics-engine", default="bullet", choices=ENGINES)
     known, args = parser.parse_known_args(argv)
@@ -253,6 +283,16 @@ def main(argv: Optional[List[str]] = None) -> None:
         extra = fit_track_bias()
         print("turtlebot3 track_bias: {:.4g} rad/s (robots.TURTLEBOT3_TRACK_BIAS + {:.4g})".format(
             ROBOTS["turtlebot3"].track_bias + extra, extra))
+        return
+    if "--start-sensitivity" in args:
+        shifts = ", ".join("{:+g} m {:+g} rad".format(*shift) for shift in START_SHIFTS[1:])
+        print("| location | physics Hz | Teleop lateral m, 0.8053 m/s, from the table's start | from starts moved "
+              "by {} | spread m |".format(shifts))
+        print("|---|---|---|---|---|")
+        for location, rate, laterals in start_sensitivity_rows(physics_engine=engine):
+            print("| {} | {:.0f} | {:+.3f} | {} | {:.3f} |".format(
+                location, rate, laterals[0], ", ".join("{:+.3f}".format(v) for v in laterals[1:]),
+                max(laterals) - min(laterals)))
         return
     if "--sensitivity" in args:
         print("| solver iterations | physics Hz | location 2 Teleop at 0.8053 m/s, lateral m |")

@@ -1,0 +1,23 @@
+"""The simulator's calibration checks (simulation.calibration): the parts that are arithmetic, without a run."""
+import math
+
+import pytest
+
+from dynamic_drive.geometry import along_line, lateral_offset
+from dynamic_drive.simulation.calibration import START_SHIFTS, shifted_start
+
+
+@pytest.mark.parametrize("yaw", [0.0, 1.2, -2.9])
+def test_a_shifted_start_is_left_of_its_line_by_the_shift_and_not_along_it(yaw):
+    start = (3.0, -4.0, yaw)
+    x, y, turned = shifted_start(start, 0.001, 1e-4)
+    assert lateral_offset(x, y, start) == pytest.approx(0.001, abs=1e-12)
+    assert along_line(x, y, start) == pytest.approx(0.0, abs=1e-12)
+    assert turned == pytest.approx(yaw + 1e-4, abs=1e-15)
+
+
+def test_the_start_sensitivity_moves_no_start_by_more_than_a_table_could_tell():
+    assert START_SHIFTS[0] == (0.0, 0.0)
+    assert all(abs(left) <= 0.001 and abs(turn) <= 1e-4 and (left, turn) != (0.0, 0.0)
+               for left, turn in START_SHIFTS[1:])
+    assert not any(math.isnan(v) for shift in START_SHIFTS for v in shift)
