@@ -4,7 +4,7 @@ import math
 import pytest
 
 from dynamic_drive.geometry import along_line, lateral_offset
-from dynamic_drive.simulation.calibration import START_SHIFTS, shifted_start
+from dynamic_drive.simulation.calibration import START_SHIFTS, mean_shift, shifted_start
 
 
 @pytest.mark.parametrize("yaw", [0.0, 1.2, -2.9])
@@ -21,3 +21,11 @@ def test_the_start_sensitivity_moves_no_start_by_more_than_a_table_could_tell():
     assert all(abs(left) <= 0.001 and abs(turn) <= 1e-4 and (left, turn) != (0.0, 0.0)
                for left, turn in START_SHIFTS[1:])
     assert not any(math.isnan(v) for shift in START_SHIFTS for v in shift)
+
+
+def test_a_doubled_rate_moves_the_finals_mean_only_beyond_two_standard_errors_of_the_starts_spread():
+    difference, two_se = mean_shift([1.0, 1.2, 0.8, 1.1, 0.9], [1.1, 1.3, 0.9, 1.2, 1.0])
+    assert difference == pytest.approx(0.1) and two_se == pytest.approx(2.0 * math.sqrt(2 * 0.025 / 5))
+    assert abs(difference) <= two_se   # within the spread: the same mean
+    difference, two_se = mean_shift([1.0, 1.01, 0.99], [2.0, 2.01, 1.99])
+    assert abs(difference) > two_se

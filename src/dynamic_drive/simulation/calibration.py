@@ -123,9 +123,10 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
         sim.close()
 
 
-def _lateral_or_nan(location: str, speed: float, rate: float, physics_engine: str) -> float:
+def _lateral_or_nan(location: str, speed: float, rate: float, physics_engine: str,
+                    start_shift: Tuple[float, float] = (0.0, 0.0)) -> float:
     try:
-        return teleop_lateral(location, speed, rate, physics_engine=physics_engine)
+        return teleop_lateral(location, speed, rate, physics_engine=physics_engine, start_shift=start_shift)
     except RuntimeError:   # never got as far as the thesis's final
         return float("nan")
     except ValueError:   # the simulator refuses: the robot sinks at this rate
@@ -250,20 +251,32 @@ def sensitivity_rows(location: str = "location2", speed: float = 0.8053) -> List
 START_SHIFTS = ((0.0, 0.0), (0.001, 0.0), (-0.001, 0.0), (0.0, 1e-4), (0.0, -1e-4))
 
 
-def start_sensitivity_rows(speed: float = 0.8053, physics_engine: str = "bullet"
-                           ) -> List[Tuple[str, float, List[float]]]:
-    """(location, physics rate Hz, the Teleop laterals m from each of START_SHIFTS' starts) of the cell at
-    ``speed`` on locations 2-4, at the world's physics rate: how far a run's final moves for a start no
-    measurement could tell from the table's, beside how far it moves when the rate doubles (convergence_rows)."""
+def start_sensitivity_rows(speed: float = 0.8053, physics_engine: str = "bullet",
+                           rate_factors: Tuple[float, ...] = (1.0, 2.0)) -> List[Tuple[str, float, List[float]]]:
+    """(location, physics rate Hz, the Teleop laterals m from each of START_SHIFTS' starts; NaN: it never got
+    there, inf: the robot sinks at this rate) of the cell at ``speed`` on locations 2-4, at the world's physics
+    rate times each of ``rate_factors``: how far a run's final moves for a start no measurement could tell from
+    the table's, and whether the finals' mean over those starts moves when the rate doubles."""
     from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
     from dynamic_drive.simulation.terrain import load_world
 
     rows = []
     for location in ("location2", "location3", "location4"):
         rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
-        rows.append((location, rate, [teleop_lateral(location, speed, rate, physics_engine=physics_engine,
-                                                     start_shift=shift) for shift in START_SHIFTS]))
+        for factor in rate_factors:
+            rows.append((location, rate * factor, [_lateral_or_nan(location, speed, rate * factor, physics_engine,
+                                                                   shift) for shift in START_SHIFTS]))
     return rows
+
+
+def mean_shift(once: List[float], twice: List[float]) -> Tuple[float, float]:
+    """(difference of the means, twice its standard error) of two samples of finals: the starts' spread decides
+    whether a doubled rate moved the finals' mean (agreement: |difference| <= 2 SE)."""
+    def mean_var(values: List[float]) -> Tuple[float, float]:
+        mean = sum(values) / len(values)
+        return mean, sum((v - mean) ** 2 for v in values) / (len(values) - 1)
+    (m1, v1), (m2, v2) = mean_var(once), mean_var(twice)
+    return m2 - m1, 2.0 * math.sqrt(v1 / len(once) + v2 / len(twice))
 
 
 def main(argv: Optional[List[str]] = None) -> None:
@@ -286,13 +299,26 @@ def main(argv: Optional[List[str]] = None) -> None:
         return
     if "--start-sensitivity" in args:
         shifts = ", ".join("{:+g} m {:+g} rad".format(*shift) for shift in START_SHIFTS[1:])
-        print("| location | physics Hz | Teleop lateral m, 0.8053 m/s, from the table's start | from starts moved "
-              "by {} | spread m |".format(shifts))
+        print("| engine | location | physics Hz | Teleop lateral m, 0.8053 m/s, from the table's start | from starts "
+              "moved by {} | spread m | mean m |".format(shifts))
+        print("|---|---|---|---|---|---|---|")
+        rows = start_sensitivity_rows(physics_engine=engine)
+        for location, rate, laterals in rows:
+            if not all(math.isfinite(v) for v in laterals):
+                print("| {} | {} | {:.0f} | sinks or never there | - | - | - |".format(engine, location, rate))
+                continue
+            print("| {} | {} | {:.0f} | {:+.3f} | {} | {:.3f} | {:+.3f} |".format(
+                engine, location, rate, laterals[0], ", ".join("{:+.3f}".format(v) for v in laterals[1:]),
+                max(laterals) - min(laterals), sum(laterals) / len(laterals)))
+        print("\n| engine | location | mean at twice the rate - mean at the world's, m | 2 SE m | the same mean |")
         print("|---|---|---|---|---|")
-        for location, rate, laterals in start_sensitivity_rows(physics_engine=engine):
-            print("| {} | {:.0f} | {:+.3f} | {} | {:.3f} |".format(
-                location, rate, laterals[0], ", ".join("{:+.3f}".format(v) for v in laterals[1:]),
-                max(laterals) - min(laterals)))
+        for (location, _, at_rate), (_, _, at_twice) in zip(rows[0::2], rows[1::2]):
+            if not all(math.isfinite(v) for v in at_rate + at_twice):
+                print("| {} | {} | - | - | not run: sinks |".format(engine, location))
+                continue
+            difference, two_se = mean_shift(at_rate, at_twice)
+            print("| {} | {} | {:+.3f} | {:.3f} | {} |".format(engine, location, difference, two_se,
+                                                            "yes" if abs(difference) <= two_se else "no"))
         return
     if "--sensitivity" in args:
         print("| solver iterations | physics Hz | location 2 Teleop at 0.8053 m/s, lateral m |")
