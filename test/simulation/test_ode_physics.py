@@ -95,3 +95,21 @@ def test_a_robot_its_contacts_cannot_carry_is_refused_not_sunk(robot, world, loc
     # max_vel (dt kp + kd), which the 875 kg tracked robot exceeds at 1000 Hz, and the Husky at 2000 Hz.
     with pytest.raises(ValueError, match=r"sank .* into the ground at rest"):
         Simulation(SimConfig(world=world, location=location, robot=robot, physics_engine="ode", physics_rate=rate))
+
+
+def run_on_location4(steps=400):
+    sim = Simulation(SimConfig(world="inspection", location="location4", robot="husky", physics_engine="ode"))
+    try:
+        sim.set_cmd_vel(0.8, 0.05)
+        sim.step(steps)
+        return sim.pose()
+    finally:
+        sim.close()
+
+
+def test_a_simulation_is_the_same_whichever_simulations_ran_before_it_in_the_process():
+    # ODE's quick step draws from one process-wide generator: without each world restarting it, a second run
+    # of the same simulation in the same process diverges from the first.
+    first = run_on_location4()
+    second = run_on_location4()
+    assert second == first

@@ -53,6 +53,8 @@ class Mass(ctypes.Structure):
 # name: (result type, argument types)
 _SIGNATURES = {
     "dInitODE": (None, []),
+    "dRandSetSeed": (None, [ctypes.c_ulong]),
+    "dRandGetSeed": (ctypes.c_ulong, []),
     "dWorldCreate": (POINTER, []),
     "dWorldDestroy": (None, [POINTER]),
     "dWorldSetGravity": (None, [POINTER, REAL, REAL, REAL]),

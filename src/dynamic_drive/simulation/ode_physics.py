@@ -35,6 +35,7 @@ from dynamic_drive.simulation.terrain import Terrain, grid_mesh
 
 MAX_CONTACTS = 20          # SDF's <max_contacts>, per colliding pair
 MAX_COLLIDE_RETURNS = 250  # what ODEPhysics asks dCollide for before it keeps the best MAX_CONTACTS
+FRESH_PROCESS_SEED = 0   # ODE's random seed when a process starts (ode/src/misc.cpp)
 GLOBAL_ERP, GLOBAL_CFM = 0.2, 0.0   # SDF's <constraints> defaults
 RAY_MARGIN = 10.0          # m above the terrain's top (below its bottom) at which the ground-finding rays start
 CONTACT_MODE = (api.CONTACT_BOUNCE | api.CONTACT_MU2 | api.CONTACT_SOFT_ERP | api.CONTACT_SOFT_CFM
@@ -88,6 +89,10 @@ class OdeRobot:
                  iterations: int, sor: float, max_vel: float, min_depth: float) -> None:
         self.lib = lib = api.library()
         self.dt = step_size
+        # The quick step reorders its constraints by ODE's one process-wide random generator: each world starts it
+        # where a fresh process does, so that a simulation is the same whichever simulations ran before it in the
+        # process (the campaign's runs, each a process of its own, are unchanged by this).
+        lib.dRandSetSeed(FRESH_PROCESS_SEED)
         self.world = lib.dWorldCreate()
         lib.dWorldSetGravity(self.world, 0.0, 0.0, -GRAVITY)
         lib.dWorldSetERP(self.world, GLOBAL_ERP)
