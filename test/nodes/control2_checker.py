@@ -27,6 +27,7 @@ class Control2Wiring(unittest.TestCase):
         self.yaw0_pub = rospy.Publisher("yaw_initial", Float64, queue_size=1, latch=True)
         self.e_stop_pub = rospy.Publisher("e_stop", Bool, queue_size=1, latch=True)
         self.feeding = threading.Event()
+        self.feed_lock = threading.Lock()   # held while publishing: once stop_feeding returns, nothing more goes out
         self.feeder = threading.Thread(target=self._feed, daemon=True)
         self.feeder.start()
 
@@ -41,9 +42,14 @@ class Control2Wiring(unittest.TestCase):
     def _feed(self):
         rate = rospy.Rate(50)
         while not rospy.is_shutdown():   # the test's IMU stand-in, not a node under test
-            if self.feeding.is_set():
-                self.euler_pub.publish(EulerAngles(yaw=0.0))
+            with self.feed_lock:
+                if self.feeding.is_set():
+                    self.euler_pub.publish(EulerAngles(yaw=0.0))
             rate.sleep()
+
+    def stop_feeding(self):
+        with self.feed_lock:
+            self.feeding.clear()
 
     def wait_for(self, predicate, timeout, what):
         deadline = time.monotonic() + timeout
@@ -65,13 +71,14 @@ class Control2Wiring(unittest.TestCase):
         self.wait_for(lambda: self.last_cmd()[1] == 0.5, 5, "driving at 0.5 m/s")
 
         # The IMU stream stops: a zero Twist within sensor_timeout + one cycle.
-        self.feeding.clear()
+        self.stop_feeding()
         stopped_at = time.monotonic()
         self.wait_for(lambda: self.last_cmd()[1] == 0.0, 2, "zero Twist after the stall")
         with self.lock:
             first_zero = next(t for t, v, _ in self.cmds if t >= stopped_at and v == 0.0)
         self.assertLess(first_zero - stopped_at, 0.2 + 0.02 + 0.1, "zero Twist came too late")
-        self.assertEqual(self.states[-1].stop_reason, "euler_angles_stale")
+        # ~state comes on a connection of its own: its message of that tick may follow the zero Twist
+        self.wait_for(lambda: self.states[-1].stop_reason == "euler_angles_stale", 1, "stop reason euler_angles_stale")
         self.feeding.set()
         self.wait_for(lambda: self.last_cmd()[1] == 0.5, 2, "resume when data returns")
 
