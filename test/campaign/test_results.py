@@ -85,3 +85,21 @@ def test_the_largest_sideways_speed_is_the_largest_one_second_mean():
     # second 1 (k 20..39): -0.1 throughout; second 2 (k 40..59): +-0.3 alternating, mean 0
     assert largest_window_mean(truth) == pytest.approx(0.1)
     assert math.isnan(largest_window_mean([]))
+
+
+def test_a_runs_drive_spans_its_first_move_to_its_finish_and_slip_is_judged_within_it():
+    from dynamic_drive.campaign.results import drive_span, during, slip_error
+
+    start = (0.0, 0.0, 0.0)
+    samples = [(0.1 * k, 0.0, 0.0, 0.0) for k in range(10)] + [(1.0 + 0.1 * k, 0.05 * k, 0.0, 0.0)
+                                                               for k in range(400)]
+    first_move, finish = drive_span(samples, start, 10.0)
+    assert first_move == pytest.approx(1.0 + 0.1 * 1) and finish == pytest.approx(1.0 + 0.1 * 200)
+    assert drive_span(samples, start, 100.0)[1] is None
+    # after the finish the robot tumbles: the estimate overshoots there, and that is not the drive's slip
+    truth = [(0.02 * k, 0.05 if 0.02 * k <= finish else 0.3) for k in range(2000)]
+    estimates = [(t, v if t <= finish else 2.0 * v, True) for t, v in truth]
+    assert slip_error(estimates, truth)[2] == pytest.approx(0.6)
+    share, rms, largest = slip_error(during(estimates, (first_move, finish)), during(truth, (first_move, finish)))
+    assert (share, rms, largest) == (1.0, pytest.approx(0.0, abs=1e-12), pytest.approx(0.05))
+    assert during(truth, (None, None)) == truth

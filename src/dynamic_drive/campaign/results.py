@@ -10,7 +10,7 @@ import math
 import os
 import typing
 from dataclasses import asdict, dataclass, field
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple, TypeVar
 
 from dynamic_drive.campaign.thesis import expected_by_dead_reckoning, expected_by_line_equation
 from dynamic_drive.files import atomic_write
@@ -124,14 +124,31 @@ def largest_window_mean(series: Sequence[Tuple[float, float]], window: float = S
 MOVED = 1e-2   # m off the start pose: the robot has started (the settled start stands still well inside this)
 
 
-def time_to_distance(samples: Sequence[Tuple[float, float, float, float]], start: Line, distance: float) -> float:
-    """Sim s from the first ground-truth sample (t, x, y, yaw) that has moved off the start until the first one
-    at least ``distance`` m along the start line (the run's finish); NaN if it never gets there."""
+Sample = TypeVar("Sample", bound=Tuple[Any, ...])   # a timed sample: its time (s) first
+
+def drive_span(samples: Sequence[Tuple[float, float, float, float]], start: Line, distance: float
+               ) -> Tuple[Optional[float], Optional[float]]:
+    """(sim s of the first ground-truth sample (t, x, y, yaw) that has moved off the start, of the first at least
+    ``distance`` m along the start line: the run's finish), each None if there is none."""
     first_move = next((t for t, x, y, _ in samples if math.hypot(x - start[0], y - start[1]) > MOVED), None)
     arrival = next((t for t, x, y, _ in samples if abs(along_line(x, y, start)) >= distance), None)
+    return first_move, arrival
+
+
+def time_to_distance(samples: Sequence[Tuple[float, float, float, float]], start: Line, distance: float) -> float:
+    """Sim s from the first ground-truth sample that has moved off the start until the run's finish
+    (:func:`drive_span`); NaN if it never gets there."""
+    first_move, arrival = drive_span(samples, start, distance)
     if first_move is None or arrival is None:
         return float("nan")
     return arrival - first_move
+
+
+def during(series: Sequence[Sample], span: Tuple[Optional[float], Optional[float]]) -> List[Sample]:
+    """The samples (t s first) of ``series`` within ``span`` (:func:`drive_span`; None: open at that end)."""
+    begin, end = span
+    return [sample for sample in series
+            if (begin is None or sample[0] >= begin) and (end is None or sample[0] <= end)]
 
 
 def finite_mean(values: Sequence[float]) -> Optional[float]:

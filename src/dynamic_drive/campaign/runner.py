@@ -14,7 +14,15 @@ from typing import Dict, Iterator, List, Optional, TextIO, Tuple
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, POSE_SOURCES, RunSpec
-from dynamic_drive.campaign.results import RunSummary, largest_window_mean, slip_error, summarise, time_to_distance
+from dynamic_drive.campaign.results import (
+    RunSummary,
+    drive_span,
+    during,
+    largest_window_mean,
+    slip_error,
+    summarise,
+    time_to_distance,
+)
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.control.states import DISTANCE_REACHED
 from dynamic_drive.geometry import Line, yaw_from_quaternion
@@ -199,7 +207,11 @@ class Runner:
             summarise(summary, samples, start)
             summary.finish_s = time_to_distance(samples, start, spec.distance)
             if spec.pose_source:
-                estimates, truth = read_slip(bag)
+                # Over the drive, from the first move to the finish: past it, the simulator's end_settle lets the
+                # robot roll on where no drive is (at location 4, tipping into the dip past the line's end).
+                span = drive_span(samples, start, spec.distance)
+                estimated, true = read_slip(bag)
+                estimates, truth = during(estimated, span), during(true, span)
                 summary.slip_valid_share, summary.slip_rms_error, summary.slip_max = slip_error(estimates, truth)
                 summary.true_slip_max = largest_window_mean(truth)
             # Short of its distance is a failed run (the sim-time cap ended it), unless control2 ended its drive
