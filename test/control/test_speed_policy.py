@@ -66,6 +66,18 @@ def test_a_shaking_attitude_is_rough_ground():
     assert law.roughness() == pytest.approx(0.02)
 
 
+def test_the_same_instant_again_is_no_change_and_a_clock_gone_back_starts_the_window_anew():
+    law = TerrainSpeed(TERRAIN)
+    law.on_attitude(0.0, 0.0, 0.0)
+    for _ in range(30):   # a simulator holding its start republishes the t = 0 reading: nothing new
+        law.on_attitude(0.0, 0.0, 0.0)
+    law.on_attitude(0.02, 0.0, 0.02)
+    assert law.roughness() == pytest.approx(0.02)   # one change of 0.02 rad, not diluted by the repeats
+    law.on_attitude(0.5, 0.5, 0.01)   # the clock went back: no change measured across the jump
+    law.on_attitude(0.5, 0.5, 0.03)
+    assert law.roughness() == 0.0
+
+
 def test_the_speed_changes_no_faster_than_speed_accel():
     law = TerrainSpeed(SpeedPolicyConfig(speed_policy="terrain", min_speed=0.2, roll_full=0.3, speed_accel=0.5))
     assert law.speed(1.0, 0.0, 0.0, 0.0, 0.02) == 1.0

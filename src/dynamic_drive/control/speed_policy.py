@@ -94,6 +94,7 @@ class TerrainSpeed:
         self._bands = tuple((start, full - start) for start, full in bands)   # in MEASURES' order
         self._changes: Deque[Tuple[float, float]] = deque()   # (t, squared change of roll and pitch)
         self._last: Optional[Tuple[float, float]] = None
+        self._last_time: Optional[float] = None   # s, the last orientation's
         self._commanded: Optional[float] = None   # m/s, the last speed given
 
     def reset(self) -> None:
@@ -109,9 +110,17 @@ class TerrainSpeed:
 
     def on_attitude(self, roll: float, pitch: float, now: float) -> None:
         """An orientation (rad) at ``now`` (s); non-finite ones are ignored (and all under the constant policy,
-        which has no use for the roughness)."""
+        which has no use for the roughness), and so is one at the instant of the last: the same message again (a
+        simulator holding its start republishes it) is no change of the ground's. The clock going back starts
+        the window anew."""
         if self.config.speed_policy == "constant" or not (math.isfinite(roll) and math.isfinite(pitch)):
             return
+        if self._last_time is not None and now <= self._last_time:
+            if now == self._last_time:
+                return
+            self._changes.clear()
+            self._last = None
+        self._last_time = now
         if self._last is not None:
             d_roll, d_pitch = roll - self._last[0], pitch - self._last[1]
             self._changes.append((now, d_roll * d_roll + d_pitch * d_pitch))
