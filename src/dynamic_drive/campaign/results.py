@@ -126,6 +126,7 @@ MOVED = 1e-2   # m off the start pose: the robot has started (the settled start 
 
 Sample = TypeVar("Sample", bound=Tuple[Any, ...])   # a timed sample: its time (s) first
 
+
 def drive_span(samples: Sequence[Tuple[float, float, float, float]], start: Line, distance: float
                ) -> Tuple[Optional[float], Optional[float]]:
     """(sim s of the first ground-truth sample (t, x, y, yaw) that has moved off the start, of the first at least

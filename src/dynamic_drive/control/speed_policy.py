@@ -115,9 +115,9 @@ class TerrainSpeed:
         the window anew."""
         if self.config.speed_policy == "constant" or not (math.isfinite(roll) and math.isfinite(pitch)):
             return
-        if self._last_time is not None and now <= self._last_time:
-            if now == self._last_time:
-                return
+        if now == self._last_time:
+            return
+        if self._last_time is not None and now < self._last_time:
             self._changes.clear()
             self._last = None
         self._last_time = now

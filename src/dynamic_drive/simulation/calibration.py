@@ -270,13 +270,15 @@ def start_sensitivity_rows(speed: float = 0.8053, physics_engine: str = "bullet"
 
 
 def mean_shift(once: List[float], twice: List[float]) -> Tuple[float, float]:
-    """(difference of the means, twice its standard error) of two samples of finals: the starts' spread decides
-    whether a doubled rate moved the finals' mean (agreement: |difference| <= 2 SE)."""
-    def mean_var(values: List[float]) -> Tuple[float, float]:
-        mean = sum(values) / len(values)
-        return mean, sum((v - mean) ** 2 for v in values) / (len(values) - 1)
-    (m1, v1), (m2, v2) = mean_var(once), mean_var(twice)
-    return m2 - m1, 2.0 * math.sqrt(v1 / len(once) + v2 / len(twice))
+    """(difference of the means, twice its standard error) of two samples of finals (each of at least two, all
+    finite): the starts' spread decides whether a doubled rate moved the finals' mean (agreement: |difference|
+    <= 2 SE). Mean and sd as the Monte Carlo campaign takes them (campaign.montecarlo.estimate)."""
+    from dynamic_drive.campaign.montecarlo import estimate
+
+    first, second = estimate(once), estimate(twice)
+    assert first is not None and second is not None
+    return (second.mean - first.mean,
+            2.0 * math.sqrt(first.sd ** 2 / first.n + second.sd ** 2 / second.n))
 
 
 def main(argv: Optional[List[str]] = None) -> None:

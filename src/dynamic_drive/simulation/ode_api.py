@@ -54,7 +54,6 @@ class Mass(ctypes.Structure):
 _SIGNATURES = {
     "dInitODE": (None, []),
     "dRandSetSeed": (None, [ctypes.c_ulong]),
-    "dRandGetSeed": (ctypes.c_ulong, []),
     "dWorldCreate": (POINTER, []),
     "dWorldDestroy": (None, [POINTER]),
     "dWorldSetGravity": (None, [POINTER, REAL, REAL, REAL]),
