@@ -10,7 +10,7 @@ help:
 	@echo "make test   - lint + the whole test suite (pytest core tests and the rostest .test files)"
 	@echo "make setup  - apt packages, venv and catkin workspace (idempotent; done by demo and test)"
 	@echo "make lint   - vermin (Python 3.8), ruff, mypy (src/), catkin_lint"
-	@echo "make bench  - benchmarks incl. one timed --full campaign (11-15 min here), writes bench/results.json"
+	@echo "make bench  - benchmarks incl. one timed --full campaign, writes bench/results.json (its machine.bench_wall_s: how long)"
 	@echo "make soak   - the benchmarks with 60 s load windows (euler_angles at 1 kHz for 60 s)"
 
 setup:

@@ -19,10 +19,14 @@ from std_msgs.msg import Float64
 
 from dynamic_drive.msg import EulerAngles
 
+LOAD_START, LOAD_END = "LOAD_START", "LOAD_END"   # stdout lines around the load: bench/run.py's CPU window
+
 
 def paced(rate, seconds, body):
-    """Call body(k) at `rate` Hz for `seconds` (sleep-paced on the wall clock; this is the load generator)."""
+    """Call body(k) at `rate` Hz for `seconds` (sleep-paced on the wall clock; this is the load generator),
+    between a LOAD_START and a LOAD_END line on stdout."""
     period = 1.0 / rate
+    print(LOAD_START, flush=True)
     start = time.perf_counter()
     k = 0
     while k < rate * seconds and not rospy.is_shutdown():
@@ -31,6 +35,7 @@ def paced(rate, seconds, body):
         delay = start + k * period - time.perf_counter()
         if delay > 0:
             time.sleep(delay)
+    print(LOAD_END, flush=True)
     return k
 
 

@@ -19,9 +19,12 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import timeit
-from typing import Callable, Dict, List, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
+
+from ros_probe import LOAD_END, LOAD_START  # bench/, this script's folder
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES
@@ -145,9 +148,13 @@ def node_pid(parent: subprocess.Popen, name: str) -> int:
 
 
 def cpu_seconds(pid: int) -> float:
-    with open("/proc/{}/stat".format(pid)) as handle:
-        fields = handle.read().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    """Time on a CPU (s) so far of the threads that process ``pid`` has now, from their schedstat (nanoseconds;
+    /proc/PID/stat's utime and stime are counted in scheduler ticks). A window must not span a thread's end."""
+    total_ns = 0
+    for task in os.listdir("/proc/{}/task".format(pid)):
+        with contextlib.suppress(OSError), open("/proc/{}/task/{}/schedstat".format(pid, task)) as handle:
+            total_ns += int(handle.read().split()[0])
+    return total_ns * 1e-9
 
 
 def peak_rss_mb(pid: int) -> float:
@@ -158,22 +165,43 @@ def peak_rss_mb(pid: int) -> float:
     return float("nan")
 
 
-def probe(master: Master, *args: str) -> dict:
-    out = subprocess.run([sys.executable, os.path.join(HERE, "ros_probe.py"), *args], env=master.env,
-                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, timeout=600)
-    return json.loads(out.stdout.strip().splitlines()[-1])
+def probe(master: Master, *args: str, pid: Optional[int] = None) -> Tuple[dict, float]:
+    """Run bench/ros_probe.py: (its JSON result, the CPU per cent of one core that process ``pid`` used while
+    the probe's load ran, between its LOAD_START and LOAD_END lines; nan without ``pid``). The probe's
+    connection and warm-up are outside that window: they are start-up, not the node at its rate."""
+    proc = subprocess.Popen([sys.executable, os.path.join(HERE, "ros_probe.py"), *args], env=master.env,
+                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    timer = threading.Timer(600.0, proc.kill)
+    timer.start()
+    start: Optional[Tuple[float, float]] = None
+    cpu, last = float("nan"), ""
+    try:
+        assert proc.stdout is not None
+        for line in proc.stdout:
+            line = line.strip()
+            if pid is not None and line == LOAD_START and start is None:
+                start = (cpu_seconds(pid), time.perf_counter())
+            elif pid is not None and line == LOAD_END and start is not None:
+                cpu = (cpu_seconds(pid) - start[0]) / (time.perf_counter() - start[1]) * 100.0
+            elif line:
+                last = line
+        proc.wait()
+    finally:
+        timer.cancel()
+    if proc.returncode != 0:
+        raise RuntimeError("ros_probe.py {} exited {}".format(" ".join(args), proc.returncode))
+    return json.loads(last), cpu
 
 
 def measure_node(node_args: List[str], probe_args: List[str]) -> Tuple[dict, float, float]:
-    """Start one node on a master of its own, run the probe against it: (probe result, CPU %, peak RSS MB)."""
+    """Start one node on a master of its own, run the probe against it: (probe result, CPU % over the probe's
+    load window, peak RSS MB)."""
     master = Master()
     try:
         node = master.node(*node_args)
         pid = node_pid(node, node_args[0])
         time.sleep(2.0)
-        cpu0, t0 = cpu_seconds(pid), time.time()
-        result = probe(master, *probe_args)
-        cpu = (cpu_seconds(pid) - cpu0) / (time.time() - t0) * 100.0
+        result, cpu = probe(master, *probe_args, pid=pid)
         rss = peak_rss_mb(pid)
         node.terminate()
         return result, cpu, rss
@@ -206,6 +234,16 @@ def bench_stall(seconds: float) -> Dict[str, float]:
     delays = [v * 1000.0 for v in result["zero_after_s"]]
     return {"p50_ms": percentile(delays, 50), "max_ms": max(delays), "stalls": float(result["cycles"]),
             "stopped": float(len(delays))}
+
+
+def python_loop_s() -> float:
+    """Seconds this machine's Python takes for a fixed loop (ten million additions; best of three): a scale for
+    comparing figures measured on different machines, or on one VM whose host was busier one day than another."""
+    def loop() -> None:
+        total = 0
+        for value in range(10_000_000):
+            total += value
+    return min(timeit.repeat(loop, number=1, repeat=3))
 
 
 def bench_core() -> Dict[str, float]:
@@ -371,6 +409,7 @@ def main() -> None:
             write_atomically(DOCUMENT, document(json.load(handle)))
         return
     load_before = os.getloadavg()
+    loop_before = python_loop_s()
     ticks_started = cpu_ticks()
     started = time.time()
     results: Dict[str, object] = {}
@@ -436,6 +475,7 @@ def main() -> None:
     results["machine"] = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
                           "python": platform.python_version(), "platform": platform.platform(),
                           "load_before": load_before, "load_after": os.getloadavg(), "steal_percent": steal,
+                          "python_loop_s": {"before": loop_before, "after": python_loop_s()},
                           "repeats": args.repeats, "window_s": args.seconds, "bench_wall_s": time.time() - started,
                           "warm_up": "1 s before each ROS window and 2000 calls before core timings, not counted"}
     results["machine"]["commit"] = subprocess.run(["git", "-C", HERE, "describe", "--always", "--dirty"],
@@ -460,8 +500,10 @@ def document(results: Dict[str, object]) -> str:
              "`make bench` measures anew on the machine it runs on and rewrites both (one `--full` campaign "
              "included, most of its time; `python bench/run.py --no-campaign` skips that). Each figure is the "
              "median of {} runs (min..max); {}. Latencies go through ROS on localhost, each node in its own "
-             "process on its own master; CPU is per cent of one core, from /proc. `make soak` runs the same "
-             "harness with 60 s load windows, without the campaign.".format(machine["repeats"], machine["warm_up"]),
+             "process on its own master; CPU is per cent of one core: the node's threads' time on a CPU "
+             "(/proc/PID/task/*/schedstat) over the probe's load window, its connection and warm-up left out. "
+             "`make soak` runs the same harness with 60 s load windows, without the campaign.".format(
+                 machine["repeats"], machine["warm_up"]),
              "", render(results), "", verdicts(results), "",
              "Measured at commit `{}`.".format(machine.get("commit", "unknown")), "", "| key | what it measures |",
              "|---|---|"]
@@ -508,6 +550,9 @@ def render(results: Dict[str, object]) -> str:
                  "{}.".format(m["cores"], m["python"], m["platform"], m["date"], m["load_before"][0],
                               ", ".join("{} {:.0f} %".format(k.replace("_", " "), v)
                                         for k, v in m["steal_percent"].items())))
+    if "python_loop_s" in m:   # results measured before this scale was
+        lines[-1] += (" Ten million Python additions took {before:.2f} s before the bench and {after:.2f} s after "
+                      "(the machine's speed: `machine.python_loop_s`).".format(**m["python_loop_s"]))
     return "\n".join(lines)
 
 

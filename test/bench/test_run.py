@@ -1,6 +1,7 @@
 """The benchmark harness (bench/run.py): docs/benchmarks.md is what bench/results.json says."""
 import json
 import os
+import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -31,3 +32,26 @@ def test_each_target_is_judged_on_its_statistic():
     assert "`control2_cpu_percent` at most 3 (every run) | 3.1 | NOT met |" in text   # its worst run
     assert "`replay_offline_x_realtime` at least 1000 (every run) | 1e+03 | met |" in text
     assert "`campaign_full_wall_s` at most 600 | not measured | - |" in text
+
+
+def test_node_cpu_is_taken_over_the_probe_load_window_only(tmp_path, monkeypatch):
+    """A node busy only after the probe's LOAD_END (as one can be while a probe connects or warms up) measures
+    idle; one busy inside the window measures busy."""
+    flag = tmp_path / "busy"
+    node = subprocess.Popen([sys.executable, "-c", "import os, time\nwhile True:\n    if os.path.exists({!r}):\n"
+                             "        sum(range(10000))\n    else:\n        time.sleep(0.005)\n".format(str(flag))])
+    try:
+        for busy_inside, low, high in ((False, 0.0, 20.0), (True, 30.0, 110.0)):
+            (tmp_path / "ros_probe.py").write_text(
+                "import pathlib, time\nflag = pathlib.Path({!r})\n{}print('LOAD_START', flush=True)\n"
+                "time.sleep(0.6)\nprint('LOAD_END', flush=True)\n{}time.sleep(0.6)\nflag.unlink(missing_ok=True)\n"
+                "print('{{\"ok\": 1}}')\n".format(str(flag), "flag.touch()\n" if busy_inside else "",
+                                                   "flag.unlink(missing_ok=True)\n" if busy_inside else
+                                                   "flag.touch()\n"))
+            monkeypatch.setattr(run, "HERE", str(tmp_path))
+            result, cpu = run.probe(type("M", (), {"env": dict(os.environ)})(), pid=node.pid)
+            assert result == {"ok": 1}
+            assert low <= cpu <= high, (busy_inside, cpu)
+    finally:
+        node.kill()
+        node.wait()
