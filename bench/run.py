@@ -43,7 +43,10 @@ TARGETS: Dict[str, Tuple[str, float, str]] = {
 }
 KEYS = {
     "euler_core_us_per_msg": "the orientation core alone, per IMU message (pure Python, no ROS)",
-    "control_core_us_per_tick": "the control core alone, per tick of line mode",
+    "control_core_us_per_tick": "the control core alone, per tick of line mode, ticks back to back",
+    "control_core_us_per_tick_at_50hz": "the same tick's CPU time when made every 20 ms with the thread asleep "
+                                        "between, as control2's timer makes it (median of 300): the gap to the "
+                                        "back-to-back figure is what the sleeps cost each tick's start",
     "euler_latency_ms_p50": "IMU message published (stamp = send time) -> its `euler_angles` received, through "
                             "ROS on localhost, at 100 Hz and 1 kHz input",
     "euler_latency_ms_p99": "the same, 99th percentile",
@@ -270,7 +273,20 @@ def bench_core() -> Dict[str, float]:
 
     timeit.timeit(imu, number=2000)   # warm-up, not counted
     return {"euler_core_us": min(timeit.repeat(imu, number=20000, repeat=5)) / 20000 * 1e6,
-            "control_core_us": min(timeit.repeat(tick, number=20000, repeat=5)) / 20000 * 1e6}
+            "control_core_us": min(timeit.repeat(tick, number=20000, repeat=5)) / 20000 * 1e6,
+            "control_core_us_at_50hz": paced_cpu_us(tick, 0.02, 300)}
+
+
+def paced_cpu_us(call: Callable[[], None], period: float, calls: int) -> float:
+    """Median CPU time (us, this thread's) of one ``call`` made every ``period`` s, the thread asleep between:
+    as a node's timer runs it, each call starting with the caches and predictors that the sleep left it."""
+    times = []
+    for _ in range(calls):
+        time.sleep(period)
+        start = time.thread_time_ns()
+        call()
+        times.append((time.thread_time_ns() - start) * 1e-3)
+    return statistics.median(times)
 
 
 def bench_physics(seconds: float) -> float:
@@ -443,6 +459,7 @@ def main() -> None:
     replay_command = summary([r["command_wall_s"] for r in replays])
     results.update({
         "euler_core_us_per_msg": core["euler_core_us"], "control_core_us_per_tick": core["control_core_us"],
+        "control_core_us_per_tick_at_50hz": core["control_core_us_at_50hz"],
         "euler_latency_ms_p50": {"100hz": e100["p50_ms"], "1khz": e1k["p50_ms"]},
         "euler_latency_ms_p99": {"100hz": e100["p99_ms"], "1khz": e1k["p99_ms"]},
         "euler_messages_1khz": {"sent": e1k["sent"], "received": e1k["received"]},
