@@ -58,6 +58,9 @@ KEYS = {
     "control_latency_ms_p50": "the same, median",
     "control_period_ms": "control2's `cmd_vel` period at `~rate` 50",
     "control2_cpu_percent": "control2's CPU at 50 Hz",
+    "rospy_floor_cpu_percent": "the same probe against `bench/rospy_floor.py`: control2's subscriptions with "
+                               "callbacks that return at once and a Twist published by a 50 Hz `rospy.Timer`, "
+                               "nothing else (what rospy alone costs for that wiring here)",
     "control2_200hz": "deviation of the `cmd_vel` inter-arrival time from the 5 ms period at `~rate` 200, and CPU",
     "stall_zero_twist_ms": "last `euler_angles` message -> first zero Twist, `~sensor_timeout` 0.2 s",
     "sim_rtf_physics_only": "the simulator's physics alone on the inspection world (no ROS), x real time",
@@ -126,8 +129,12 @@ class Master:
         raise RuntimeError("roscore did not start")
 
     def node(self, *args: str) -> subprocess.Popen:
-        return subprocess.Popen(["rosrun", "dynamic_drive", *args], env=self.env, stdout=subprocess.DEVNULL,
-                                stderr=subprocess.DEVNULL, start_new_session=True)
+        """``rosrun dynamic_drive ARGS`` on this master."""
+        return self.process("rosrun", "dynamic_drive", *args)
+
+    def process(self, *command: str) -> subprocess.Popen:
+        return subprocess.Popen(list(command), env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
 
     def close(self) -> None:
         os.killpg(self.proc.pid, 2)
@@ -196,12 +203,14 @@ def probe(master: Master, *args: str, pid: Optional[int] = None) -> Tuple[dict, 
     return json.loads(last), cpu
 
 
-def measure_node(node_args: List[str], probe_args: List[str]) -> Tuple[dict, float, float]:
-    """Start one node on a master of its own, run the probe against it: (probe result, CPU % over the probe's
-    load window, peak RSS MB)."""
+def measure_node(node_args: List[str], probe_args: List[str], command: Optional[List[str]] = None
+                 ) -> Tuple[dict, float, float]:
+    """Start one node (``rosrun dynamic_drive NODE_ARGS``, or ``command`` running a script named node_args[0]) on
+    a master of its own, run the probe against it: (probe result, CPU % over the probe's load window, peak RSS
+    MB)."""
     master = Master()
     try:
-        node = master.node(*node_args)
+        node = master.process(*command) if command else master.node(*node_args)
         pid = node_pid(node, node_args[0])
         time.sleep(2.0)
         result, cpu = probe(master, *probe_args, pid=pid)
@@ -210,6 +219,15 @@ def measure_node(node_args: List[str], probe_args: List[str]) -> Tuple[dict, flo
         return result, cpu, rss
     finally:
         master.close()
+
+
+def bench_rospy_floor(rate: float, seconds: float) -> Dict[str, float]:
+    """bench/rospy_floor.py under control2's probe: what rospy costs for control2's wiring with callbacks that
+    do nothing, the part of control2_cpu_percent that no change of ours can remove."""
+    script = os.path.join(HERE, "rospy_floor.py")
+    _, cpu, _ = measure_node([os.path.basename(script)], ["control", str(rate), str(seconds)],
+                             [sys.executable, script, "_rate:={}".format(rate)])
+    return {"cpu_percent": cpu}
 
 
 def bench_euler(rate: float, seconds: float) -> Dict[str, float]:
@@ -437,6 +455,7 @@ def main() -> None:
     print("control2 at 50 Hz and 200 Hz ...", flush=True)
     c50 = repeat(lambda: bench_control(50.0, args.seconds), args.repeats)
     c200 = repeat(lambda: bench_control(200.0, args.seconds), args.repeats)
+    floor = repeat(lambda: bench_rospy_floor(50.0, args.seconds), args.repeats)
     print("stalled sensor ...", flush=True)
     stalls = repeat(lambda: bench_stall(max(9.0, args.seconds)), args.repeats)
     print("simulator ...", flush=True)
@@ -466,6 +485,7 @@ def main() -> None:
         "euler_cpu_percent_1khz": e1k["cpu_percent"], "euler_cpu_percent_100hz": e100["cpu_percent"],
         "control_latency_ms_p99": c50["reaction_p99_ms"], "control_latency_ms_p50": c50["reaction_p50_ms"],
         "control_period_ms": c50["period_ms"], "control2_cpu_percent": c50["cpu_percent"],
+        "rospy_floor_cpu_percent": floor["cpu_percent"],
         "control2_200hz": {"jitter_p50_ms": c200["jitter_p50_ms"], "jitter_p99_ms": c200["jitter_p99_ms"],
                            "cpu_percent": c200["cpu_percent"]},
         "stall_zero_twist_ms": {"p50": stalls["p50_ms"], "max": stalls["max_ms"], "stalls": stalls["stalls"],
