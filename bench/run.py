@@ -209,15 +209,16 @@ def measure_node(node_args: List[str], probe_args: List[str], command: Optional[
     a master of its own, run the probe against it: (probe result, CPU % over the probe's load window, peak RSS
     MB)."""
     master = Master()
+    node = None
     try:
         node = master.process(*command) if command else master.node(*node_args)
         pid = node_pid(node, node_args[0])
         time.sleep(2.0)
         result, cpu = probe(master, *probe_args, pid=pid)
-        rss = peak_rss_mb(pid)
-        node.terminate()
-        return result, cpu, rss
-    finally:
+        return result, cpu, peak_rss_mb(pid)
+    finally:   # the node too when the probe fails: in a session of its own, nothing else would end it
+        if node is not None:
+            node.terminate()
         master.close()
 
 
