@@ -119,7 +119,14 @@ class HuskyProfile(unittest.TestCase):
         self.wait_sim(1.5)   # stop_hold (0.5 s) and the base's deceleration
         after_hold = [c for c in self.control_since(end) if c[0] > end + 0.5 + 2 * PERIOD]
         self.assertEqual(after_hold, [], "control2 kept publishing after stop_hold")
-        self.assertTrue(all(c[1] == 0.0 and c[2] == 0.0 for c in self.control_since(end)))
+        # Once the stop's zero Twist is out, nothing but zeros. Judged in publication order (one connection
+        # delivers in order), not by when each arrived: the drive's last command can reach this checker after
+        # the action's result, which comes on a connection of its own.
+        ending = self.control_since(end - 1.0)
+        first_zero = next((i for i, c in enumerate(ending) if c[1] == 0.0 and c[2] == 0.0), None)
+        self.assertIsNotNone(first_zero, "no zero Twist at the end of the drive")
+        self.assertTrue(all(c[1] == 0.0 and c[2] == 0.0 for c in ending[first_zero:]),
+                        "a command after the stop's zero Twist")
 
     def test_5_a_cancel_stops_within_two_control_periods(self):
         self.client.send_goal(DriveStraightGoal(distance=30.0, speed=0.4))
