@@ -20,6 +20,11 @@ from dynamic_drive.msg import DriveStraightAction, DriveStraightGoal, EulerAngle
 PERIOD = 1.0 / 50.0   # control2's ~rate
 
 
+def is_zero(command):
+    """A recorded (time, linear, angular) command is a zero Twist."""
+    return command[1] == 0.0 and command[2] == 0.0
+
+
 class HuskyProfile(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -123,9 +128,9 @@ class HuskyProfile(unittest.TestCase):
         # delivers in order), not by when each arrived: the drive's last command can reach this checker after
         # the action's result, which comes on a connection of its own.
         ending = self.control_since(end - 1.0)
-        first_zero = next((i for i, c in enumerate(ending) if c[1] == 0.0 and c[2] == 0.0), None)
+        first_zero = next((i for i, c in enumerate(ending) if is_zero(c)), None)
         self.assertIsNotNone(first_zero, "no zero Twist at the end of the drive")
-        self.assertTrue(all(c[1] == 0.0 and c[2] == 0.0 for c in ending[first_zero:]),
+        self.assertTrue(all(is_zero(c) for c in ending[first_zero:]),
                         "a command after the stop's zero Twist")
 
     def test_5_a_cancel_stops_within_two_control_periods(self):
@@ -139,7 +144,7 @@ class HuskyProfile(unittest.TestCase):
         self.assertTrue(self.client.wait_for_result(rospy.Duration(10.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
         self.wait_sim(0.2)
-        zeros = [c for c in self.control_since(cancelled) if c[1] == 0.0 and c[2] == 0.0]
+        zeros = [c for c in self.control_since(cancelled) if is_zero(c)]
         self.assertTrue(zeros, "no zero Twist after the cancel")
         self.assertLess(zeros[0][0] - cancelled, 2 * PERIOD + 1e-6)
         self.wait_sim(1.0)
