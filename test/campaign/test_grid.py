@@ -81,3 +81,29 @@ def test_the_policy_campaign_runs_line_mode_on_rtk_with_each_speed_policy_and_pa
     poses = {r.name for r in grid("poses", "", 0)}
     assert {r.name for r in runs if r.speed_policy == "constant"} <= poses
     assert next(r for r in grid("quick", "", 0) if r.driver == "teleop").speed_policy == ""
+
+
+def test_location2_thesis_runs_end_before_the_farm_gate_the_thesis_stopped_at():
+    """The thesis's location 2 runs ended 0.9-1.3 m short of the posts of a farm gate across their line. A run
+    that drives on past its reading into a post stalls until its sim-time cap and is failed (it happened to the
+    1.5692 m/s Code cell with a 1 m margin)."""
+    import math
+
+    import numpy as np
+
+    from dynamic_drive.simulation.robots import ROBOTS
+    from dynamic_drive.simulation.terrain import load_world
+
+    runs = [r for r in grid("thesis", "", 0) if r.location == "location2"]
+    vertices = load_world(runs[0].world).mesh.vertices
+    for run in runs:
+        x, y, yaw = run.start
+        along = (vertices[:, 0] - x) * math.cos(yaw) + (vertices[:, 1] - y) * math.sin(yaw)
+        lateral = (vertices[:, 1] - y) * math.cos(yaw) - (vertices[:, 0] - x) * math.sin(yaw)
+        # posts: mesh points standing more than 0.3 m above every point within 0.3 m of them, ahead and within
+        # 2 m of the line (no run here ends further off it)
+        posts = [along[i] for i in np.flatnonzero((along > 0.0) & (abs(lateral) < 2.0))
+                 if vertices[i, 2] - vertices[np.hypot(*(vertices[:, :2] - vertices[i, :2]).T) < 0.3, 2].min() > 0.3]
+        robot = ROBOTS[run.robot]
+        front = robot.chassis_offset_x + robot.chassis_size[0] / 2.0
+        assert posts and run.distance + front < min(posts), (run.name, run.distance, min(posts))

@@ -38,7 +38,10 @@ DEFAULT_SPEED_POLICY, TERRAIN_POLICY = SPEED_POLICIES
 SWEEP_GAINS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7)        # thesis Fig 5.4
 SWEEP_DEADBANDS = tuple(10.0 ** -exponent for exponent in range(2, 10))   # thesis Fig 5.5: 1e-2 .. 1e-9
 SWEEP_MODES = ("listing", "thesis")   # the sweeps run what Annex B did, and our reading of chapter 4
-THESIS_READ_MARGIN = 1.0   # m a thesis-grid run drives past the thesis's final along its start line
+# m a thesis-grid run drives past the thesis's final along its start line (the simulator's end_settle follows):
+# enough for its reading there to lie between samples of the drive (25 Hz, at most 1 m/s: 4 cm apart), and
+# short of the farm gate at location 2, which the thesis's runs stopped in front of (test_grid).
+THESIS_READ_MARGIN = 0.25
 QUICK_SPEEDS = {"location1": 0.25, "location2": 1.0718, "location3": 1.0718, "location4": 1.0718}
 
 

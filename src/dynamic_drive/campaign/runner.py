@@ -120,8 +120,8 @@ class Runner:
     def launch_args(self, spec: RunSpec, bag: str, trajectory: str, sim_duration: float) -> List[str]:
         """sim.launch's NAME:=VALUE args for a run."""
         # A cell of the thesis's grid is driven until the simulator ends it where the thesis's operator stopped
-        # by hand (1 m past its final, along the start line); elsewhere control2 stops at `distance` on its own
-        # odometry (a path length: a zig-zag covers it before the robot is as far along).
+        # by hand (grid.THESIS_READ_MARGIN past its final, along the start line); elsewhere control2 stops at
+        # `distance` on its own odometry (a path length: a zig-zag covers it before the robot is as far along).
         control_distance = 0.0 if spec.start is not None else spec.distance
         args = ["world:=" + spec.world, "location:=" + spec.location, "robot:=" + spec.robot,
                 "mode:=" + spec.driver, "speed:={:.6f}".format(spec.speed), "seed:={}".format(spec.seed),
