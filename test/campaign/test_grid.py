@@ -100,8 +100,8 @@ def test_location2_thesis_runs_end_before_the_farm_gate_the_thesis_stopped_at():
         x, y, yaw = run.start
         along = (vertices[:, 0] - x) * math.cos(yaw) + (vertices[:, 1] - y) * math.sin(yaw)
         lateral = (vertices[:, 1] - y) * math.cos(yaw) - (vertices[:, 0] - x) * math.sin(yaw)
-        # posts: mesh points standing more than 0.3 m above every point within 0.3 m of them, ahead and within
-        # 2 m of the line (no run here ends further off it)
+        # the gate's posts: mesh points standing more than 0.3 m above every point within 0.3 m of them, ahead
+        # and within 2 m of the line (the controlled runs' corridor; a post stands 0.75 m either side of it)
         posts = [along[i] for i in np.flatnonzero((along > 0.0) & (abs(lateral) < 2.0))
                  if vertices[i, 2] - vertices[np.hypot(*(vertices[:, :2] - vertices[i, :2]).T) < 0.3, 2].min() > 0.3]
         robot = ROBOTS[run.robot]
