@@ -85,3 +85,35 @@ def test_the_docs_monte_carlo_intervals_are_the_committed_runs():
             assert json.load(handle)["physics_engine"] == engine
         table = "\n".join(_intervals_markdown(load_summary(os.path.join(docs, name)))).strip()
         assert table and table in text, "docs/validation.md's intervals are not docs/{}'s".format(name)
+
+
+def test_the_readme_agreement_counts_are_the_committed_campaigns():
+    """README's one-line verdict against the thesis: the criterion's counts per column and engine, and the
+    Monte Carlo's cells inside our interval, as docs/validation.md's committed campaigns give them."""
+    import re
+
+    from dynamic_drive.campaign.validation import CODE, TELEOP_COLUMN, _intervals_markdown, agreements, validation_rows
+
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    docs = os.path.join(root, "docs")
+
+    def counts(folder, column):
+        rows = [a for a in agreements(validation_rows(load_summary(os.path.join(docs, folder)))) if a.column == column]
+        return sum(a.agrees for a in rows), len(rows)
+
+    def inside(folder):
+        line = next(t for t in _intervals_markdown(load_summary(os.path.join(docs, folder))) if "inside at" in t)
+        return tuple(int(n) for n in re.search(r"inside at (\d+) of (\d+)", line).groups())
+
+    with open(os.path.join(root, "README.md")) as handle:
+        readme = " ".join(handle.read().split())
+    said = re.search(r"the listing Code agrees at (\d+) of (\d+) (?:judged )?slope locations on Bullet, (\d+) of "
+                     r"(\d+) (?:judged )?on ODE; Teleop at (\d+) of (\d+) on each; over 20 seeds the thesis's "
+                     r"Teleop lateral is inside our 95 % interval at (\d+) of (\d+) cells on Bullet, (\d+) of (\d+) "
+                     r"on ODE", readme)
+    assert said, "README's verdict against the thesis is not in the form this test reads"
+    numbers = tuple(int(n) for n in said.groups())
+    teleop = counts("thesis_campaign", TELEOP_COLUMN)
+    assert teleop == counts(os.path.join("engine_campaign", "ode"), TELEOP_COLUMN)   # "on each"
+    assert numbers == (counts("thesis_campaign", CODE) + counts(os.path.join("engine_campaign", "ode"), CODE)
+                       + teleop + inside("montecarlo_teleop_bullet") + inside("montecarlo_teleop"))
