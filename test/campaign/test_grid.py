@@ -87,23 +87,29 @@ def test_location2_thesis_runs_end_before_the_farm_gate_the_thesis_stopped_at():
     """The thesis's location 2 runs ended 0.9-1.3 m short of the posts of a farm gate across their line. A run
     that drives on past its reading into a post stalls until its sim-time cap and is failed (it happened to the
     1.5692 m/s Code cell with a 1 m margin)."""
-    import math
+    import functools
 
     import numpy as np
 
+    from dynamic_drive.geometry import along_line, lateral_offset
     from dynamic_drive.simulation.robots import ROBOTS
     from dynamic_drive.simulation.terrain import load_world
 
     runs = [r for r in grid("thesis", "", 0) if r.location == "location2"]
     vertices = load_world(runs[0].world).mesh.vertices
+
+    @functools.lru_cache(maxsize=None)   # the runs' corridors overlap: each vertex is judged once
+    def stands(i):
+        """Whether mesh point i stands more than 0.3 m above every point within 0.3 m of it (a post)."""
+        near = np.hypot(*(vertices[:, :2] - vertices[i, :2]).T) < 0.3
+        return vertices[i, 2] - vertices[near, 2].min() > 0.3
+
     for run in runs:
-        x, y, yaw = run.start
-        along = (vertices[:, 0] - x) * math.cos(yaw) + (vertices[:, 1] - y) * math.sin(yaw)
-        lateral = (vertices[:, 1] - y) * math.cos(yaw) - (vertices[:, 0] - x) * math.sin(yaw)
-        # the gate's posts: mesh points standing more than 0.3 m above every point within 0.3 m of them, ahead
-        # and within 2 m of the line (the controlled runs' corridor; a post stands 0.75 m either side of it)
-        posts = [along[i] for i in np.flatnonzero((along > 0.0) & (abs(lateral) < 2.0))
-                 if vertices[i, 2] - vertices[np.hypot(*(vertices[:, :2] - vertices[i, :2]).T) < 0.3, 2].min() > 0.3]
+        along = along_line(vertices[:, 0], vertices[:, 1], run.start)
+        lateral = lateral_offset(vertices[:, 0], vertices[:, 1], run.start)
+        # the gate's posts: ahead and within 2 m of the line (the controlled runs' corridor; a post stands 0.75 m
+        # either side of it)
+        posts = [along[i] for i in np.flatnonzero((along > 0.0) & (abs(lateral) < 2.0)) if stands(i)]
         robot = ROBOTS[run.robot]
         front = robot.chassis_offset_x + robot.chassis_size[0] / 2.0
         assert posts and run.distance + front < min(posts), (run.name, run.distance, min(posts))
