@@ -1,4 +1,6 @@
 """What a campaign runs (campaign.grid)."""
+import dataclasses
+
 import pytest
 
 from dynamic_drive.campaign.grid import grid
@@ -8,7 +10,7 @@ from dynamic_drive.campaign.thesis import THESIS_START
 def test_full_campaign_runs_the_thesis_speeds_and_repeats_and_the_sweeps_are_separate():
     full = grid("full", "", 0)
     sweeps = grid("sweeps", "", 0)
-    assert len(full) == 82 and not any(run.sweep for run in full)
+    assert len(full) == 61 and not any(run.sweep for run in full)
     assert len(sweeps) == 32 and all(run.sweep for run in sweeps)
     assert {r.driver for r in sweeps} == {"listing", "thesis"}
     # --all runs each run once, each to its own bag: --poses's EKF odometry runs are --thesis's line runs on
@@ -17,9 +19,11 @@ def test_full_campaign_runs_the_thesis_speeds_and_repeats_and_the_sweeps_are_sep
     assert len(every) == (len(full) + len(grid("thesis", "", 0)) + len(grid("poses", "", 0))
                           + len(grid("policies", "", 0)) + len(sweeps) - 3 - 3)
     assert len({r.name for r in every}) == len(every)
-    # Table 6's grid: 3 speeds x 3 repeats x (Code, Teleop) on the empty world, with the Turtlebot
+    # Table 6's grid: 3 speeds x (Code, Teleop) on the empty world, with the Turtlebot, whose silent IMU leaves
+    # its repeats nothing to vary; the Husky's thesis mode reads a noisy IMU: each cell twice, as the thesis ran it
     empty = [r for r in full if r.location == "location1" and r.driver in ("thesis", "teleop")]
-    assert sorted({r.speed for r in empty}) == [0.11, 0.15, 0.25] and len(empty) == 18
+    assert sorted({r.speed for r in empty}) == [0.11, 0.15, 0.25] and len(empty) == 6
+    assert len([r for r in full if r.location == "location4" and r.driver == "thesis" and r.robot == "husky"]) == 6
     assert {r.robot for r in empty} == {"turtlebot3"}
     assert {r.robot for r in full if r.location != "location1"} == {"husky", "tracked"}
     assert grid("quick", "husky", 0)[0].robot == "husky"   # --robot overrides the thesis's
@@ -29,9 +33,10 @@ def test_the_thesis_grid_is_its_columns_with_their_own_start_poses():
     runs = grid("thesis", "", 0)
     code = [r for r in runs if r.driver == "listing"]
     teleop = [r for r in runs if r.driver == "teleop"]
-    assert len(code) == len(teleop) == 3 * 3 + 3 * 3 * 2   # location 1: 3 repeats, 2-4: 2 repeats
+    # the thesis's repeats (location 1: 3, locations 2-4: 2) where a seed can change the run: the Husky's Code
+    assert len(code) == 3 + 3 * 3 * 2 and len(teleop) == 3 + 3 * 3
     location3 = [r for r in code if r.location == "location3" and r.speed == -1.0718]
-    assert len(location3) == 2 and location3[0].start == THESIS_START["location3"][1.0718]["code"]
+    assert [r.seed for r in location3] == [0, 1] and location3[0].start == THESIS_START["location3"][1.0718]["code"]
     assert location3[0].start[2] == pytest.approx(-0.072311)
     assert next(r for r in teleop if r.location == "location3").start[2] > 0.0   # Teleop's column: at +yaw
     ours = [r for r in runs if r.driver in ("thesis", "pid", "line")]
@@ -113,3 +118,60 @@ def test_location2_thesis_runs_end_before_the_farm_gate_the_thesis_stopped_at():
         robot = ROBOTS[run.robot]
         front = robot.chassis_offset_x + robot.chassis_size[0] / 2.0
         assert posts and run.distance + front < min(posts), (run.name, run.distance, min(posts))
+
+
+def _drive(robot, seed, traction_noise=None):
+    """One second of a turning drive on the empty world with the simulator's defaults (and ``traction_noise``,
+    if given): base_link's pose and the IMU's readings at 25 Hz."""
+    from dynamic_drive.simulation.drive import TrackDisturbance
+    from dynamic_drive.simulation.world import SimConfig, Simulation
+
+    config = SimConfig(robot=robot, seed=seed)
+    if traction_noise is not None:
+        config = dataclasses.replace(config, disturbance=TrackDisturbance(traction_noise=traction_noise))
+    sim = Simulation(config)
+    try:
+        readings = []
+        for _ in range(25):
+            sim.set_cmd_vel(0.2, 0.3)
+            sim.step(int(round(sim.physics_rate / 25.0)))
+            reading = sim.imu()
+            readings.append((reading.orientation, reading.angular_velocity, reading.linear_acceleration))
+        return sim.pose(), readings
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize("robot", ["husky", "turtlebot3", "tracked"])
+def test_a_repeat_is_left_out_only_where_no_seed_reaches_what_drives_the_robot(robot):
+    """seed_changes_course's premises, measured: without traction noise the physics draws nothing from the seed,
+    the IMU's readings change with it exactly when the robot's description gives the IMU errors, and traction
+    noise moves the robot differently for each seed."""
+    from dynamic_drive.campaign.grid import RunSpec, seed_changes_course
+    from dynamic_drive.simulation.robots import ROBOTS
+
+    pose, readings = _drive(robot, 0)
+    other_pose, other_readings = _drive(robot, 1)
+    assert other_pose == pose
+    assert (other_readings == readings) == ROBOTS[robot].imu.silent
+    teleop = RunSpec("empty", "location1", robot, "teleop", 0.25, 1, 1, 50.0)
+    listing = RunSpec("empty", "location1", robot, "listing", 0.25, 1, 1, 50.0)
+    assert not seed_changes_course(teleop)
+    assert seed_changes_course(listing) == (other_readings != readings)
+    assert seed_changes_course(dataclasses.replace(listing, pose_source="gnss-rtk"))   # the fixes' errors
+    assert _drive(robot, 0, traction_noise=0.05)[0] != _drive(robot, 1, traction_noise=0.05)[0]
+    assert seed_changes_course(dataclasses.replace(teleop, params={"traction_noise": 0.05}))
+
+
+def test_the_help_text_counts_each_campaigns_runs(capsys):
+    import re
+
+    from dynamic_drive.campaign.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    for option, kind in (("--full", "full"), ("--thesis", "thesis"), ("--poses", "poses"),
+                         ("--speed-policies", "policies"), ("--sweeps", "sweeps")):
+        said = re.search(r"{} (?:(?! --).)*?(\d+) runs".format(option), text)   # up to the next option
+        assert said and int(said.group(1)) == len(grid(kind, "", 0)), option

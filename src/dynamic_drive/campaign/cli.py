@@ -36,10 +36,10 @@ def main(argv: Optional[List[str]] = None) -> int:
                        help="one speed per location, every mode vs Teleop, one repeat (the default)")
     kinds.add_argument("--full", action="store_const", dest="kind", const="full",
                        help="the thesis's speeds and repeats (Tables 2-9) with the thesis mode and Teleop, our other "
-                            "modes at one speed, and the tracked robot: 82 runs")
+                            "modes at one speed, and the tracked robot: 61 runs")
     kinds.add_argument("--thesis", action="store_const", dest="kind", const="thesis",
                        help="the thesis's grid exactly (each column's start pose, Code = listing, Teleop), plus our "
-                            "modes on the same cells, and validation.md against Tables 6-9: 90 runs")
+                            "modes on the same cells, and validation.md against Tables 6-9: 69 runs")
     kinds.add_argument("--poses", action="store_const", dest="kind", const="poses",
                        help="line mode with each pose source ({}) on locations 2-4: 18 runs".format(
                            ", ".join(POSE_SOURCES)))

@@ -95,9 +95,24 @@ class RunSpec:
         return self.distance / speed + speed / (2.0 * robot.max_linear_accel)
 
 
+def seed_changes_course(run: RunSpec) -> bool:
+    """Whether another seed could drive ``run`` elsewhere. The simulator draws three things from a run's seed: its
+    robot's IMU errors (each description's: none for the Turtlebot3), the traction noise (only where a run asks
+    for it, as ``--seeds`` does) and the GNSS fixes' errors. A Teleop run reads no sensor; control2 reads the
+    IMU (euler_angles, and the EKF odometry's heading) and the fixes only with a GNSS pose source. Where no seeded
+    error reaches what drives the robot, a lockstep run of another seed is the same run bit for bit."""
+    if run.params.get("traction_noise", 0.0) or any(name.startswith("imu_") for name in run.params):
+        return True
+    if run.driver == TELEOP:
+        return False
+    return not ROBOTS[run.robot].imu.silent or POSE_SOURCES[run.pose_source].get("pose_source") == "gnss"
+
+
 def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
     """The runs of a campaign kind (CAMPAIGN_KINDS; all: every kind but quick). ``robot``: every run's robot;
-    "" = the thesis's at each location (the Turtlebot on location 1, the Husky elsewhere)."""
+    "" = the thesis's at each location (the Turtlebot on location 1, the Husky elsewhere). A cell's repeats run
+    with seeds ``seed``, ``seed + 1``, ...; a repeat that no seed can change (:func:`seed_changes_course`) would
+    only replay its first, and is left out."""
     if kind not in CAMPAIGN_KINDS:
         raise ValueError("campaign kind {!r}: one of {}".format(kind, ", ".join(CAMPAIGN_KINDS)))
     runs: List[RunSpec] = []
@@ -115,9 +130,11 @@ def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
                     # From the thesis's pose, a run goes on past the thesis's final, to be read there.
                     distance = (abs(thesis_along(location, speed, column)) + THESIS_READ_MARGIN if thesis_starts
                                 else loc.distance)
-                    runs.append(RunSpec(world, location, robot_name or robot or thesis_robot, driver,
-                                        loc.sign * speed, repeat, seed + repeat, distance, start=start,
-                                        pose_source=pose_source, speed_policy=speed_policy))
+                    run = RunSpec(world, location, robot_name or robot or thesis_robot, driver, loc.sign * speed,
+                                  repeat, seed + repeat, distance, start=start, pose_source=pose_source,
+                                  speed_policy=speed_policy)
+                    if repeat == 0 or seed_changes_course(run):
+                        runs.append(run)
 
     if kind == "quick":
         for location, speed in QUICK_SPEEDS.items():

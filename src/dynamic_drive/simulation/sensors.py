@@ -66,6 +66,12 @@ class ImuNoise:
     yaw_drift: float = param(0.0, "yaw bias drift, rad (hector's yawDrift)", 0.0, 1.0)
     drift_frequency: float = param(1.0 / 3600.0, "the biases' drift frequency, Hz (hector's default)", 0.0, 10.0)
 
+    @property
+    def silent(self) -> bool:
+        """No error at all: the readings are the truth's, whatever the seed."""
+        return not any((self.rate_noise, self.rate_drift, self.accel_noise, self.accel_drift, self.yaw_noise,
+                        self.yaw_drift))
+
 
 HUSKY_IMU = ImuNoise()   # husky_description: rate and accel noise and drift 0.005; heading* (unread): none
 SILENT_IMU = ImuNoise(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)   # turtlebot3: gazebo_ros_imu, gaussianNoise 0
