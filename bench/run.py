@@ -203,16 +203,19 @@ def probe(master: Master, *args: str, pid: Optional[int] = None) -> Tuple[dict, 
     return json.loads(last), cpu
 
 
-def measure_node(node_args: List[str], probe_args: List[str], command: Optional[List[str]] = None
+def measure_node(node_args: List[str], probe_args: List[str], script: Optional[str] = None
                  ) -> Tuple[dict, float, float]:
-    """Start one node (``rosrun dynamic_drive NODE_ARGS``, or ``command`` running a script named node_args[0]) on
-    a master of its own, run the probe against it: (probe result, CPU % over the probe's load window, peak RSS
-    MB)."""
+    """Start one node (``rosrun dynamic_drive NODE_ARGS``, or the Python ``script`` with NODE_ARGS as its
+    arguments) on a master of its own, run the probe against it: (probe result, CPU % over the probe's load
+    window, peak RSS MB)."""
     master = Master()
     node = None
     try:
-        node = master.process(*command) if command else master.node(*node_args)
-        pid = node_pid(node, node_args[0])
+        if script:
+            node, name = master.process(sys.executable, script, *node_args), os.path.basename(script)
+        else:
+            node, name = master.node(*node_args), node_args[0]
+        pid = node_pid(node, name)
         time.sleep(2.0)
         result, cpu = probe(master, *probe_args, pid=pid)
         return result, cpu, peak_rss_mb(pid)
@@ -225,9 +228,8 @@ def measure_node(node_args: List[str], probe_args: List[str], command: Optional[
 def bench_rospy_floor(rate: float, seconds: float) -> Dict[str, float]:
     """bench/rospy_floor.py under control2's probe: what rospy costs for control2's wiring with callbacks that
     do nothing, the part of control2_cpu_percent that no change of ours can remove."""
-    script = os.path.join(HERE, "rospy_floor.py")
-    _, cpu, _ = measure_node([os.path.basename(script)], ["control", str(rate), str(seconds)],
-                             [sys.executable, script, "_rate:={}".format(rate)])
+    _, cpu, _ = measure_node(["_rate:={}".format(rate)], ["control", str(rate), str(seconds)],
+                             script=os.path.join(HERE, "rospy_floor.py"))
     return {"cpu_percent": cpu}
 
 
