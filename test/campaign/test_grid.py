@@ -35,6 +35,9 @@ def test_the_thesis_grid_is_its_columns_with_their_own_start_poses():
     teleop = [r for r in runs if r.driver == "teleop"]
     # the thesis's repeats (location 1: 3, locations 2-4: 2) where a seed can change the run: the Husky's Code
     assert len(code) == 3 + 3 * 3 * 2 and len(teleop) == 3 + 3 * 3
+    # free running, a run's timing varies it: every repeat
+    free = grid("thesis", "", 0, lockstep=False)
+    assert len([r for r in free if r.driver == "teleop"]) == 3 * 3 + 3 * 3 * 2 and len(free) == 90
     location3 = [r for r in code if r.location == "location3" and r.speed == -1.0718]
     assert [r.seed for r in location3] == [0, 1] and location3[0].start == THESIS_START["location3"][1.0718]["code"]
     assert location3[0].start[2] == pytest.approx(-0.072311)

@@ -75,7 +75,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                         help="the simulator's physics engine (default bullet; ode: Gazebo's, docs/simulator.md)")
     parser.add_argument("--free-running", action="store_true",
                         help="the simulator flat out without the lockstep handshake (faster; the same seed no longer "
-                             "gives the same run)")
+                             "gives the same run, so every repeat of a cell runs)")
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error("--jobs must be >= 1")
@@ -84,7 +84,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     if args.report:
         print(write_report(os.path.abspath(args.report)))
         return 0
-    specs = grid(args.kind or "quick", args.robot, args.seed)
+    specs = grid(args.kind or "quick", args.robot, args.seed, lockstep=not args.free_running)
     if args.only:
         wanted = set(args.only.split(","))
         specs = [s for s in specs if s.location in wanted]

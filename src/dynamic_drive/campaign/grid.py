@@ -108,11 +108,12 @@ def seed_changes_course(run: RunSpec) -> bool:
     return not ROBOTS[run.robot].imu.silent or POSE_SOURCES[run.pose_source].get("pose_source") == "gnss"
 
 
-def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
+def grid(kind: str, robot: str, seed: int, lockstep: bool = True) -> List[RunSpec]:
     """The runs of a campaign kind (CAMPAIGN_KINDS; all: every kind but quick). ``robot``: every run's robot;
     "" = the thesis's at each location (the Turtlebot on location 1, the Husky elsewhere). A cell's repeats run
-    with seeds ``seed``, ``seed + 1``, ...; a repeat that no seed can change (:func:`seed_changes_course`) would
-    only replay its first, and is left out."""
+    with seeds ``seed``, ``seed + 1``, ...; in ``lockstep``, a repeat that no seed can change
+    (:func:`seed_changes_course`) would only replay its first, and is left out. Free running, every repeat runs:
+    its timing varies it, as Gazebo's did the thesis's."""
     if kind not in CAMPAIGN_KINDS:
         raise ValueError("campaign kind {!r}: one of {}".format(kind, ", ".join(CAMPAIGN_KINDS)))
     runs: List[RunSpec] = []
@@ -133,7 +134,7 @@ def grid(kind: str, robot: str, seed: int) -> List[RunSpec]:
                     run = RunSpec(world, location, robot_name or robot or thesis_robot, driver, loc.sign * speed,
                                   repeat, seed + repeat, distance, start=start, pose_source=pose_source,
                                   speed_policy=speed_policy)
-                    if repeat == 0 or seed_changes_course(run):
+                    if repeat == 0 or not lockstep or seed_changes_course(run):
                         runs.append(run)
 
     if kind == "quick":
