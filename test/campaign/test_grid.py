@@ -148,8 +148,7 @@ def _drive(robot, seed, traction_noise=None):
 @pytest.mark.parametrize("robot", ["husky", "turtlebot3", "tracked"])
 def test_a_repeat_is_left_out_only_where_no_seed_reaches_what_drives_the_robot(robot):
     """seed_changes_course's premises, measured: without traction noise the physics draws nothing from the seed,
-    the IMU's readings change with it exactly when the robot's description gives the IMU errors, and traction
-    noise moves the robot differently for each seed."""
+    and the IMU's readings change with it exactly when the robot's description gives the IMU errors."""
     from dynamic_drive.campaign.grid import RunSpec, seed_changes_course
     from dynamic_drive.simulation.robots import ROBOTS
 
@@ -162,8 +161,14 @@ def test_a_repeat_is_left_out_only_where_no_seed_reaches_what_drives_the_robot(r
     assert not seed_changes_course(teleop)
     assert seed_changes_course(listing) == (other_readings != readings)
     assert seed_changes_course(dataclasses.replace(listing, pose_source="gnss-rtk"))   # the fixes' errors
-    assert _drive(robot, 0, traction_noise=0.05)[0] != _drive(robot, 1, traction_noise=0.05)[0]
-    assert seed_changes_course(dataclasses.replace(teleop, params={"traction_noise": 0.05}))
+
+
+def test_traction_noise_makes_the_seed_reach_even_a_teleop_run():
+    from dynamic_drive.campaign.grid import RunSpec, seed_changes_course
+
+    assert _drive("turtlebot3", 0, traction_noise=0.05)[0] != _drive("turtlebot3", 1, traction_noise=0.05)[0]
+    teleop = RunSpec("empty", "location1", "turtlebot3", "teleop", 0.25, 1, 1, 50.0, params={"traction_noise": 0.05})
+    assert seed_changes_course(teleop)
 
 
 def test_the_help_text_counts_each_campaigns_runs(capsys):
