@@ -20,9 +20,8 @@ from dynamic_drive.control.states import DEVIATION, RECOVERING, STRAIGHT, TRACKI
 CFG = ControlConfig(speed=0.5)
 
 
-def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0, drive_speed=None):
-    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral,
-                     speed if drive_speed is None else drive_speed)
+def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0):
+    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral)
 
 
 def test_every_mode_has_its_law():
@@ -82,13 +81,14 @@ def test_listing_halt_forgets_its_loops_but_not_its_phase():
 
 
 @pytest.mark.parametrize("drive_speed", [0.5, -0.5])
-def test_line_modes_roll_feed_forward_keeps_its_uphill_velocity_when_the_terrain_policy_slows_it(drive_speed):
+def test_line_modes_roll_feed_forward_is_one_heading_uphill_at_any_speed(drive_speed):
+    # A slip angle, not a sideways speed to cancel: the same heading when the terrain policy slows the robot
+    # (test/simulation/test_contacts.py measures the premise).
     cfg = ControlConfig(speed=0.5, k_heading=1.0, max_angular=10.0)
     roll = 0.3
-    at_speed = LineLaw().command(tick(dt=0.0, speed=drive_speed, roll=roll), cfg)[1]
-    assert at_speed == pytest.approx(math.copysign(cfg.k_roll * math.sin(roll), drive_speed))
-    slowed = LineLaw().command(tick(dt=0.0, speed=drive_speed / 4, roll=roll, drive_speed=drive_speed), cfg)[1]
-    assert slowed == pytest.approx(4 * at_speed)   # a quarter of the speed: four times the heading uphill
+    for speed in (drive_speed, drive_speed / 4):
+        angular = LineLaw().command(tick(dt=0.0, speed=speed, roll=roll), cfg)[1]
+        assert angular == pytest.approx(math.copysign(cfg.k_roll * math.sin(roll), drive_speed)), speed
 
 
 def test_clamp_limits_both_ways_and_takes_a_nan_to_the_limit():

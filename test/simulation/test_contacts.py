@@ -4,7 +4,13 @@ import math
 
 import pytest
 
-from dynamic_drive.simulation.calibration import cross_slope_drift, drift_at_rest, flat_turn_rate, quiet_config
+from dynamic_drive.simulation.calibration import (
+    cross_slope_drift,
+    cross_slope_slide,
+    drift_at_rest,
+    flat_turn_rate,
+    quiet_config,
+)
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import build_terrain
 from dynamic_drive.simulation.world import Simulation
@@ -71,3 +77,13 @@ def test_driven_straight_across_a_slope_the_husky_goes_downhill(engine, mesh_cel
     # the mechanism of Bullet's drift at location 4).
     along, left, _ = cross_slope_drift(engine, seconds=8.0, mesh_cell=mesh_cell)
     assert along > 7.5 and left < -0.02, (along, left)
+
+
+def test_on_a_cross_slope_the_husky_slides_by_a_share_of_its_speed_in_bullet_and_in_bursts_in_ode():
+    # The premise of line mode's roll feed-forward, one heading at any speed: slowed from 1.0 to 0.2 m/s, the
+    # heading that cancels the Husky's sideways slide (slide / speed) does not grow in Bullet; in ODE it does,
+    # because Gazebo's second friction direction leaves a rolling wheel without sideways grip twice a
+    # revolution and a slower wheel slides longer each time (docs/reliability.md).
+    crab = {engine: [-cross_slope_slide(engine, speed) / speed for speed in (0.2, 1.0)] for engine in ("bullet", "ode")}
+    assert crab["bullet"][0] <= crab["bullet"][1] and crab["bullet"][1] > 0.005, crab
+    assert crab["ode"][0] > 2.0 * crab["ode"][1] > 0.0, crab

@@ -39,9 +39,8 @@ class ControlConfig:
     k_soft: float = param(0.3, "line mode: Stanley softening speed, m/s", 0.0, 10.0, min_exclusive=True)
     k_heading: float = param(2.0, "line mode: heading gain, (rad/s)/rad", 0.0, 100.0, min_exclusive=True)
     ki_cross: float = param(0.1, "line mode: integral of the cross-track error, rad/(m s)", 0.0, 100.0)
-    k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll) at the "
-                               "drive's speed (more when the terrain policy slows it: the same uphill velocity)",
-                          0.0, 10.0)
+    k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll), at any "
+                               "speed", 0.0, 10.0)
     autostart: bool = param(False, "drive along yaw_initial as soon as it arrives, for ~distance, with no goal "
                                    "(the thesis's behaviour; sim.launch and the campaign set it); false: idle, "
                                    "silent, until the ~drive action or the ~enable service asks")

@@ -288,10 +288,9 @@ class StraightLineController:
             return self._stopped(reason, yaw_error, lateral, distance, now)
         assert euler is not None and heading is not None   # _stop_reason checked both
         slip = self.slip_estimate(now)
-        drive_speed = self.drive.speed(self.config)
-        speed = self.terrain_speed.speed(drive_speed, euler[0], euler[1],
+        speed = self.terrain_speed.speed(self.drive.speed(self.config), euler[0], euler[1],
                                          slip.lateral_velocity if slip.valid else 0.0, dt)
-        tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral, drive_speed)
+        tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral)
         linear, angular = self.shaper.shape(*self.law.command(tick, cfg), dt, cfg)
         return ControlOutput(linear, angular, cfg.mode, self.law.phase, "", yaw_error, lateral, distance,
                              slip=slip)

@@ -17,9 +17,9 @@ limits and saturates the angular command of every law the same way).
 * :class:`LineLaw` -- holds the line itself from ``odom`` position: a Stanley-type law (heading towards the line
   by ``atan(k_cross * e / (k_soft + |v|))``) plus an integral of the offset and a roll feed-forward that points
   uphill on a cross slope, so sideways sliding, which no heading controller sees, is corrected too. The
-  feed-forward is ``k_roll * sin(roll)`` at the drive's speed and grows as the terrain speed policy slows the
-  robot (times drive speed / speed), so that its uphill velocity, speed x sin(heading), stays the drive's: a
-  slope pushes sideways at its own rate, whatever the speed.
+  feed-forward is a heading, ``k_roll * sin(roll)``, whatever the speed: a tyre or a track that holds on a
+  slope slides sideways by a slip angle, a share of its speed (the sideways speed to cancel falls with the
+  speed, and faster in the simulator: ``calibration.cross_slope_slide``).
 * :class:`ListingLaw` -- what Annex B does when it runs, one pass of its loops per tick (docs/thesis.md lists
   each quirk kept): straight only while yaw equals yaw_initial exactly, a bang-bang turn at gain x speed
   towards yaw_initial, and the listing's deviation and recovery "distances" deciding when the turn ends.
@@ -72,7 +72,6 @@ class LawInputs(NamedTuple):
     yaw_initial: float  # rad, the line's heading in the IMU's yaw reference
     yaw_error: float    # rad, shortest signed yaw - yaw_initial
     lateral: float      # m, left of the line positive: odometry's in line mode, dead-reckoned in the others
-    drive_speed: float  # m/s, the drive's signed speed before the speed policy (control.speed_policy) scales it
 
 
 class ControlLaw(Protocol):
@@ -175,11 +174,9 @@ class LineLaw:
         if tick.dt > 0.0 and cfg.ki_cross > 0.0:
             self.integral = clamp(self.integral + tick.lateral * tick.dt, cfg.integral_limit / cfg.ki_cross)
         # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
-        uphill = cfg.k_roll * math.sin(tick.roll)
-        if tick.drive_speed != tick.speed:   # slowed by the terrain policy: the same uphill velocity
-            uphill *= abs(tick.drive_speed) / abs(tick.speed)
-        heading = -math.atan2(cfg.k_cross * tick.lateral, cfg.k_soft + abs(tick.speed)) - cfg.ki_cross * self.integral
-        heading = clamp(heading + uphill, LINE_MAX_HEADING)
+        heading = (-math.atan2(cfg.k_cross * tick.lateral, cfg.k_soft + abs(tick.speed))
+                   - cfg.ki_cross * self.integral + cfg.k_roll * math.sin(tick.roll))
+        heading = clamp(heading, LINE_MAX_HEADING)
         return tick.speed, cfg.k_heading * (sign(tick.speed) * heading - tick.yaw_error)
 
 

@@ -14,6 +14,7 @@ from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.physics import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import SILENT_IMU
+from dynamic_drive.simulation.terrain import Mesh, Terrain, build_terrain, grid_mesh, load_world
 from dynamic_drive.simulation.world import SimConfig, Simulation
 
 
@@ -138,8 +139,6 @@ def convergence_rows(physics_engine: str = "bullet") -> List[Tuple[str, float, f
     as the thesis's final, inf where the simulator refuses the rate: the robot sinks) of every Teleop cell of
     locations 2-4 (:func:`teleop_lateral`)."""
     from dynamic_drive.campaign.thesis import SPEEDS_SLOPES, THESIS_LOCATIONS
-    from dynamic_drive.simulation.terrain import load_world
-
     rows = []
     for location in ("location2", "location3", "location4"):
         rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
@@ -168,8 +167,6 @@ def rest_drift(world: str, location: str, physics_engine: str, seconds: float = 
                ode_solver: Optional[Tuple[float, int]] = None) -> Tuple[float, float]:
     """(m, rad) the Husky moves in ``seconds`` with zero commands after it has settled on a start pose;
     ``ode_solver``: (SOR, iterations) instead of the world's."""
-    from dynamic_drive.simulation.terrain import load_world
-
     terrain = load_world(world)
     if ode_solver is not None:
         sor, iterations = ode_solver
@@ -203,14 +200,9 @@ def turn_in_place_glide(physics_engine: str, angular: float = 0.3, turns: float 
 CROSS_GRADE = 0.22   # location 4's cross slope (docs/pose_sources.md); the test plane rises to the robot's left
 
 
-def cross_slope_drift(physics_engine: str, grade: float = CROSS_GRADE, seconds: float = 20.0,
-                      physics_rate: float = 500.0, mesh_cell: float = 0.0) -> Tuple[float, float, float]:
-    """The Husky driven straight (1.0 m/s, no turn) for ``seconds`` across a uniform plane rising to its left at
-    ``grade`` (without relief: a heightfield, or with ``mesh_cell`` > 0 a triangle mesh of that cell in m, as a
-    mesh world collides), at the inspection world's physics rate: (m along, m to the left: negative downhill, rad
-    turned: negative towards downhill)."""
-    from dynamic_drive.simulation.terrain import Mesh, build_terrain, grid_mesh
-
+def cross_slope_terrain(grade: float = CROSS_GRADE, mesh_cell: float = 0.0) -> Terrain:
+    """A uniform plane rising to the robot's left at ``grade``, without relief: a heightfield, or with
+    ``mesh_cell`` > 0 a triangle mesh of that cell in m, as a mesh world collides. Start: (-25, 0), facing +x."""
     terrain = build_terrain({"name": "cross_slope", "size": [60.0, 30.0], "cell": 0.25,
                              "features": [{"type": "plane", "grade_y": grade}],
                              "locations": {"start": {"x": -25.0, "y": 0.0}}})
@@ -219,8 +211,21 @@ def cross_slope_drift(physics_engine: str, grade: float = CROSS_GRADE, seconds: 
         ys = np.arange(float(terrain.ys[0]), float(terrain.ys[-1]) + 1e-9, mesh_cell)
         vertices, indices = grid_mesh(xs, ys, np.broadcast_to(grade * ys, (len(xs), len(ys))))
         terrain = dataclasses.replace(terrain, mesh=Mesh(vertices, indices, "cross_slope"))
-    sim = Simulation(quiet_config(world="cross_slope", robot="husky", physics_engine=physics_engine,
-                                  physics_rate=physics_rate), terrain=terrain)
+    return terrain
+
+
+def cross_slope_sim(physics_engine: str, grade: float, mesh_cell: float, physics_rate: float) -> Simulation:
+    """The Husky, without noise, at the start of :func:`cross_slope_terrain`."""
+    return Simulation(quiet_config(world="cross_slope", robot="husky", physics_engine=physics_engine,
+                                   physics_rate=physics_rate), terrain=cross_slope_terrain(grade, mesh_cell))
+
+
+def cross_slope_drift(physics_engine: str, grade: float = CROSS_GRADE, seconds: float = 20.0,
+                      physics_rate: float = 500.0, mesh_cell: float = 0.0) -> Tuple[float, float, float]:
+    """The Husky driven straight (1.0 m/s, no turn) for ``seconds`` across :func:`cross_slope_terrain`, at the
+    inspection world's physics rate: (m along, m to the left: negative downhill, rad turned: negative towards
+    downhill)."""
+    sim = cross_slope_sim(physics_engine, grade, mesh_cell, physics_rate)
     try:
         (x0, y0, _), yaw0 = sim.position(), sim.yaw()
         for _ in range(int(round(seconds * sim.physics_rate))):
@@ -232,6 +237,31 @@ def cross_slope_drift(physics_engine: str, grade: float = CROSS_GRADE, seconds: 
         sim.close()
 
 
+# m/s: the speeds of the cross-slope slide check, from the terrain policy's default ~min_speed to the Husky's cap
+SLIDE_SPEEDS = (0.2, 0.4, 0.6, 1.0)
+
+
+def cross_slope_slide(physics_engine: str, speed: float, grade: float = CROSS_GRADE, mesh_cell: float = 1.0,
+                      ramp: float = 3.0, seconds: float = 6.0, physics_rate: float = 500.0) -> float:
+    """The Husky's sideways velocity in its own frame (m/s, left positive: negative slides downhill), mean over
+    ``seconds`` of driving straight at ``speed`` across :func:`cross_slope_terrain`, after ``ramp`` s to reach
+    it. What line mode's roll feed-forward must cancel: pointing ``asin(slide / speed)`` uphill does."""
+    sim = cross_slope_sim(physics_engine, grade, mesh_cell, physics_rate)
+    try:
+        total, count = 0.0, 0
+        for _ in range(int(round((ramp + seconds) * sim.physics_rate))):
+            sim.set_cmd_vel(speed, 0.0)
+            sim.step()
+            if sim.time > ramp:
+                (vx, vy, _), _ = sim.velocity()
+                yaw = sim.yaw()
+                total += -math.sin(yaw) * vx + math.cos(yaw) * vy
+                count += 1
+        return total / count
+    finally:
+        sim.close()
+
+
 # (solver iterations, physics rate as a multiple of the world's) of the sensitivity check
 SENSITIVITY = ((50, 1.0), (100, 1.0), (200, 1.0), (500, 1.0), (200, 2.0), (200, 4.0))
 
@@ -239,8 +269,6 @@ SENSITIVITY = ((50, 1.0), (100, 1.0), (200, 1.0), (500, 1.0), (200, 2.0), (200, 
 def sensitivity_rows(location: str = "location2", speed: float = 0.8053) -> List[Tuple[int, float, float]]:
     """(solver iterations, physics rate Hz, Teleop lateral m) of one Teleop cell under SENSITIVITY's settings."""
     from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
-    from dynamic_drive.simulation.terrain import load_world
-
     rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
     return [(iterations, rate * factor, teleop_lateral(location, speed, rate * factor, iterations))
             for iterations, factor in SENSITIVITY]
@@ -258,8 +286,6 @@ def start_sensitivity_rows(speed: float = 0.8053, physics_engine: str = "bullet"
     rate times each of ``rate_factors``: how far a run's final moves for a start no measurement could tell from
     the table's, and whether the finals' mean over those starts moves when the rate doubles."""
     from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
-    from dynamic_drive.simulation.terrain import load_world
-
     rows = []
     for location in ("location2", "location3", "location4"):
         rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
@@ -288,7 +314,8 @@ def main(argv: Optional[List[str]] = None) -> None:
     ``--sensitivity``: one Teleop cell under other solver iterations and physics rates; ``--start-sensitivity``:
     a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth of a milliradian;
     ``--rest``: the Husky at rest on the start poses of locations 2-4, and turning on the spot; ``--cross-slope``:
-    the Husky driven straight across a uniform 22 % cross slope in both engines. ``--physics-engine ode``: in ODE
+    the Husky driven straight across a uniform 22 % cross slope in both engines, and its sideways slide there
+    at speeds from the terrain policy's ~min_speed to its cap. ``--physics-engine ode``: in ODE
     (``--fit-turtlebot3`` and ``--sensitivity`` are Bullet's)."""
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("--physics-engine", default="bullet", choices=ENGINES)
@@ -336,6 +363,12 @@ def main(argv: Optional[List[str]] = None) -> None:
                 along, left, turned = cross_slope_drift(each, mesh_cell=mesh_cell)
                 print("| {} | {} | {:.2f} | {:+.3f} | {:+.4f} |".format(
                     each, "triangle mesh, 1 m" if mesh_cell else "heightfield", along, left, turned))
+        print("\n| engine | speed m/s | sideways m/s (- downhill) | heading uphill that cancels it, rad |")
+        print("|---|---|---|---|")
+        for each in ENGINES:
+            for speed in SLIDE_SPEEDS:
+                slide = cross_slope_slide(each, speed)
+                print("| {} | {} | {:+.4f} | {:.4f} |".format(each, speed, slide, math.asin(min(1.0, -slide / speed))))
         return
     if "--rest" in args:
         print("| engine | world | location | moved in 10 s at rest, mm | turned, rad |")
