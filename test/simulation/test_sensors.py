@@ -64,3 +64,16 @@ def test_the_bias_drifts_as_hectors_sensor_model_writes_it():
         assert error(0.1) == pytest.approx(bias, abs=1e-15)
 
 
+
+
+def test_an_imu_is_silent_exactly_when_every_error_is_zero():
+    # campaign.grid drops the repeats of a run whose IMU is silent: an error left out of `silent` would drop
+    # repeats that the seed does change.
+    import dataclasses
+
+    assert SILENT.silent and dataclasses.replace(SILENT, drift_frequency=1.0).silent
+    assert not HUSKY_IMU.silent
+    errors = [f.name for f in dataclasses.fields(ImuNoise) if f.name != "drift_frequency"]
+    assert len(errors) == 6
+    for name in errors:
+        assert not dataclasses.replace(SILENT, **{name: 1e-6}).silent, name

@@ -6,7 +6,7 @@ Rates and accelerations are computed over the publish period (the mean over it),
 """
 import math
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import List, Optional, Sequence, Tuple
 
 from dynamic_drive.geometry import GRAVITY, Quat, Vec, quat_conjugate, quat_multiply, rotate
@@ -68,9 +68,10 @@ class ImuNoise:
 
     @property
     def silent(self) -> bool:
-        """No error at all: the readings are the truth's, whatever the seed."""
-        return not any((self.rate_noise, self.rate_drift, self.accel_noise, self.accel_drift, self.yaw_noise,
-                        self.yaw_drift))
+        """No error at all: the readings are the truth's, whatever the seed. Every field but the drift frequency
+        is an error's size; a field added later counts as one unless named here (erring towards "not silent",
+        which only keeps a campaign's repeats)."""
+        return not any(getattr(self, f.name) for f in fields(self) if f.name != "drift_frequency")
 
 
 HUSKY_IMU = ImuNoise()   # husky_description: rate and accel noise and drift 0.005; heading* (unread): none
