@@ -19,7 +19,7 @@ limits and saturates the angular command of every law the same way).
   uphill on a cross slope, so sideways sliding, which no heading controller sees, is corrected too. The
   feed-forward is a heading, ``k_roll * sin(roll)``, whatever the speed: a tyre or a track that holds on a
   slope slides sideways by a slip angle, a share of its speed (the sideways speed to cancel falls with the
-  speed, and faster in the simulator: ``calibration.cross_slope_slide``).
+  speed, and faster in Bullet: ``calibration.cross_slope_slide``, docs/simulator.md).
 * :class:`ListingLaw` -- what Annex B does when it runs, one pass of its loops per tick (docs/thesis.md lists
   each quirk kept): straight only while yaw equals yaw_initial exactly, a bang-bang turn at gain x speed
   towards yaw_initial, and the listing's deviation and recovery "distances" deciding when the turn ends.
