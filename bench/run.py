@@ -37,6 +37,7 @@ DOCUMENT = os.path.join(os.path.dirname(HERE), "docs", "benchmarks.md")
 # The issues' speed targets: key -> (at least / at most, bound, the statistic judged: "every run" is the worst).
 TARGETS: Dict[str, Tuple[str, float, str]] = {
     "sim_rtf_inspection": ("at least", 20.0, "median"),
+    "campaign_quick_wall_s": ("at most", 90.0, "max"),
     "campaign_full_wall_s": ("at most", 600.0, "max"),
     "control2_cpu_percent": ("at most", 3.0, "max"),
     "replay_offline_x_realtime": ("at least", 1000.0, "min"),
@@ -80,6 +81,8 @@ KEYS = {
                                  "(reading, the cores, outputs.bag, summary.json; no plot)",
     "replay_bag_wall_s": "the same `rosrun dynamic_drive replay_bag` from start to exit, plot included",
     "memory_mb": "peak resident memory of each node",
+    "campaign_quick_wall_s": "one `experiments --quick` (`make demo`'s campaign; lockstep, 2 jobs) from start to "
+                             "exit, with the count of runs and failed runs and the mean wall time of one run",
     "campaign_full_wall_s": "one `experiments --full` (lockstep, 2 jobs) from start to exit (once: it takes "
                             "minutes), with the count of runs and failed runs and the mean wall time of one run "
                             "(`run_wall_s_mean`: runs x it / workers estimates a cluster's wall time)",
@@ -407,13 +410,13 @@ def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> Dict[str, float]
     return {"x_realtime": seconds / elapsed, "command_wall_s": command}
 
 
-def bench_campaign_full(out: str = "") -> Dict[str, float]:
-    """Wall time of one ``experiments --full`` (once: it takes minutes), from start to exit; its results stay
-    in ``out`` if given."""
+def bench_campaign(kind: str, out: str = "") -> Dict[str, float]:
+    """Wall time of one ``experiments --KIND`` (once: it takes minutes), from start to exit; its results stay in
+    ``out`` if given."""
     keep = bool(out)
-    out = out or tempfile.mkdtemp(prefix="dd_full_")
+    out = out or tempfile.mkdtemp(prefix="dd_{}_".format(kind))
     start = time.perf_counter()
-    proc = subprocess.run(["rosrun", "dynamic_drive", "experiments", "--full", "--out", out],
+    proc = subprocess.run(["rosrun", "dynamic_drive", "experiments", "--" + kind, "--out", out],
                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
     wall = time.perf_counter() - start
     with open(os.path.join(out, "summary.json")) as handle:
@@ -436,8 +439,9 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seconds", type=float, default=10.0, help="length of each ROS load window, s")
     parser.add_argument("--no-campaign", action="store_true",
-                        help="skip campaign_full_wall_s (one `experiments --full`, about 10 minutes)")
-    parser.add_argument("--campaign-out", default="", help="keep that campaign's results in this folder")
+                        help="skip campaign_quick_wall_s and campaign_full_wall_s (one `experiments --quick` and "
+                             "one `--full`: most of the bench's time)")
+    parser.add_argument("--campaign-out", default="", help="keep the --full campaign's results in this folder")
     parser.add_argument("--render", action="store_true", help="measure nothing: rewrite docs/benchmarks.md from "
                                                               "bench/results.json")
     args = parser.parse_args()
@@ -505,11 +509,12 @@ def main() -> None:
         "memory_mb": {"euler_angles": e1k["rss_mb"], "control2": c50["rss_mb"], "pybullet_sim": with_nodes["rss_mb"]},
     })
     if args.no_campaign:
-        results["campaign_full_wall_s"] = None   # not measured (--no-campaign)
+        results["campaign_quick_wall_s"] = results["campaign_full_wall_s"] = None   # not measured (--no-campaign)
     else:
-        print("experiments --full (one run of the campaign) ...", flush=True)
         ticks_campaign = cpu_ticks()
-        results["campaign_full_wall_s"] = bench_campaign_full(args.campaign_out)
+        for kind, out in (("quick", ""), ("full", args.campaign_out)):
+            print("experiments --{} (one run of the campaign) ...".format(kind), flush=True)
+            results["campaign_{}_wall_s".format(kind)] = bench_campaign(kind, out)
         steal["campaign"] = steal_percent(ticks_campaign, cpu_ticks())
     steal["whole_bench"] = steal_percent(ticks_started, cpu_ticks())
     results["machine"] = {"date": time.strftime("%Y-%m-%d"), "cores": os.cpu_count(),
@@ -537,12 +542,13 @@ def document(results: Dict[str, object]) -> str:
     assert isinstance(machine, dict)
     lines = ["# Benchmarks", "",
              "Generated from [`bench/results.json`](../bench/results.json) by `python bench/run.py --render`; "
-             "`make bench` measures anew on the machine it runs on and rewrites both (one `--full` campaign "
-             "included, most of its time; `python bench/run.py --no-campaign` skips that). Each figure is the "
-             "median of {} runs (min..max); {}. Latencies go through ROS on localhost, each node in its own "
-             "process on its own master; CPU is per cent of one core: the node's threads' time on a CPU "
-             "(/proc/PID/task/*/schedstat) over the probe's load window, its connection and warm-up left out. "
-             "`make soak` runs the same harness with 60 s load windows, without the campaign.".format(
+             "`make bench` measures anew on the machine it runs on and rewrites both (one `--quick` and one "
+             "`--full` campaign included, most of its time; `python bench/run.py --no-campaign` skips them). "
+             "Each figure is the median of {} runs (min..max); {}. Latencies go through ROS on localhost, "
+             "each node in its own process on its own master; CPU is per cent of one core: the node's threads' "
+             "time on a CPU (/proc/PID/task/*/schedstat) over the probe's load window, its connection and warm-up "
+             "left out. "
+             "`make soak` runs the same harness with 60 s load windows, without the campaigns.".format(
                  machine["repeats"], machine["warm_up"]),
              "", render(results), "", verdicts(results), "",
              "Measured at commit `{}`.".format(machine.get("commit", "unknown")), "", "| key | what it measures |",
