@@ -83,7 +83,7 @@ def test_on_a_cross_slope_the_husky_slides_by_a_share_of_its_speed_in_bullet_and
     # The premise of line mode's roll feed-forward, one heading at any speed: slowed from 1.0 to 0.2 m/s, the
     # heading that cancels the Husky's sideways slide (slide / speed) does not grow in Bullet; in ODE it does,
     # because Gazebo's second friction direction leaves a rolling wheel without sideways grip twice a
-    # revolution and a slower wheel slides longer each time (docs/reliability.md).
+    # revolution and a slower wheel slides longer each time (docs/simulator.md).
     crab = {engine: [-cross_slope_slide(engine, speed) / speed for speed in (0.2, 1.0)] for engine in ("bullet", "ode")}
     assert crab["bullet"][0] <= crab["bullet"][1] and crab["bullet"][1] > 0.005, crab
     assert crab["ode"][0] > 2.0 * crab["ode"][1] > 0.0, crab

@@ -66,7 +66,7 @@ class LawInputs(NamedTuple):
 
     now: float          # s, the tick's time (the node's clock)
     dt: float           # s since the previous tick (0 at the first, or after a gap that is not integrated)
-    speed: float        # m/s, the drive's signed speed (never 0 here: the controller stops first)
+    speed: float        # m/s, signed: the drive's as the speed policy scales it (never 0: the controller stops first)
     roll: float         # rad, from euler_angles (REP-103: positive lifts the left side)
     yaw: float          # rad, from euler_angles
     yaw_initial: float  # rad, the line's heading in the IMU's yaw reference
