@@ -10,6 +10,7 @@ from typing import Any, List, Optional, Tuple
 import numpy as np
 from angles import shortest_angular_distance
 
+from dynamic_drive.geometry import quat_conjugate, rotate
 from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.physics import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
@@ -243,9 +244,10 @@ SLIDE_SPEEDS = (0.2, 0.4, 0.6, 1.0)
 
 def cross_slope_slide(physics_engine: str, speed: float, grade: float = CROSS_GRADE, mesh_cell: float = 1.0,
                       ramp: float = 3.0, seconds: float = 6.0, physics_rate: float = 500.0) -> float:
-    """The Husky's sideways velocity in its own frame (m/s, left positive: negative slides downhill), mean over
-    ``seconds`` of driving straight at ``speed`` across :func:`cross_slope_terrain`, after ``ramp`` s to reach
-    it. What line mode's roll feed-forward must cancel: pointing ``asin(slide / speed)`` uphill does."""
+    """The Husky's sideways velocity in base_link (m/s, left positive: negative slides downhill; what
+    ``odometry/ground_truth``'s twist and control2's slip estimate call it), mean over ``seconds`` of driving
+    straight at ``speed`` across :func:`cross_slope_terrain`, after ``ramp`` s to reach it. What line mode's roll
+    feed-forward must cancel: pointing ``asin(slide / speed)`` uphill does."""
     sim = cross_slope_sim(physics_engine, grade, mesh_cell, physics_rate)
     try:
         total, count = 0.0, 0
@@ -253,9 +255,7 @@ def cross_slope_slide(physics_engine: str, speed: float, grade: float = CROSS_GR
             sim.set_cmd_vel(speed, 0.0)
             sim.step()
             if sim.time > ramp:
-                (vx, vy, _), _ = sim.velocity()
-                yaw = sim.yaw()
-                total += -math.sin(yaw) * vx + math.cos(yaw) * vy
+                total += rotate(quat_conjugate(sim.orientation()), sim.velocity()[0])[1]
                 count += 1
         return total / count
     finally:
