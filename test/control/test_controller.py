@@ -436,6 +436,29 @@ def test_line_mode_on_gnss_holds_the_line_of_the_fixes_and_stops_when_they_stop(
     assert ctrl.stale_inputs(0.4) == ("fix",)
 
 
+@pytest.mark.parametrize("ground_speed", [0.5, 0.0])
+def test_line_mode_on_gnss_steers_back_to_its_line_only_while_the_ground_carries_it(ground_speed):
+    # The fixes put the robot 0.2 m left of its line after 1.5 s of driving; odometry (its wheels) says 0.5 m/s
+    # along it. Moving over the ground as fast, it steers back right; standing on its spinning wheels (a stall
+    # on a climb), turning would move it nowhere but sideways: it holds its heading.
+    ctrl, fix = gnss_controller()
+    out = None
+    for k in range(76):
+        now = 0.02 * k
+        ctrl.on_euler(0.0, 0.0, 0.0, now)
+        ctrl.on_odom(0.5 * now, 0.0, now)
+        if k % 5 == 0:
+            assert fix(ground_speed * now, 0.2 * min(now, 0.1) / 0.1, now) == ""
+        out = ctrl.step(now)
+    assert out.linear == 0.5 and out.lateral_offset == pytest.approx(0.2, abs=1e-6)
+    slip = ctrl.slip_estimate(1.5)
+    assert slip.valid and slip.forward_velocity == pytest.approx(ground_speed, abs=1e-6)
+    if ground_speed:
+        assert out.angular < -0.1
+    else:
+        assert out.angular == pytest.approx(0.0, abs=1e-9)
+
+
 def test_gnss_fallback_drives_on_odometry_from_the_last_fix():
     ctrl, fix = gnss_controller(gnss_fallback="odom")
     ctrl.on_euler(0.0, 0.0, 0.0, 0.0)

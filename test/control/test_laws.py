@@ -13,15 +13,56 @@ from dynamic_drive.control.laws import (
     ListingLaw,
     PidLaw,
     ThesisLaw,
+    carried_share,
     clamp,
 )
+from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipEstimate
 from dynamic_drive.control.states import DEVIATION, RECOVERING, STRAIGHT, TRACKING
 
 CFG = ControlConfig(speed=0.5)
 
 
-def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0):
-    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral)
+def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0, carried=1.0):
+    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral, carried)
+
+
+def ground(forward, wheel, valid=True):
+    """A GNSS slip estimate of a base moving ``forward`` m/s over the ground, its wheels at ``wheel`` m/s."""
+    return SlipEstimate(0.0, 0.0, 0.0, "gnss", valid, 1.0, forward, wheel)
+
+
+@pytest.mark.parametrize("forward, wheel, speed, share", [
+    (0.5, 0.5, 0.5, 1.0),       # carried along as its wheels turn
+    (0.25, 0.5, 0.5, 1.0),      # half the wheels' speed over the ground: still in full
+    (0.125, 0.5, 0.5, 0.5),     # a quarter: half of it
+    (0.0, 0.5, 0.5, 0.0),       # standing on spinning wheels
+    (-0.1, 0.5, 0.5, 0.0),      # sliding back
+    (-0.5, 0.5, -0.5, 1.0),     # reversing as commanded
+    (0.1, 0.5, -0.5, 0.0),      # reversing uphill, sliding down forwards
+])
+def test_line_modes_offset_correction_acts_as_far_as_the_ground_carries_the_robot(forward, wheel, speed, share):
+    assert carried_share(ground(forward, wheel), speed) == pytest.approx(share)
+
+
+@pytest.mark.parametrize("estimate", [NOT_OBSERVABLE, ground(0.0, 0.5, valid=False), ground(0.0, 0.01),
+                                      ground(float("nan"), 0.5), ground(0.0, float("nan"))])
+def test_where_the_ground_velocity_is_not_known_the_correction_acts_in_full(estimate):
+    assert carried_share(estimate, 0.5) == 1.0
+
+
+def test_a_robot_its_wheels_do_not_carry_holds_its_heading_and_its_integral_whatever_its_offset():
+    cfg = ControlConfig(speed=0.5, k_roll=0.3)
+    law = LineLaw()
+    law.command(tick(lateral=0.4), cfg)
+    learnt = law.integral
+    stalled = [law.command(tick(lateral=offset, yaw=0.05, roll=0.1, carried=0.0), cfg) for offset in (0.4, 2.0)]
+    assert law.integral == learnt
+    # the heading kept is the roll feed-forward's alone; the yaw error is still turned back
+    expected = cfg.k_heading * (cfg.k_roll * math.sin(0.1) - 0.05)
+    assert stalled == [(0.5, pytest.approx(expected)), (0.5, pytest.approx(expected))]
+    half = LineLaw().command(tick(lateral=0.4, carried=0.5), cfg)[1]
+    full = LineLaw().command(tick(lateral=0.4), cfg)[1]
+    assert half == pytest.approx(full / 2.0, rel=0.05)
 
 
 def test_every_mode_has_its_law():

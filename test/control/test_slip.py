@@ -33,6 +33,8 @@ def test_a_base_sliding_sideways_on_a_heading_gives_its_lateral_speed_angle_and_
     assert estimate.lateral_velocity == pytest.approx(0.2, abs=1e-9)
     assert estimate.slip_angle == pytest.approx(math.atan2(0.2, 1.0), abs=1e-9)
     assert estimate.longitudinal_slip == pytest.approx((1.25 - 1.0) / 1.25, abs=1e-9)
+    assert (estimate.forward_velocity, estimate.wheel_speed) == (pytest.approx(1.0, abs=1e-9),
+                                                                pytest.approx(1.25, abs=1e-9))
     # the mean over the fixes of the last second (2.0 .. 3.0 s) describes its middle, not the newest fix
     assert estimate.stamp == pytest.approx(now - 0.5, abs=1e-9)
 
@@ -43,6 +45,7 @@ def test_in_reverse_the_slip_angle_keeps_its_side():
     estimate = estimator.estimate(now, max_age=0.2)
     assert estimate.slip_angle == pytest.approx(-math.atan2(0.1, 0.8), abs=1e-9)
     assert estimate.longitudinal_slip == pytest.approx(0.0, abs=1e-9)
+    assert estimate.forward_velocity == pytest.approx(-0.8, abs=1e-9)   # signed: backwards
 
 
 def test_stale_or_too_few_fixes_are_not_an_estimate():

@@ -27,7 +27,7 @@ from dynamic_drive.control.drive import (
 )
 from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, LatestInputs, TickClock
-from dynamic_drive.control.laws import LAWS, LawInputs, sign
+from dynamic_drive.control.laws import LAWS, LawInputs, carried_share, sign
 from dynamic_drive.control.line_progress import LineProgress
 from dynamic_drive.control.position import PositionSource
 from dynamic_drive.control.shaping import CommandShaper
@@ -290,7 +290,7 @@ class StraightLineController:
         slip = self.slip_estimate(now)
         speed = self.terrain_speed.speed(self.drive.speed(self.config), euler[0], euler[1],
                                          slip.lateral_velocity if slip.valid else 0.0, dt)
-        tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral)
+        tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral, carried_share(slip, speed))
         linear, angular = self.shaper.shape(*self.law.command(tick, cfg), dt, cfg)
         return ControlOutput(linear, angular, cfg.mode, self.law.phase, "", yaw_error, lateral, distance,
                              slip=slip)

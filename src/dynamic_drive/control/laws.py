@@ -28,6 +28,8 @@ import math
 from typing import Callable, Dict, NamedTuple, Protocol, Tuple
 
 from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.slip import MIN_SPEED, SlipEstimate
+from dynamic_drive.control.speed_policy import clamp01
 from dynamic_drive.control.states import DEVIATION, REALIGNING, RECOVERING, STRAIGHT, TRACKING
 from dynamic_drive.geometry import angle_diff
 
@@ -41,6 +43,11 @@ ON_HEADING = 1e-12
 # line mode: the largest heading off the line it steers (rad, about 70 degrees): further off, the robot would
 # mostly cross the line instead of driving along it.
 LINE_MAX_HEADING = 1.2
+# line mode: the share of its wheels' speed at which the robot must move along its heading over the ground for
+# the offset's correction to act in full (:func:`carried_share`). Half: well below what a climbing Husky loses
+# to wheel slip on the worlds' steepest climbs at the drive's speed (docs/reliability.md), so that only a stall
+# or a slide back fades it.
+LINE_CARRIED_SHARE = 0.5
 # pid mode: time constant (s) of the low-pass on the yaw rate of its derivative term: IMU yaw noise would
 # dominate a raw derivative.
 PID_RATE_FILTER = 0.05
@@ -61,6 +68,19 @@ def clamp(value: float, limit: float) -> float:
     return limit
 
 
+def carried_share(slip: SlipEstimate, speed: float) -> float:
+    """How much of line mode's offset correction acts, 0 to 1, from the ground velocity the side-slip estimate
+    measured (GNSS) against its wheels' speed: 1 while the robot moves along its heading in ``speed``'s direction
+    at LINE_CARRIED_SHARE of the wheels' speed or more, falling to 0 when it stands or slides back. Steering a
+    robot its wheels do not carry along moves it sideways, not towards the line: on a slope too steep for it to
+    turn on, the growing offset would turn it ever harder, and the skidding wheels lose the grip it climbs with.
+    1 where the estimate cannot say (no GNSS, not valid, wheels below the estimate's MIN_SPEED)."""
+    wheel = slip.wheel_speed
+    if not slip.valid or not math.isfinite(slip.forward_velocity) or not (wheel >= MIN_SPEED):
+        return 1.0
+    return clamp01(sign(speed) * slip.forward_velocity / (LINE_CARRIED_SHARE * wheel))
+
+
 class LawInputs(NamedTuple):
     """What a law sees at one tick (a tuple: one is made per tick)."""
 
@@ -72,6 +92,7 @@ class LawInputs(NamedTuple):
     yaw_initial: float  # rad, the line's heading in the IMU's yaw reference
     yaw_error: float    # rad, shortest signed yaw - yaw_initial
     lateral: float      # m, left of the line positive: odometry's in line mode, dead-reckoned in the others
+    carried: float = 1.0  # the share of line mode's offset correction that acts: :func:`carried_share`
 
 
 class ControlLaw(Protocol):
@@ -171,11 +192,12 @@ class LineLaw:
         """A zero-Twist tick: the integral is kept."""
 
     def command(self, tick: LawInputs, cfg: ControlConfig) -> Command:
+        carried = tick.carried
         if tick.dt > 0.0 and cfg.ki_cross > 0.0:
-            self.integral = clamp(self.integral + tick.lateral * tick.dt, cfg.integral_limit / cfg.ki_cross)
+            self.integral = clamp(self.integral + carried * tick.lateral * tick.dt, cfg.integral_limit / cfg.ki_cross)
         # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
-        heading = (-math.atan2(cfg.k_cross * tick.lateral, cfg.k_soft + abs(tick.speed))
-                   - cfg.ki_cross * self.integral + cfg.k_roll * math.sin(tick.roll))
+        heading = (carried * (-math.atan2(cfg.k_cross * tick.lateral, cfg.k_soft + abs(tick.speed))
+                              - cfg.ki_cross * self.integral) + cfg.k_roll * math.sin(tick.roll))
         heading = clamp(heading, LINE_MAX_HEADING)
         return tick.speed, cfg.k_heading * (sign(tick.speed) * heading - tick.yaw_error)
 

@@ -49,6 +49,8 @@ class SlipEstimate(NamedTuple):
     # s: the instant the estimate describes, the middle of the span of fixes it is the mean over (NaN if not
     # valid): a mean velocity over a span is that of its middle, not of its end
     stamp: float = math.nan
+    forward_velocity: float = math.nan   # m/s, the ground velocity along the base's heading, signed (NaN: unknown)
+    wheel_speed: float = math.nan        # m/s, odometry's path over the same span, unsigned (NaN: unknown)
 
 
 NOT_OBSERVABLE = SlipEstimate(0.0, 0.0, 0.0, "odometry", False)
@@ -102,9 +104,9 @@ class SlipEstimator:
         lateral = (-de * math.sin(heading) + dn * math.cos(heading)) / span
         ground = math.hypot(forward, lateral)
         angle = math.atan2(lateral, abs(forward)) if ground >= MIN_SPEED else 0.0
-        ratio = 0.0
+        ratio, wheel = 0.0, math.nan
         if first.odom is not None and last.odom is not None:
             wheel = math.hypot(last.odom[0] - first.odom[0], last.odom[1] - first.odom[1]) / span
             if wheel >= MIN_SPEED:
                 ratio = (wheel - abs(forward)) / wheel
-        return SlipEstimate(lateral, angle, ratio, "gnss", True, first.stamp + 0.5 * span)
+        return SlipEstimate(lateral, angle, ratio, "gnss", True, first.stamp + 0.5 * span, forward, wheel)
