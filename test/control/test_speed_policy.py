@@ -43,12 +43,17 @@ def test_a_start_not_below_its_full_is_refused_naming_it(measure):
         StraightLineController(ControlConfig(speed=1.0), speed_policy=bad)
 
 
-def test_the_tilt_defaults_reach_min_speed_inside_the_tip_over_guard():
-    """docs/reliability.md: a guard stop comes at a crawl, and a slope the robot holds well costs no speed."""
+def test_the_tilt_defaults_reach_min_speed_inside_the_tip_over_guard_but_a_climb_never_slows():
+    """docs/reliability.md: a guard stop across a slope or downhill comes at a crawl, and a slope the robot holds
+    well costs no speed; a climb costs none before the guard stops it."""
     law, guard = SpeedPolicyConfig(), TiltConfig()
-    assert law.roll_full < guard.max_roll and law.pitch_up_full < guard.max_pitch
-    assert law.pitch_down_full < guard.max_pitch
-    assert law.roll_start <= guard.max_roll / 2 and law.pitch_up_start <= guard.max_pitch / 2
+    assert law.roll_full < guard.max_roll and law.pitch_down_full < guard.max_pitch
+    assert law.roll_start <= guard.max_roll / 2 and law.pitch_down_start <= guard.max_pitch / 2
+    assert law.pitch_up_start >= guard.max_pitch
+    terrain = TerrainSpeed(SpeedPolicyConfig(speed_policy="terrain"))
+    climbing = -guard.max_pitch   # nose up, driving forward, as steep as the guard lets it
+    assert terrain.speed(1.0, 0.0, climbing, 0.0, 10.0) == 1.0
+    assert terrain.speed(-1.0, 0.0, guard.max_pitch, 0.0, 10.0) == -1.0   # climbing in reverse
 
 
 def test_in_reverse_climbing_is_nose_down_and_the_sign_stays():

@@ -21,10 +21,14 @@ m/s^2. The measures, all from what control2 already has:
   rad, against ``roughness_start`` / ``roughness_full`` (the IMU's vibration: a rough track shakes the attitude
   tick to tick, a smooth slope does not).
 
-A steady slope is a reason to slow only where the robot nears what it can hold: the tilt measures start well
-inside the tip-over guard's limits (control.tilt) and reach min_speed short of them, so that a guard stop comes
-at a crawl. Slowing on a slope it holds costs line mode accuracy too: its heading towards the line closes the
-offset at speed x sin(heading), while the slope pushes at its own rate for longer (docs/reliability.md).
+A steady slope is a reason to slow only where the robot nears what it can hold: the roll and the descent start
+well inside the tip-over guard's limits (control.tilt) and reach min_speed short of them, so that a guard stop
+comes at a crawl. A climb is not, by default (its band begins at the Husky's ``~max_pitch``, where the guard
+stops it): stopping on a climb pitches the robot forwards, away from tipping backwards, and a skid-steer crawling
+up a steep climb loses its grip to any turn, its inner wheels turning slower than the ground goes by and
+braking (docs/reliability.md). A machine that climbs on its power, not on its grip, sets a band below its limit.
+Slowing on a slope it holds costs line mode accuracy too: its heading towards the line closes the offset at
+speed x sin(heading), while the slope pushes at its own rate for longer.
 """
 import math
 from collections import deque
@@ -46,12 +50,13 @@ class SpeedPolicyConfig:
                               choices=SPEED_POLICIES)
     min_speed: float = param(0.2, "terrain policy: the slowest it drives, m/s (not above the drive's speed)",
                              0.0, 5.0, min_exclusive=True)
-    pitch_up_start: float = param(0.26, "terrain policy: climbing pitch (rad) up to which it keeps the drive's "
-                                        "speed; ours: 15 deg, under half the Husky's tip-over guard ~max_pitch",
-                                  0.0, 1.5)
-    pitch_up_full: float = param(0.52, "terrain policy: climbing pitch (rad) at which it is down to min_speed; "
-                                       "ours: 30 deg, short of the Husky's ~max_pitch 0.62 (a guard stop at a "
-                                       "crawl)", 0.0, 1.5, min_exclusive=True)
+    pitch_up_start: float = param(0.62, "terrain policy: climbing pitch (rad) up to which it keeps the drive's "
+                                        "speed; ours: the Husky's ~max_pitch, where the guard stops it (a stop "
+                                        "uphill pitches it away from tipping; crawling, a turn costs a skid-steer "
+                                        "its climbing grip)", 0.0, 1.5)
+    pitch_up_full: float = param(0.72, "terrain policy: climbing pitch (rad) at which it is down to min_speed; "
+                                       "ours: past the Husky's guard, so a climb never slows it (lower both for a "
+                                       "machine that climbs on its power)", 0.0, 1.5, min_exclusive=True)
     pitch_down_start: float = param(0.17, "terrain policy: descending pitch (rad) up to which it keeps the drive's "
                                           "speed; ours: 10 deg, where ground of friction 1 leaves cos - sin = 0.81 "
                                           "of level ground's braking grip", 0.0, 1.5)
