@@ -262,6 +262,43 @@ def cross_slope_slide(physics_engine: str, speed: float, grade: float = CROSS_GR
         sim.close()
 
 
+# The climb-and-turn check: location 3's steepest climb (pitch about 0.6 rad, driven in reverse as the thesis did),
+# m along the line from the policy campaign's start (the thesis's Code start pose at 1.0718 m/s), the turns'
+# half period (s), and the speeds and turn rates tried.
+CLIMB_SPAN = (28.5, 31.5)
+CLIMB_PAST = 33.0
+CLIMB_TURN_HALF_PERIOD = 2.0
+CLIMB_SPEEDS = (0.2, 0.5, 1.0718)
+CLIMB_TURNS = (0.0, 0.3, 0.6)
+
+
+def climb_with_turns(speed: float, turn: float, give_up: float = 15.0) -> Tuple[float, float]:
+    """The Husky, without noise, driven up location 3's climb at ``speed`` m/s, turning +-``turn`` rad/s (a square
+    wave) while on CLIMB_SPAN and straight elsewhere: (the farthest it got along its line, m; the sim time it
+    got there, s). It gets over when it passes CLIMB_PAST; it stalled when it gains no ground for ``give_up`` s."""
+    from dynamic_drive.campaign.thesis import CODE, THESIS_START
+    from dynamic_drive.geometry import along_line
+
+    start = THESIS_START["location3"][1.0718][CODE]
+    sim = Simulation(quiet_config(world="inspection", location="location3", robot="husky", start=start))
+    try:
+        line = (start[0], start[1], start[2] + math.pi)   # driven in reverse
+        period = int(round(0.04 * sim.physics_rate))    # the campaign's 25 Hz commands
+        best, best_time = 0.0, 0.0
+        while sim.time - best_time < give_up and best < CLIMB_PAST:
+            x, y, _ = sim.position()
+            along = along_line(x, y, line)
+            on_climb = CLIMB_SPAN[0] < along < CLIMB_SPAN[1]
+            sign = 1.0 if int(sim.time / CLIMB_TURN_HALF_PERIOD) % 2 == 0 else -1.0
+            sim.set_cmd_vel(-speed, sign * turn if on_climb else 0.0)
+            sim.step(period)
+            if along > best + 0.01:
+                best, best_time = along, sim.time
+        return best, best_time
+    finally:
+        sim.close()
+
+
 # (solver iterations, physics rate as a multiple of the world's) of the sensitivity check
 SENSITIVITY = ((50, 1.0), (100, 1.0), (200, 1.0), (500, 1.0), (200, 2.0), (200, 4.0))
 
@@ -315,8 +352,9 @@ def main(argv: Optional[List[str]] = None) -> None:
     a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth of a milliradian;
     ``--rest``: the Husky at rest on the start poses of locations 2-4, and turning on the spot; ``--cross-slope``:
     the Husky driven straight across a uniform 22 % cross slope in both engines, and its sideways slide there
-    at speeds from the terrain policy's ~min_speed to its cap. ``--physics-engine ode``: in ODE
-    (``--fit-turtlebot3`` and ``--sensitivity`` are Bullet's)."""
+    at speeds from the terrain policy's ~min_speed to its cap; ``--climb-turns``: the Husky up location 3's
+    steepest climb at three speeds, straight and turning. ``--physics-engine ode``: in ODE (``--fit-turtlebot3``,
+    ``--sensitivity`` and ``--climb-turns`` are Bullet's)."""
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("--physics-engine", default="bullet", choices=ENGINES)
     known, args = parser.parse_known_args(argv)
@@ -384,6 +422,15 @@ def main(argv: Optional[List[str]] = None) -> None:
             for solver in ODE_SOLVERS:
                 moved, turned = rest_drift("inspection", "location4", engine, ode_solver=solver)
                 print("| {} | {} | {:.2f} | {:.1e} |".format(*solver, 1000.0 * moved, turned))
+        return
+    if "--climb-turns" in args:
+        print("| speed m/s | turn rad/s | farthest along m | at sim s | |")
+        print("|---|---|---|---|---|")
+        for speed in CLIMB_SPEEDS:
+            for turn in CLIMB_TURNS:
+                farthest, when = climb_with_turns(speed, turn)
+                print("| {} | +-{} | {:.2f} | {:.1f} | {} |".format(
+                    speed, turn, farthest, when, "over" if farthest >= CLIMB_PAST else "stalled"))
         return
     if "--convergence" in args:
         print("| location | speed m/s | physics Hz | Teleop lateral m | at twice the rate | difference m |")
