@@ -44,9 +44,9 @@ ON_HEADING = 1e-12
 # mostly cross the line instead of driving along it.
 LINE_MAX_HEADING = 1.2
 # line mode: the share of its wheels' speed at which the robot must move along its heading over the ground for
-# the offset's correction to act in full (:func:`carried_share`). Half: well below what a climbing Husky loses
-# to wheel slip on the worlds' steepest climbs at the drive's speed (docs/reliability.md), so that only a stall
-# or a slide back fades it.
+# the offset's correction to act in full (:func:`carried_share`). Half: well below the share a Husky keeps of its
+# wheels' speed on the worlds' steepest climb at the drive's speed (docs/reliability.md), so that only a stall or
+# a slide back fades it.
 LINE_CARRIED_SHARE = 0.5
 # pid mode: time constant (s) of the low-pass on the yaw rate of its derivative term: IMU yaw noise would
 # dominate a raw derivative.
