@@ -21,3 +21,16 @@ def test_clock_ns_is_rospys_and_an_unknown_stream_is_refused():
         assert clock_ns(seconds) == rospy.Time.from_sec(seconds).to_nsec()
     with pytest.raises(ValueError, match="gps"):
         StepSchedule({"gps": 5.0})
+
+
+@pytest.mark.parametrize("step_s", [0.001, 0.002, 0.0037])
+def test_the_schedule_answers_as_each_streams_own_counter_at_every_step(step_s):
+    # The schedule skips asking its counters until the next of them can be due: the answers must be theirs,
+    # step by step, also for rates whose periods fall between steps and after a jump over several periods.
+    from dynamic_drive.lockstep import TickCounter
+
+    rates = {CLOCK: 25.0, IMU: 33.0, FIX: 10.0, TICK: 50.0}
+    schedule, counters = StepSchedule(rates), {name: TickCounter(rate) for name, rate in rates.items()}
+    steps = [clock_ns(k * step_s) for k in range(1, 3000)] + [clock_ns(20.0), clock_ns(20.0 + step_s)]
+    for ns in steps:
+        assert schedule.due(ns) == {name for name, counter in counters.items() if counter.due(ns)}

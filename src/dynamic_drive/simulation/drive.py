@@ -70,9 +70,11 @@ class DiffDriveController:
         separation = r.wheel_separation * r.wheel_separation_multiplier
         d = self.disturbance
         moving = self.linear != 0.0 or self.angular != 0.0
-        # Slowly varying traction noise: first-order Gauss-Markov with a 1 s correlation time.
-        keep = math.exp(-dt / 1.0)
-        self._noise = keep * self._noise + math.sqrt(1.0 - keep * keep) * self._rng.gauss(0.0, d.traction_noise)
+        # Slowly varying traction noise: first-order Gauss-Markov with a 1 s correlation time (none drawn without
+        # it: the generator serves nothing else, and a step costs less).
+        if d.traction_noise:
+            keep = math.exp(-dt / 1.0)
+            self._noise = keep * self._noise + math.sqrt(1.0 - keep * keep) * self._rng.gauss(0.0, d.traction_noise)
         asymmetry = d.traction_asymmetry + self._noise
         bias = (d.yaw_rate_bias + r.track_bias) * separation / 2.0 if moving else 0.0
         left = (self.linear - self.angular * separation / 2.0 - bias) * (1.0 - asymmetry / 2.0)

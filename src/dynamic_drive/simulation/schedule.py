@@ -10,6 +10,8 @@ from dynamic_drive.lockstep import TickCounter
 
 CLOCK, IMU, ODOM, FIX, TICK = "clock", "imu", "odom", "fix", "tick"   # /clock, imu/data, odometry, a GNSS fix,
 STREAMS = (CLOCK, IMU, ODOM, FIX, TICK)                              # the driving node's lockstep tick
+NONE_DUE: FrozenSet[str] = frozenset()
+NO_STREAM_EVER = 2 ** 62   # ns: past any simulation
 
 
 def clock_ns(seconds: float) -> int:
@@ -26,7 +28,13 @@ class StepSchedule:
         if unknown:
             raise ValueError("unknown streams: {}".format(", ".join(sorted(unknown))))
         self._counters = {name: TickCounter(rate) for name, rate in rates.items() if rate > 0.0}
+        self._next_ns = 0   # no stream is due before this step's time (ns): most steps are asked and answered here
 
     def due(self, now_ns: int) -> FrozenSet[str]:
         """The streams due at the step at ``now_ns`` (each counted: asked once per step)."""
-        return frozenset(name for name, counter in self._counters.items() if counter.due(now_ns))
+        if now_ns < self._next_ns:
+            return NONE_DUE
+        due = frozenset(name for name, counter in self._counters.items() if counter.due(now_ns))
+        self._next_ns = min(((counter.count + 1) * counter.period_ns - TickCounter.SLACK_NS
+                             for counter in self._counters.values()), default=NO_STREAM_EVER)
+        return due
