@@ -63,8 +63,8 @@ def test_in_reverse_climbing_is_nose_down_and_the_sign_stays():
 
 def test_a_shaking_attitude_is_rough_ground():
     law = TerrainSpeed(TERRAIN)
-    for k in range(50):   # 1 s at 50 Hz, roll flipping by 0.02 rad each time
-        law.on_attitude(0.01 if k % 2 else -0.01, 0.0, k * 0.02)
+    for k in range(25):   # 1 s at 25 Hz, roll flipping by 0.02 rad each time
+        law.on_attitude(0.01 if k % 2 else -0.01, 0.0, k * 0.04)
     assert law.roughness() == pytest.approx(0.02)
     assert law.speed(1.0, 0.0, 0.0, 0.0, 0.02) == pytest.approx(0.2)
     law.on_attitude(float("nan"), 0.0, 1.0)   # ignored
@@ -76,11 +76,30 @@ def test_the_same_instant_again_is_no_change_and_a_clock_gone_back_starts_the_wi
     law.on_attitude(0.0, 0.0, 0.0)
     for _ in range(30):   # a simulator holding its start republishes the t = 0 reading: nothing new
         law.on_attitude(0.0, 0.0, 0.0)
-    law.on_attitude(0.02, 0.0, 0.02)
+    law.on_attitude(0.02, 0.0, 0.04)
     assert law.roughness() == pytest.approx(0.02)   # one change of 0.02 rad, not diluted by the repeats
     law.on_attitude(0.5, 0.5, 0.01)   # the clock went back: no change measured across the jump
-    law.on_attitude(0.5, 0.5, 0.03)
+    law.on_attitude(0.5, 0.5, 0.05)
     assert law.roughness() == 0.0
+
+
+@pytest.mark.parametrize("rate", [10.0, 25.0, 50.0, 100.0, 30.0])
+def test_the_roughness_of_the_same_shaking_is_the_same_at_any_imu_rate(rate):
+    # roll and pitch swaying at 1 Hz by 0.05 and 0.03 rad: over 0.04 s steps the RMS change is the sway's RMS rate
+    # times the step; between consecutive orientations a 100 Hz IMU would see a quarter of a 25 Hz one's.
+    law = TerrainSpeed(TERRAIN)
+    for k in range(int(3.0 * rate) + 1):
+        t = 1.0 + k / rate
+        law.on_attitude(0.05 * math.sin(2.0 * math.pi * t), 0.03 * math.cos(2.0 * math.pi * t), t)
+    rms_rate = 2.0 * math.pi * math.sqrt((0.05 ** 2 + 0.03 ** 2) / 2.0)   # rad/s, of the sway's two angles
+    assert law.roughness() == pytest.approx(rms_rate * TERRAIN.roughness_step, rel=0.05)
+
+
+def test_at_an_imu_period_equal_to_the_step_every_orientation_begins_a_change():
+    law = TerrainSpeed(TERRAIN)
+    for k in range(26):   # 25 Hz stamps through floats, as a bag's or a clock's are
+        law.on_attitude(0.001 * k, 0.0, round(1e9 * (0.7 + k * 0.04)) / 1e9)
+    assert len(law._changes) == 25 and law.roughness() == pytest.approx(0.001)
 
 
 def test_the_speed_changes_no_faster_than_speed_accel():

@@ -17,9 +17,12 @@ m/s^2. The measures, all from what control2 already has:
 * roll, |rad|, against ``roll_start`` / ``roll_full``;
 * slip: the side-slip estimate's |lateral_velocity| (control.slip; 0 while it is not valid), m/s, against
   ``slip_start`` / ``slip_full``;
-* roughness: the RMS over ``roughness_window`` s of roll's and pitch's change from one orientation to the next,
-  rad, against ``roughness_start`` / ``roughness_full`` (the IMU's vibration: a rough track shakes the attitude
-  tick to tick, a smooth slope does not).
+* roughness: the RMS over ``roughness_window`` s of roll's and pitch's change over ``roughness_step`` s, rad,
+  against ``roughness_start`` / ``roughness_full`` (the IMU's vibration: a rough track shakes the attitude
+  from one instant to the next, a smooth slope does not). The changes are taken between orientations at least
+  ``roughness_step`` apart, a longer gap's scaled down to that span, so that the measure means the same
+  whatever the IMU's rate: between consecutive orientations, a 100 Hz IMU would see a quarter of a 25 Hz
+  one's change for the same shaking.
 
 A steady slope is a reason to slow only where the robot nears what it can hold: the roll and the descent start
 well inside the tip-over guard's limits (control.tilt) and reach min_speed short of them, so that a guard stop
@@ -39,6 +42,9 @@ from dynamic_drive.params import ParameterError, param
 
 SPEED_POLICIES = ("constant", "terrain")
 MEASURES = ("pitch_up", "pitch_down", "roll", "slip", "roughness")   # each has a _start and a _full parameter
+# s by which an orientation may fall short of roughness_step after the last change's end and still end the
+# next: stamps through floats lose nanoseconds, and at an IMU period equal to the step every orientation counts.
+ROUGHNESS_SLACK = 1e-6
 
 
 @dataclass(frozen=True)
@@ -75,9 +81,12 @@ class SpeedPolicyConfig:
                                   "min_speed", 0.0, 10.0, min_exclusive=True)
     roughness_start: float = param(0.0, "terrain policy: roughness (rad) up to which it keeps the drive's speed; "
                                          "ours: 0, any shaking above the IMU's noise is the ground's", 0.0, 1.0)
-    roughness_full: float = param(0.02, "terrain policy: RMS change of roll and pitch between orientations (rad) at "
+    roughness_full: float = param(0.02, "terrain policy: RMS change of roll and pitch over ~roughness_step (rad) at "
                                         "which it is down to min_speed", 0.0, 1.0, min_exclusive=True)
     roughness_window: float = param(1.0, "terrain policy: the span the roughness is taken over, s", 0.1, 10.0)
+    roughness_step: float = param(0.04, "terrain policy: the span each change of roll and pitch is taken over, "
+                                        "whatever the IMU's rate, s; ours: the campaign's IMU period (25 Hz), so "
+                                        "that its runs measure as before", 0.001, 1.0)
     speed_accel: float = param(0.5, "terrain policy: rate limit of the commanded speed, m/s^2", 0.0, 100.0,
                                min_exclusive=True)
 
@@ -98,7 +107,7 @@ class TerrainSpeed:
         self.config = config
         self._bands = tuple((start, full - start) for start, full in bands)   # in MEASURES' order
         self._changes: Deque[Tuple[float, float]] = deque()   # (t, squared change of roll and pitch)
-        self._last: Optional[Tuple[float, float]] = None
+        self._last: Optional[Tuple[float, float, float]] = None   # (t s, roll, pitch rad): the changes' start
         self._last_time: Optional[float] = None   # s, the last orientation's
         self._commanded: Optional[float] = None   # m/s, the last speed given
 
@@ -117,7 +126,8 @@ class TerrainSpeed:
         """An orientation (rad) at ``now`` (s); non-finite ones are ignored (and all under the constant policy,
         which has no use for the roughness), and so is one at the instant of the last: the same message again (a
         simulator holding its start republishes it) is no change of the ground's. The clock going back starts
-        the window anew."""
+        the window anew. A change is taken once ``roughness_step`` has passed since the last one's end (less
+        ROUGHNESS_SLACK), scaled to that span when more has."""
         if self.config.speed_policy == "constant" or not (math.isfinite(roll) and math.isfinite(pitch)):
             return
         if now == self._last_time:
@@ -126,15 +136,20 @@ class TerrainSpeed:
             self._changes.clear()
             self._last = None
         self._last_time = now
-        if self._last is not None:
-            d_roll, d_pitch = roll - self._last[0], pitch - self._last[1]
+        step = self.config.roughness_step
+        if self._last is None:
+            self._last = (now, roll, pitch)
+        elif now - self._last[0] >= step - ROUGHNESS_SLACK:
+            span = now - self._last[0]
+            scale = step / span if span > step + ROUGHNESS_SLACK else 1.0
+            d_roll, d_pitch = (roll - self._last[1]) * scale, (pitch - self._last[2]) * scale
             self._changes.append((now, d_roll * d_roll + d_pitch * d_pitch))
-        self._last = (roll, pitch)
+            self._last = (now, roll, pitch)
         while self._changes and self._changes[0][0] < now - self.config.roughness_window:
             self._changes.popleft()
 
     def roughness(self) -> float:
-        """RMS change of roll and pitch between orientations over the window, rad."""
+        """RMS change of roll and pitch over ``roughness_step`` within the window, rad."""
         if not self._changes:
             return 0.0
         return math.sqrt(sum(c for _, c in self._changes) / len(self._changes))
