@@ -54,7 +54,9 @@ class SpeedPolicyConfig:
     speed_policy: str = param("constant", "constant: the drive's speed throughout (the thesis's); terrain: scaled "
                                           "down with pitch, roll, slip and roughness (docs/reliability.md)",
                               choices=SPEED_POLICIES)
-    min_speed: float = param(0.2, "terrain policy: the slowest it drives, m/s (not above the drive's speed)",
+    min_speed: float = param(0.2, "terrain policy: the slowest it drives, m/s (not above the drive's speed); ours: "
+                                  "a fifth of the Husky's 1.0 m/s cap, at which it still climbs location 3's "
+                                  "steepest climb turning at +-0.3 rad/s (calibration --climb-turns)",
                              0.0, 5.0, min_exclusive=True)
     pitch_up_start: float = param(0.62, "terrain policy: climbing pitch (rad) up to which it keeps the drive's "
                                         "speed; ours: the Husky's ~max_pitch, where the guard stops it (a stop "
@@ -78,16 +80,22 @@ class SpeedPolicyConfig:
                                     "drive's speed; ours: 2.5 times the 0.02 m/s the estimate is held to, below "
                                     "which a slide is not told from its error", 0.0, 10.0)
     slip_full: float = param(0.2, "terrain policy: estimated sideways speed (m/s) at which it is down to "
-                                  "min_speed", 0.0, 10.0, min_exclusive=True)
+                                  "min_speed; ours: a fifth of the Husky's 1.0 m/s cap, a slip angle of 11 deg: no "
+                                  "longer a small slide", 0.0, 10.0, min_exclusive=True)
     roughness_start: float = param(0.0, "terrain policy: roughness (rad) up to which it keeps the drive's speed; "
                                          "ours: 0, any shaking above the IMU's noise is the ground's", 0.0, 1.0)
     roughness_full: float = param(0.02, "terrain policy: RMS change of roll and pitch over ~roughness_step (rad) at "
-                                        "which it is down to min_speed", 0.0, 1.0, min_exclusive=True)
-    roughness_window: float = param(1.0, "terrain policy: the span the roughness is taken over, s", 0.1, 10.0)
+                                        "which it is down to min_speed; ours, a judgement (neither derived nor "
+                                        "fitted): the attitude shaking at 0.5 rad/s RMS", 0.0, 1.0,
+                                  min_exclusive=True)
+    roughness_window: float = param(1.0, "terrain policy: the span the roughness is taken over, s; ours: a second, "
+                                          "as ~slip_window", 0.1, 10.0)
     roughness_step: float = param(0.04, "terrain policy: the span each change of roll and pitch is taken over, "
                                         "whatever the IMU's rate, s; ours: the campaign's IMU period (25 Hz), so "
                                         "that its runs measure as before", 0.001, 1.0)
-    speed_accel: float = param(0.5, "terrain policy: rate limit of the commanded speed, m/s^2", 0.0, 100.0,
+    speed_accel: float = param(0.5, "terrain policy: rate limit of the commanded speed, m/s^2; ours: a sixth of "
+                                    "husky_control's 3.0: from 1.0 m/s to min_speed in 1.6 s, about the roughness "
+                                    "window, so that the speed does not chase each reading", 0.0, 100.0,
                                min_exclusive=True)
 
 
