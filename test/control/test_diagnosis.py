@@ -9,6 +9,7 @@ from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipEstimate
 from dynamic_drive.control.tilt import TiltConfig
 
 SLIDING = SlipEstimate(0.3, 0.3, 0.0, "gnss", True)   # faster sideways than the default ~slip_warn
+STALLED = SlipEstimate(0.0, 0.0, 0.9, "gnss", True, 1.0, 0.05, 0.5)   # over the ground at a tenth of its wheels
 
 
 def driving(**config):
@@ -52,3 +53,17 @@ def test_a_gnss_core_reports_its_fixes():
     values = dict(diagnose(core, 1.0, "gnss_stale", "", NOT_OBSERVABLE).values)
     assert values["gnss fixes accepted"] == "0" and values["gnss fixes refused: no_fix"] == "0"
     assert values["stop reason"] == "gnss_stale" and values["gnss sigma (m)"] == "none"
+
+
+def test_a_robot_the_ground_does_not_carry_is_a_warning_that_says_what_line_mode_does_about_it():
+    assert diagnose(driving(), 0.1, "", "", SLIDING).message.count("not carried") == 0
+    status = diagnose(driving(), 0.1, "", "", STALLED)
+    assert status.level == WARN
+    assert status.message == "not carried by the ground: +0.05 m/s along its heading on wheels turning at 0.50 m/s"
+    line = StraightLineController(ControlConfig(mode="line", speed=0.5))
+    line.on_euler(0.0, 0.0, 0.0, 0.0)
+    line.on_odom(0.0, 0.0, 0.0)
+    assert line.start(DriveRequest(distance=10.0), 0.0) == ""
+    line.step(0.0)
+    status = diagnose(line, 0.1, "", "", STALLED)
+    assert status.level == WARN and status.message.endswith("; line mode's offset correction at 20%")

@@ -2,13 +2,16 @@
 
 The level is the worst of what holds (diagnostic_msgs' OK, WARN, ERROR): driving on stale input is an ERROR;
 driving on odometry alone after the fixes stopped (``~gnss_fallback odom``), sliding sideways faster than
-``~slip_warn`` and being tilted past the tip-over guard's limits are WARNings. The message names every
+``~slip_warn``, moving over the ground at less than :data:`~dynamic_drive.control.laws.LINE_CARRIED_SHARE` of the
+wheels' speed (a stall, or a slide back; line mode fades its offset correction then) and being tilted past the
+tip-over guard's limits are WARNings. The message names every
 condition at that level.
 """
 from dataclasses import dataclass, field
 from typing import List, Tuple
 
 from dynamic_drive.control.controller import StraightLineController
+from dynamic_drive.control.laws import carried_share
 from dynamic_drive.control.slip import SlipEstimate
 from dynamic_drive.control.states import DRIVING, HOLDING
 
@@ -39,6 +42,12 @@ def diagnose(core: StraightLineController, now: float, stop_reason: str, goal: s
         findings.append((WARN, "driving on odometry from the last fix (~gnss_fallback odom)"))
     if slip.valid and abs(slip.lateral_velocity) > core.pose.slip.config.slip_warn:
         findings.append((WARN, "sliding sideways at {:.2f} m/s (above ~slip_warn)".format(abs(slip.lateral_velocity))))
+    carried = carried_share(slip, core.drive.speed(cfg))
+    if driving and carried < 1.0:
+        findings.append((WARN, "not carried by the ground: {:+.2f} m/s along its heading on wheels turning at {:.2f} "
+                               "m/s{}".format(slip.forward_velocity, slip.wheel_speed,
+                                              "; line mode's offset correction at {:.0%}".format(carried)
+                                              if cfg.mode == "line" else "")))
     if tilt.tilted:
         findings.append((WARN, "tilted beyond ~max_roll or ~max_pitch: no drive until back inside"))
     level = max(level for level, _ in findings)
