@@ -4,8 +4,7 @@ The level is the worst of what holds (diagnostic_msgs' OK, WARN, ERROR): driving
 driving on odometry alone after the fixes stopped (``~gnss_fallback odom``), sliding sideways faster than
 ``~slip_warn``, moving over the ground at less than :data:`~dynamic_drive.control.laws.LINE_CARRIED_SHARE` of the
 wheels' speed (a stall, or a slide back; line mode fades its offset correction then) and being tilted past the
-tip-over guard's limits are WARNings. The message names every
-condition at that level.
+tip-over guard's limits are WARNings. The message names every condition at that level.
 """
 from dataclasses import dataclass, field
 from typing import List, Tuple
