@@ -1,5 +1,6 @@
 """rospy helpers shared by the nodes (not a node itself): validated private parameters, clean start-up failures,
-publishers, and the lockstep handshake's rospy half (:mod:`dynamic_drive.lockstep`)."""
+publishers, a last zero Twist that no tick follows, and the lockstep handshake's rospy half
+(:mod:`dynamic_drive.lockstep`)."""
 import math
 import sys
 import threading
@@ -34,6 +35,31 @@ class Throttle:
             return False
         self.last = now
         return True
+
+
+class LastWord:
+    """A node's outputs that end for good with one last message (a zero Twist to the motors): the timer's
+    publishing and the shutdown's last message exclude each other, and once that is out nothing is sent again.
+    Without it, a tick that computed its command as the node was stopped would send it after the zero, and the
+    motors would keep it."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self.said = False
+
+    def send(self, publish: Callable[[], None]) -> bool:
+        """Run ``publish`` (a tick's messages) unless the last word was said; whether it ran."""
+        with self._lock:
+            if self.said:
+                return False
+            publish()
+            return True
+
+    def say(self, publish: Callable[[], None]) -> None:
+        """Run ``publish`` (the last message) and close: no ``send`` runs after it."""
+        with self._lock:
+            self.said = True
+            publish()
 
 
 def load_config(config_class: Type[Config]) -> Config:

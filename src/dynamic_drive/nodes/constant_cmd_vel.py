@@ -13,7 +13,14 @@ from nav_msgs.msg import Odometry
 
 from dynamic_drive.geometry import yaw_from_quaternion
 from dynamic_drive.lockstep import LockstepConfig
-from dynamic_drive.nodes.common import ClockTicks, LockstepInputs, load_config, lockstep_hello, publish_stamped_command
+from dynamic_drive.nodes.common import (
+    ClockTicks,
+    LastWord,
+    LockstepInputs,
+    load_config,
+    lockstep_hello,
+    publish_stamped_command,
+)
 from dynamic_drive.teleop import ConstantCommand, TeleopConfig
 
 CONFIGS = (TeleopConfig, LockstepConfig)   # every ~parameter of the node
@@ -43,18 +50,22 @@ def main() -> None:
             lockstep.wait(now, ("odom",))
         twist = Twist()
         twist.linear.x, twist.angular.z = core.command(now)
-        pub.publish(twist)
-        if stamped is not None:
-            publish_stamped_command(stamped, twist.linear.x, twist.angular.z, rospy.Time.from_sec(now))
+
+        def publish() -> None:
+            pub.publish(twist)
+            if stamped is not None:
+                publish_stamped_command(stamped, twist.linear.x, twist.angular.z, rospy.Time.from_sec(now))
+        last_word.send(publish)
 
     stamped = lockstep_hello() if lockstep is not None else None
+    last_word = LastWord()
     # In lockstep the ticks come from /clock, on the simulator's boundaries (nodes.common.ClockTicks).
     timer = (ClockTicks(config.rate, tick) if lockstep is not None
              else rospy.Timer(rospy.Duration(1.0 / config.rate), tick, reset=True))
 
     def stop() -> None:
         timer.shutdown()
-        pub.publish(Twist())
+        last_word.say(lambda: pub.publish(Twist()))   # no tick's command after it
 
     rospy.on_shutdown(stop)
     rospy.spin()

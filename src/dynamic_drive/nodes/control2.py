@@ -62,6 +62,7 @@ from dynamic_drive.msg import SlipEstimate as SlipEstimateMsg
 from dynamic_drive.nodes.common import (
     WARN_PERIOD,
     ClockTicks,
+    LastWord,
     LockstepInputs,
     PublishConfig,
     Throttle,
@@ -229,6 +230,7 @@ class Control2Node:
         except ValueError as error:   # limits that contradict each other (each alone was checked on loading)
             fail_startup(str(error))
         self.lock = threading.Lock()
+        self.last_word = LastWord()   # the shutdown's zero Twist, after which no tick publishes
         self.last_stop_reason = ""
         self.stop_warning, self.rejected_warning = Throttle(), Throttle()   # the timer's repeated warnings
         self.rejected_warned = 0   # how many rejected inputs the last warning counted
@@ -411,11 +413,8 @@ class Control2Node:
             end = self.core.take_end()
             goal, self.goal = self.goal, (None if end is not None else self.goal)
             line = self.core.line()
-        if out.publish:
-            self.outputs.publish(out, slip)
-        if self.stamped_pub is not None:   # every tick, idle or not: the lockstep simulator waits for it
-            publish_stamped_command(self.stamped_pub, out.linear if out.publish else 0.0,
-                                    out.angular if out.publish else 0.0, rospy.Time.from_sec(now))
+        if not self.last_word.send(lambda: self._publish_tick(out, slip, now)):
+            return
         self.drawing.draw(line)
         if goal is not None:
             if end is None:
@@ -441,6 +440,13 @@ class Control2Node:
         for reason in refused:
             self._warn_refused(reason)
 
+    def _publish_tick(self, out: ControlOutput, slip: SlipEstimate, now: float) -> None:
+        if out.publish:
+            self.outputs.publish(out, slip)
+        if self.stamped_pub is not None:   # every tick, idle or not: the lockstep simulator waits for it
+            publish_stamped_command(self.stamped_pub, out.linear if out.publish else 0.0,
+                                    out.angular if out.publish else 0.0, rospy.Time.from_sec(now))
+
     def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
         now = rospy.get_time()
         with self.lock:
@@ -455,8 +461,8 @@ class Control2Node:
         self.timer.shutdown()
         with self.lock:
             moving = self.core.state != IDLE or self.core.config.autostart
-        if moving:
-            self.outputs.cmd.publish(Twist())   # the last word to the motors is "stop"; an idle node says nothing
+        # The last word to the motors is "stop"; an idle node says nothing (and no tick after it either).
+        self.last_word.say(lambda: self.outputs.cmd.publish(Twist()) if moving else None)
 
 
 def main() -> None:
