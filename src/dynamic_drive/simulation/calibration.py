@@ -10,7 +10,7 @@ from typing import Any, List, Optional, Tuple
 import numpy as np
 from angles import shortest_angular_distance
 
-from dynamic_drive.geometry import quat_conjugate, rotate
+from dynamic_drive.geometry import along_line, quat_conjugate, rotate
 from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.physics import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
@@ -86,6 +86,13 @@ def shifted_start(start: Tuple[float, float, float], left: float, turn: float) -
     return x - left * math.sin(yaw), y + left * math.cos(yaw), yaw + turn
 
 
+def campaign_command_steps(sim: Simulation) -> int:
+    """Physics steps from one command to the next at the campaign's control rate (campaign.grid.CAMPAIGN_RATES)."""
+    from dynamic_drive.campaign.grid import CAMPAIGN_RATES
+
+    return int(round(sim.physics_rate / CAMPAIGN_RATES["control_rate"]))
+
+
 def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solver_iterations: int = 0,
                    physics_engine: str = "bullet", start_shift: Tuple[float, float] = (0.0, 0.0)) -> float:
     """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
@@ -109,7 +116,7 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
     try:
         sign = -1.0 if along < 0.0 else 1.0
         points = []
-        command_period = int(round(0.04 * sim.physics_rate))   # the campaign's 25 Hz
+        command_period = campaign_command_steps(sim)
         while sim.time < 3.0 * abs(along) / min(speed, sim.robot.max_linear) + 10.0:
             sim.set_cmd_vel(sign * speed, 0.0)
             sim.step(command_period)
@@ -277,13 +284,12 @@ def climb_with_turns(speed: float, turn: float, give_up: float = 15.0) -> Tuple[
     wave) while on CLIMB_SPAN and straight elsewhere: (the farthest it got along its line, m; the sim time it
     got there, s). It gets over when it passes CLIMB_PAST; it stalled when it gains no ground for ``give_up`` s."""
     from dynamic_drive.campaign.thesis import CODE, THESIS_START
-    from dynamic_drive.geometry import along_line
 
     start = THESIS_START["location3"][1.0718][CODE]
     sim = Simulation(quiet_config(world="inspection", location="location3", robot="husky", start=start))
     try:
         line = (start[0], start[1], start[2] + math.pi)   # driven in reverse
-        period = int(round(0.04 * sim.physics_rate))    # the campaign's 25 Hz commands
+        period = campaign_command_steps(sim)
         best, best_time = 0.0, 0.0
         while sim.time - best_time < give_up and best < CLIMB_PAST:
             x, y, _ = sim.position()
