@@ -41,8 +41,8 @@ def diagnose(core: StraightLineController, now: float, stop_reason: str, goal: s
         findings.append((WARN, "driving on odometry from the last fix (~gnss_fallback odom)"))
     if slip.valid and abs(slip.lateral_velocity) > core.pose.slip.config.slip_warn:
         findings.append((WARN, "sliding sideways at {:.2f} m/s (above ~slip_warn)".format(abs(slip.lateral_velocity))))
-    carried = carried_share(slip, core.drive.speed(cfg))
-    if driving and carried < 1.0:
+    carried = carried_share(slip, core.drive.speed(cfg)) if driving else 1.0
+    if carried < 1.0:
         findings.append((WARN, "not carried by the ground: {:+.2f} m/s along its heading on wheels turning at {:.2f} "
                                "m/s{}".format(slip.forward_velocity, slip.wheel_speed,
                                               "; line mode's offset correction at {:.0%}".format(carried)
