@@ -17,6 +17,7 @@
   <arg name="distance" default="0.0" doc="m to drive, then stop (0 = unlimited)"/>
   <arg name="duration" default="0.0" doc="sim s after which the simulator stops (0 = never)"/>
   <arg name="end_distance" default="0.0" doc="m along the start line after which the simulator stops (0 = never)"/>
+  <arg name="end_on_stop" default="" doc="control2 stop reasons (e.g. distance_reached) after which the simulator stops (empty = never)"/>
   <arg name="teleop_duration" default="0.0" doc="Teleop: sim s to drive, then zero Twists (0 = forever)"/>
   <arg name="max_linear" default="0.0" doc="drive controller limit, m/s; 0 = the robot's own (husky_control: 1.0)"/>
   <arg name="seed" default="0"/>
@@ -92,6 +93,8 @@
     <param name="max_linear" value="$(arg max_linear)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="end_distance" value="$(arg end_distance)"/>
+    <param name="end_on_stop" value="$(arg end_on_stop)"/>
+    <remap from="drive_state" to="control2/state"/>
     <param name="yaw_rate_bias" value="$(arg yaw_rate_bias)"/>
     <param name="traction_asymmetry" value="$(arg traction_asymmetry)"/>
     <param name="traction_noise" value="$(arg traction_noise)"/>

@@ -73,3 +73,19 @@ def test_control2s_last_stop_reason_is_read_from_a_runs_bag(tmp_path):
     empty = str(tmp_path / "empty.bag")
     write_events(empty, [])
     assert read_stop_reason(empty) == ""
+
+
+def test_the_simulator_ends_a_run_where_control2_ends_its_drive_only_off_the_thesis_grid(tmp_path):
+    # Off the grid control2 stops at its distance (odometry): the simulator is told to end there too. On the
+    # thesis's grid (control2 drives on, the simulator ends at the thesis's final) and for Teleop, it is not.
+    from dynamic_drive.campaign.grid import RunSpec
+
+    runner = Runner(str(tmp_path), rtf=0.0)
+
+    def end_on_stop(driver, start=None):
+        spec = RunSpec("inspection", "location4", "husky", driver, 1.0718, 0, 0, 39.0, start=start)
+        return [arg for arg in runner.launch_args(spec, "run.bag", "run.csv", 100.0) if arg.startswith("end_on")]
+
+    assert end_on_stop("line") == ["end_on_stop:=distance_reached"]
+    assert end_on_stop("teleop") == []
+    assert end_on_stop("listing", start=(-23.0, -27.5, 0.04)) == []

@@ -37,3 +37,14 @@ def test_pacing_off_never_waits():
     pacer = InputPacer(max_lag=0.0)
     pacer.heard("cmd_vel", 0.0)
     assert pacer.lagging(100.0) == []
+
+
+def test_end_on_stop_takes_stop_reasons_and_names_itself_for_any_other_word():
+    import pytest
+
+    from dynamic_drive.simulation.pacing import end_on_stop_reasons
+
+    assert end_on_stop_reasons("") == frozenset()
+    assert end_on_stop_reasons(" distance_reached, tilt ,") == {"distance_reached", "tilt"}
+    with pytest.raises(ValueError, match=r"~end_on_stop = 'distance_reached,arrived': arrived is not a stop reason"):
+        end_on_stop_reasons("distance_reached,arrived")

@@ -129,6 +129,10 @@ class Runner:
                 "duration:={:.3f}".format(sim_duration), "real_time_factor:={:g}".format(self.rtf),
                 "record:=" + bag, "lockstep:={}".format("true" if self.lockstep else "false"),
                 "trajectory_file:=" + trajectory, "physics_engine:=" + self.physics_engine]
+        if control_distance and spec.driver != TELEOP:
+            # control2 stops at its odometry's distance, often a little short of end_distance along the line: the
+            # simulator ends the run there too, rather than simulate a robot at rest until `duration`.
+            args.append("end_on_stop:=" + DISTANCE_REACHED)
         if spec.speed_policy:
             args.append("speed_policy:=" + spec.speed_policy)
         if spec.start is not None:
@@ -153,8 +157,8 @@ class Runner:
         port = free_port()
         ros_home = tempfile.mkdtemp(prefix="dd_run_")
         env = local_graph_env(port, ros_home)
-        # The simulator ends the run 2 s after the robot is `distance` along its start line (control2 stops it
-        # there; Teleop drives on); `duration` only caps a run that never gets there.
+        # The simulator ends the run 2 s after the robot is `distance` along its start line or control2 has ended
+        # its drive at that distance (Teleop drives on); `duration` only caps a run that does neither.
         sim_duration = 2.0 * spec.drive_time + 20.0
         args = ["roslaunch", "-p", str(port), "dynamic_drive", "sim.launch"] + self.launch_args(spec, bag, trajectory,
                                                                                                sim_duration)

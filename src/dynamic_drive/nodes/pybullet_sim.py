@@ -9,7 +9,9 @@ odometry/filtered), ``/tf_static`` (base_link -> imu_link and navsat_link, latch
 (visualization_msgs/Marker, latched, frame world: the ground the robot collides with, built when first
 subscribed);
 ``~start_pose`` (geometry_msgs/PoseStamped, latched).
-Subscribes ``cmd_vel`` (geometry_msgs/Twist). All physics is in :mod:`dynamic_drive.simulation.world`.
+Subscribes ``cmd_vel`` (geometry_msgs/Twist) and, with ``~end_on_stop``, ``drive_state``
+(dynamic_drive/ControllerState: the driving node's ``~state``, to end the run when its drive ends). All physics
+is in :mod:`dynamic_drive.simulation.world`.
 If the robot drives off the edge of a heightfield world, the node logs an error and exits with status 1.
 
 The stepping loop below is the clock source of the whole graph (nothing can wait on /clock here); with
@@ -31,17 +33,19 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
+from dynamic_drive.control.states import STOPPED
 from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.lockstep import COMMAND_TOPIC, FIX_COUNT_TOPIC, LockstepConfig, StampedCommands, TickCounter
 from dynamic_drive.markers import terrain_triangles
+from dynamic_drive.msg import ControllerState
 from dynamic_drive.nodes.common import WARN_PERIOD, fail_startup, load_config, make_publisher
 from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
 from dynamic_drive.simulation.ode_api import OdeUnavailableError
-from dynamic_drive.simulation.pacing import InputPacer, PacingConfig
+from dynamic_drive.simulation.pacing import InputPacer, PacingConfig, end_on_stop_reasons
 from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOM, TICK, StepSchedule, clock_ns
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.trajectory_file import write_trajectory
@@ -315,6 +319,10 @@ class PybulletSimNode:
                                                                                           pacing.clock_rate))
         self.wanted_subscribers = _parse_wanted_subscribers(pacing.wait_for_subscribers)
         try:
+            self.end_on_stop = end_on_stop_reasons(pacing.end_on_stop)
+        except ValueError as error:
+            fail_startup(str(error))
+        try:
             self.sim = Simulation(config)
         except (ValueError, OdeUnavailableError) as error:   # e.g. an unknown location, or no libode for ODE
             fail_startup(str(error))
@@ -337,6 +345,9 @@ class PybulletSimNode:
                                                 tcp_nodelay=True)
         else:
             rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
+        self.drive_ended: Optional[Tuple[float, str]] = None   # (sim s, stop reason): ~end_on_stop's first
+        if self.end_on_stop:
+            rospy.Subscriber("drive_state", ControllerState, self._on_drive_state, queue_size=10)
         self.sync_topics = [t.strip() for t in pacing.sync_topics.split(",") if t.strip()]
         for topic in self.sync_topics:
             # AnyMsg: the stamp is read straight from the serialized header, whatever the message type.
@@ -423,6 +434,12 @@ class PybulletSimNode:
                                    self.lockstep_misses)
         elif not self.sim.set_cmd_vel(*command):
             self.rejected_cmds += 1
+
+    def _on_drive_state(self, msg: ControllerState) -> None:
+        # The first stop for one of ~end_on_stop's reasons, at its tick's stamp: when the run ends does not depend
+        # on when the message arrives. The driving node does not drive again on its own after such a stop.
+        if self.drive_ended is None and msg.phase == STOPPED and msg.stop_reason in self.end_on_stop:
+            self.drive_ended = (msg.header.stamp.to_sec(), msg.stop_reason)
 
     def _on_sync_message(self, msg: rospy.AnyMsg, topic: str) -> None:
         # A std_msgs/Header first: uint32 seq, then the stamp as uint32 secs, uint32 nsecs (little endian).
@@ -527,6 +544,11 @@ class PybulletSimNode:
                     if along >= pacing.end_distance:
                         end_at = now + pacing.end_settle
                         rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)
+            if end_at is None and self.drive_ended is not None:
+                ended, reason = self.drive_ended
+                end_at = max(ended + pacing.end_settle, now)
+                rospy.loginfo("pybullet_sim: the drive ended (%s) at t = %.2f s; stopping at t = %.2f s", reason,
+                              ended, end_at)
             if end_at is not None and now >= end_at:
                 break
             if rtf > 0.0:

@@ -17,8 +17,9 @@ the run down) until its next message.
 Lockstep (``~lockstep``) replaces that following by a handshake: :mod:`dynamic_drive.lockstep`.
 """
 from dataclasses import dataclass
-from typing import Dict, List, Optional
+from typing import Dict, FrozenSet, List, Optional
 
+from dynamic_drive.control.states import STOP_REASONS
 from dynamic_drive.params import param
 
 
@@ -31,7 +32,11 @@ class PacingConfig:
     duration: float = param(0.0, "stop the simulation after this many sim seconds; 0 = never", 0.0)
     end_distance: float = param(0.0, "stop the simulation once the robot is this far along its start line (m), "
                                      "after ~end_settle more seconds; 0 = never", 0.0)
-    end_settle: float = param(2.0, "sim s to keep running after ~end_distance is reached", 0.0, 60.0)
+    end_settle: float = param(2.0, "sim s to keep running after ~end_distance is reached or the drive ends "
+                                   "(~end_on_stop)", 0.0, 60.0)
+    end_on_stop: str = param("", "comma-separated stop reasons (e.g. distance_reached): stop the simulation "
+                                 "~end_settle s after the driving node's drive_state (dynamic_drive/ControllerState) "
+                                 "first reports one; empty = never")
     sync_topics: str = param("", "comma-separated header-stamped topics the simulator follows (e.g. "
                                  "euler_angles): it waits while the newest one's stamp is more than ~max_lag behind")
     max_lag: float = param(0.1, "wait (on the wall clock) while the newest cmd_vel, or a ~sync_topics stamp, is "
@@ -46,6 +51,17 @@ class PacingConfig:
                                        "~sync_topics, s; 0 = start at once", 0.0, 600.0)
     lockstep_rate: float = param(50.0, "with ~lockstep: the driving node's tick rate, Hz", 0.0, 1000.0,
                                  min_exclusive=True)
+
+
+def end_on_stop_reasons(text: str) -> FrozenSet[str]:
+    """``~end_on_stop`` as a set of stop reasons (control.states.STOP_REASONS); ValueError naming the parameter
+    for any other word."""
+    reasons = frozenset(word.strip() for word in text.split(",") if word.strip())
+    unknown = sorted(reasons.difference(STOP_REASONS))
+    if unknown:
+        raise ValueError("parameter ~end_on_stop = {!r}: {} is not a stop reason; allowed: comma-separated, each one "
+                         "of {}".format(text, ", ".join(unknown), ", ".join(STOP_REASONS)))
+    return reasons
 
 
 class InputPacer:
