@@ -378,22 +378,22 @@ def test_line_mode_never_heads_more_than_1_2_rad_off_its_line():
     assert out.angular == pytest.approx(-2.0 * 1.2)
 
 
-def gnss_controller(lever=(0.0, 0.0, 0.755), **overrides):
+def gnss_controller(lever=(0.0, 0.0, 0.755), control=None, **overrides):
     from dynamic_drive.geodesy import LocalEnu
 
     datum = LocalEnu(40.2069, -8.4254, 60.0)
     from dynamic_drive.control.gnss_pose import GnssPoseConfig
 
     ctrl = StraightLineController(ControlConfig(autostart=True, mode="line", speed=0.5, pose_source="gnss",
-                                                sensor_timeout=0.2), GnssPoseConfig(**overrides))
+                                                sensor_timeout=0.2, **(control or {})), GnssPoseConfig(**overrides))
     ctrl.set_yaw_initial(0.0)
 
-    def fix(east, north, now):
+    def fix(east, north, now, variance=1e-4):
         from dynamic_drive.control.gnss_pose import FixInput
 
         latitude, longitude, altitude = datum.to_geodetic(east, north, lever[2])
-        return ctrl.on_fix(FixInput(now, now, "navsat_link", 2, latitude, longitude, altitude, 1e-4, 1e-4, 2),
-                           lever)
+        return ctrl.on_fix(FixInput(now, now, "navsat_link", 2, latitude, longitude, altitude, variance, variance,
+                                    2), lever)
     return ctrl, fix
 
 
@@ -457,6 +457,34 @@ def test_line_mode_on_gnss_steers_back_to_its_line_only_while_the_ground_carries
         assert out.angular < -0.1
     else:
         assert out.angular == pytest.approx(0.0, abs=1e-9)
+
+
+def sliding_east(sigma, k_slip):
+    """Driving east at 0.5 m/s on its wheels for 1.5 s, level, while fixes of ``sigma`` (m) see the robot slide
+    north (left) at 0.05 m/s: the last tick's output and slip estimate."""
+    ctrl, fix = gnss_controller(control={"k_slip": k_slip})
+    for k in range(76):
+        now = 0.02 * k
+        ctrl.on_euler(0.0, 0.0, 0.0, now)
+        ctrl.on_odom(0.5 * now, 0.0, now)
+        if k % 5 == 0:
+            assert fix(0.5 * now, 0.05 * now, now, sigma ** 2) == ""
+        out = ctrl.step(now)
+    return out, ctrl.slip_estimate(1.5)
+
+
+@pytest.mark.parametrize("sigma, trusted", [(0.01, True), (0.02, True), (0.03, False), (0.3, False)])
+def test_line_mode_on_gnss_takes_out_the_slip_angle_only_with_fixes_of_a_small_sigma(sigma, trusted):
+    # With fixes as precise as RTK's the heading turns right by the slip angle, atan2(0.05, 0.5), on top of the
+    # offset's correction (the same with and without it: the difference is the feed-forward alone); with a float
+    # solution's, the roll feed-forward (level here: none) stays.
+    out, slip = sliding_east(sigma, k_slip=1.0)
+    without, _ = sliding_east(sigma, k_slip=0.0)
+    assert slip.valid and slip.slip_angle == pytest.approx(math.atan2(0.05, 0.5), abs=1e-6)
+    assert out.lateral_offset == without.lateral_offset > 0.0 and without.angular < 0.0
+    k_heading = ControlConfig().k_heading
+    assert out.angular - without.angular == pytest.approx(-k_heading * math.atan2(0.05, 0.5) if trusted else 0.0,
+                                                          abs=1e-3)
 
 
 def test_gnss_fallback_drives_on_odometry_from_the_last_fix():

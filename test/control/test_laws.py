@@ -1,4 +1,5 @@
 """Each control law on its own: its command for one tick, and the state it owns (reset, halt)."""
+import dataclasses
 import math
 
 import pytest
@@ -22,8 +23,9 @@ from dynamic_drive.control.states import DEVIATION, RECOVERING, STRAIGHT, TRACKI
 CFG = ControlConfig(speed=0.5)
 
 
-def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0, carried=1.0):
-    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral, carried)
+def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0, carried=1.0,
+         slip_angle=math.nan):
+    return LawInputs(now, dt, speed, roll, yaw, yaw_initial, yaw - yaw_initial, lateral, carried, slip_angle)
 
 
 def ground(forward, wheel, valid=True):
@@ -130,6 +132,22 @@ def test_line_modes_roll_feed_forward_is_one_heading_uphill_at_any_speed(drive_s
     for speed in (drive_speed, drive_speed / 4):
         angular = LineLaw().command(tick(dt=0.0, speed=speed, roll=roll), cfg)[1]
         assert angular == pytest.approx(math.copysign(cfg.k_roll * math.sin(roll), drive_speed)), speed
+
+
+@pytest.mark.parametrize("speed", [0.5, -0.5, 0.1])
+@pytest.mark.parametrize("slip_angle", [0.1, -0.2])
+def test_line_modes_slip_feed_forward_heads_the_ground_velocity_along_the_line(speed, slip_angle):
+    # The yaw error the law turns to (k_heading 1, on the line, no integral): there the base's ground velocity,
+    # its commanded speed along the base and |speed| tan(slip angle) to its left, has no component across the
+    # line, in either direction of travel; the roll feed-forward is replaced, not added to.
+    cfg = ControlConfig(speed=0.5, k_heading=1.0, max_angular=10.0, k_slip=1.0)
+    target = LineLaw().command(tick(dt=0.0, speed=speed, roll=0.3, slip_angle=slip_angle), cfg)[1]
+    sideways = abs(speed) * math.tan(slip_angle)
+    assert speed * math.sin(target) + sideways * math.cos(target) == pytest.approx(0.0, abs=1e-12)
+    assert LineLaw().command(tick(dt=0.0, speed=speed, roll=0.3, slip_angle=slip_angle, carried=0.5),
+                             cfg)[1] == pytest.approx(target / 2.0)
+    assert LineLaw().command(tick(dt=0.0, speed=speed, slip_angle=slip_angle),
+                             dataclasses.replace(cfg, k_slip=0.0))[1] == 0.0
 
 
 def test_clamp_limits_both_ways_and_takes_a_nan_to_the_limit():

@@ -40,7 +40,14 @@ class ControlConfig:
     k_heading: float = param(2.0, "line mode: heading gain, (rad/s)/rad", 0.0, 100.0, min_exclusive=True)
     ki_cross: float = param(0.1, "line mode: integral of the cross-track error, rad/(m s)", 0.0, 100.0)
     k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll), at any "
-                               "speed", 0.0, 10.0)
+                               "speed (while no slip feed-forward acts)", 0.0, 10.0)
+    k_slip: float = param(1.0, "line mode with pose_source gnss: share of the estimated slip angle (~slip) the "
+                               "heading takes out, in place of k_roll's feed-forward (1: the crab angle that "
+                               "cancels the slide; 0: none)", 0.0, 2.0)
+    slip_max_sigma: float = param(0.02, "line mode: the slip feed-forward acts while the last accepted fix's "
+                                        "horizontal sigma is at most this, m (an RTK fixed solution's 1-2 cm; a "
+                                        "float solution's differenced noise, sqrt(2) sigma / ~slip_window, would "
+                                        "steer)", 0.0, 10.0)
     autostart: bool = param(False, "drive along yaw_initial as soon as it arrives, for ~distance, with no goal "
                                    "(the thesis's behaviour; sim.launch and the campaign set it); false: idle, "
                                    "silent, until the ~drive action or the ~enable service asks")

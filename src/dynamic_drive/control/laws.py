@@ -19,7 +19,9 @@ limits and saturates the angular command of every law the same way).
   uphill on a cross slope, so sideways sliding, which no heading controller sees, is corrected too. The
   feed-forward is a heading, ``k_roll * sin(roll)``, whatever the speed: a tyre or a track that holds on a
   slope slides sideways by a slip angle, a share of its speed (the sideways speed to cancel falls with the
-  speed, and faster in Bullet: ``calibration.cross_slope_slide``, docs/simulator.md).
+  speed, and faster in Bullet: ``calibration.cross_slope_slide``, docs/simulator.md). Where the fixes measure
+  that slip angle (``~pose_source gnss``, fixes of at most ``slip_max_sigma``), the measured one replaces the
+  roll's guess: headed ``-k_slip * slip_angle`` off the line, the base's ground velocity is along it.
 * :class:`ListingLaw` -- what Annex B does when it runs, one pass of its loops per tick (docs/thesis.md lists
   each quirk kept): straight only while yaw equals yaw_initial exactly, a bang-bang turn at gain x speed
   towards yaw_initial, and the listing's deviation and recovery "distances" deciding when the turn ends.
@@ -93,6 +95,7 @@ class LawInputs(NamedTuple):
     yaw_error: float    # rad, shortest signed yaw - yaw_initial
     lateral: float      # m, left of the line positive: odometry's in line mode, dead-reckoned in the others
     carried: float = 1.0  # the share of line mode's offset correction that acts: :func:`carried_share`
+    slip_angle: float = math.nan  # rad, the estimated slip angle line mode takes out (NaN: none to trust)
 
 
 class ControlLaw(Protocol):
@@ -195,9 +198,14 @@ class LineLaw:
         carried = tick.carried
         if tick.dt > 0.0 and cfg.ki_cross > 0.0:
             self.integral = clamp(self.integral + carried * tick.lateral * tick.dt, cfg.integral_limit / cfg.ki_cross)
-        # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
+        if math.isnan(tick.slip_angle):
+            # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
+            feed_forward = cfg.k_roll * math.sin(tick.roll)
+        else:
+            # Heading -slip_angle off the line (either direction of travel), the ground velocity is along it.
+            feed_forward = -cfg.k_slip * carried * tick.slip_angle
         heading = (carried * (-math.atan2(cfg.k_cross * tick.lateral, cfg.k_soft + abs(tick.speed))
-                              - cfg.ki_cross * self.integral) + cfg.k_roll * math.sin(tick.roll))
+                              - cfg.ki_cross * self.integral) + feed_forward)
         heading = clamp(heading, LINE_MAX_HEADING)
         return tick.speed, cfg.k_heading * (sign(tick.speed) * heading - tick.yaw_error)
 

@@ -5,6 +5,7 @@ last accepted fix's base position moved on by odometry since its stamp (m, local
 :mod:`.gnss_pose`), fresh while the last accepted fix is; with ``~gnss_fallback odom`` also while odometry is
 fresh after a fix. Only fixes see the ground, so only they give a side-slip estimate (:mod:`.slip`).
 """
+import math
 from typing import Optional, Tuple
 
 from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
@@ -80,6 +81,11 @@ class PositionSource:
         if self.gnss is None:
             return NOT_OBSERVABLE
         return self.slip.estimate(now, timeout)
+
+    def fix_sigma(self) -> float:
+        """The last accepted fix's horizontal sigma, m (inf: none, or no gnss)."""
+        sigma = self.gnss.last_sigma if self.gnss is not None else None
+        return math.inf if sigma is None else sigma
 
     def clock_went_back(self) -> bool:
         """The clock jumped back: the fixes' stamps did too, so GNSS starts a new frame from the next fix.
