@@ -41,9 +41,9 @@ class ControlConfig:
     ki_cross: float = param(0.1, "line mode: integral of the cross-track error, rad/(m s)", 0.0, 100.0)
     k_roll: float = param(0.3, "line mode: roll feed-forward, rad of heading uphill per unit sin(roll), at any "
                                "speed (while no slip feed-forward acts)", 0.0, 10.0)
-    k_slip: float = param(1.0, "line mode with pose_source gnss: share of the estimated slip angle (~slip) the "
-                               "heading takes out, in place of k_roll's feed-forward (1: the crab angle that "
-                               "cancels the slide; 0: none)", 0.0, 2.0)
+    k_slip: float = param(1.0, "line mode: on GNSS, the share of the estimated slip angle (~slip) the heading "
+                               "takes out, in place of k_roll's feed-forward (1: the crab angle that cancels the "
+                               "slide; 0: none)", 0.0, 2.0)
     slip_max_sigma: float = param(0.02, "line mode: the slip feed-forward acts while the last accepted fix's "
                                         "horizontal sigma is at most this, m (an RTK fixed solution's 1-2 cm; a "
                                         "float solution's differenced noise, sqrt(2) sigma / ~slip_window, would "
@@ -62,7 +62,7 @@ class ControlConfig:
 # What dynamic_reconfigure may change while running (everything else needs a restart); cfg/Control2.cfg
 # offers exactly these.
 LIVE_PARAMS = ("speed", "gain", "tolerance", "max_recovery_heading", "kp", "ki", "kd", "k_cross", "k_soft",
-               "k_heading", "ki_cross", "k_roll")
+               "k_heading", "ki_cross", "k_roll", "k_slip")
 
 
 def reconfigured(config: ControlConfig, changes: Mapping[str, Any]) -> ControlConfig:
