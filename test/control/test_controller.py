@@ -459,10 +459,10 @@ def test_line_mode_on_gnss_steers_back_to_its_line_only_while_the_ground_carries
         assert out.angular == pytest.approx(0.0, abs=1e-9)
 
 
-def sliding_east(sigma, k_slip):
+def sliding_east(sigma, k_slip, tilt_correction=True):
     """Driving east at 0.5 m/s on its wheels for 1.5 s, level, while fixes of ``sigma`` (m) see the robot slide
     north (left) at 0.05 m/s: the last tick's output and slip estimate."""
-    ctrl, fix = gnss_controller(control={"k_slip": k_slip})
+    ctrl, fix = gnss_controller(control={"k_slip": k_slip}, gnss_tilt_correction=tilt_correction)
     for k in range(76):
         now = 0.02 * k
         ctrl.on_euler(0.0, 0.0, 0.0, now)
@@ -473,13 +473,16 @@ def sliding_east(sigma, k_slip):
     return out, ctrl.slip_estimate(1.5)
 
 
-@pytest.mark.parametrize("sigma, trusted", [(0.01, True), (0.02, True), (0.03, False), (0.3, False)])
-def test_line_mode_on_gnss_takes_out_the_slip_angle_only_with_fixes_of_a_small_sigma(sigma, trusted):
+@pytest.mark.parametrize("sigma, tilt_correction, trusted", [
+    (0.01, True, True), (0.02, True, True), (0.03, True, False), (0.3, True, False), (0.01, False, False)])
+def test_line_mode_on_gnss_takes_out_the_slip_angle_only_from_precise_tilt_corrected_fixes(sigma, tilt_correction,
+                                                                                          trusted):
     # With fixes as precise as RTK's the heading turns right by the slip angle, atan2(0.05, 0.5), on top of the
     # offset's correction (the same with and without it: the difference is the feed-forward alone); with a float
-    # solution's, the roll feed-forward (level here: none) stays.
-    out, slip = sliding_east(sigma, k_slip=1.0)
-    without, _ = sliding_east(sigma, k_slip=0.0)
+    # solution's, or without the tilt correction (the mast's lean would read as slip), the roll feed-forward
+    # (level here: none) stays.
+    out, slip = sliding_east(sigma, 1.0, tilt_correction)
+    without, _ = sliding_east(sigma, 0.0, tilt_correction)
     assert slip.valid and slip.slip_angle == pytest.approx(math.atan2(0.05, 0.5), abs=1e-6)
     assert out.lateral_offset == without.lateral_offset > 0.0 and without.angular < 0.0
     k_heading = ControlConfig().k_heading

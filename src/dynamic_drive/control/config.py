@@ -45,9 +45,9 @@ class ControlConfig:
                                "takes out, in place of k_roll's feed-forward (1: the crab angle that cancels the "
                                "slide; 0: none)", 0.0, 2.0)
     slip_max_sigma: float = param(0.02, "line mode: the slip feed-forward acts while the last accepted fix's "
-                                        "horizontal sigma is at most this, m (an RTK fixed solution's 1-2 cm; a "
-                                        "float solution's differenced noise, sqrt(2) sigma / ~slip_window, would "
-                                        "steer)", 0.0, 10.0)
+                                        "horizontal sigma is at most this, m, and its lever arm is tilt corrected "
+                                        "(an RTK fixed solution's 1-2 cm; a float solution's differenced noise, "
+                                        "sqrt(2) sigma / ~slip_window, would steer)", 0.0, 10.0)
     autostart: bool = param(False, "drive along yaw_initial as soon as it arrives, for ~distance, with no goal "
                                    "(the thesis's behaviour; sim.launch and the campaign set it); false: idle, "
                                    "silent, until the ~drive action or the ~enable service asks")

@@ -290,9 +290,8 @@ class StraightLineController:
         slip = self.slip_estimate(now)
         speed = self.terrain_speed.speed(self.drive.speed(self.config), euler[0], euler[1],
                                          slip.lateral_velocity if slip.valid else 0.0, dt)
-        trusted = slip.valid and self.pose.fix_sigma() <= cfg.slip_max_sigma
         tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral, carried_share(slip, speed),
-                         slip.slip_angle if trusted else math.nan)
+                         self.pose.steering_slip_angle(slip, cfg.slip_max_sigma))
         linear, angular = self.shaper.shape(*self.law.command(tick, cfg), dt, cfg)
         return ControlOutput(linear, angular, cfg.mode, self.law.phase, "", yaw_error, lateral, distance,
                              slip=slip)

@@ -20,8 +20,8 @@ limits and saturates the angular command of every law the same way).
   feed-forward is a heading, ``k_roll * sin(roll)``, whatever the speed: a tyre or a track that holds on a
   slope slides sideways by a slip angle, a share of its speed (the sideways speed to cancel falls with the
   speed, and faster in Bullet: ``calibration.cross_slope_slide``, docs/simulator.md). Where the fixes measure
-  that slip angle (``~pose_source gnss``, fixes of at most ``slip_max_sigma``), the measured one replaces the
-  roll's guess: headed ``-k_slip * slip_angle`` off the line, the base's ground velocity is along it.
+  that slip angle (``~pose_source gnss``, tilt-corrected fixes of at most ``slip_max_sigma``), the measured one
+  replaces the roll's guess: headed ``-k_slip * slip_angle`` off the line, the base's ground velocity is along it.
 * :class:`ListingLaw` -- what Annex B does when it runs, one pass of its loops per tick (docs/thesis.md lists
   each quirk kept): straight only while yaw equals yaw_initial exactly, a bang-bang turn at gain x speed
   towards yaw_initial, and the listing's deviation and recovery "distances" deciding when the turn ends.

@@ -82,10 +82,15 @@ class PositionSource:
             return NOT_OBSERVABLE
         return self.slip.estimate(now, timeout)
 
-    def fix_sigma(self) -> float:
-        """The last accepted fix's horizontal sigma, m (inf: none, or no gnss)."""
-        sigma = self.gnss.last_sigma if self.gnss is not None else None
-        return math.inf if sigma is None else sigma
+    def steering_slip_angle(self, slip: SlipEstimate, max_sigma: float) -> float:
+        """``slip``'s angle (rad) if line mode may steer on it, else NaN: a valid estimate from fixes whose lever
+        arm is taken out with roll and pitch (without, the mast's lean reads as slip) and whose last accepted one
+        has a horizontal sigma of at most ``max_sigma`` (m)."""
+        gnss = self.gnss
+        if (not slip.valid or gnss is None or not gnss.tilt_correction or gnss.last_sigma is None
+                or gnss.last_sigma > max_sigma):
+            return math.nan
+        return slip.slip_angle
 
     def clock_went_back(self) -> bool:
         """The clock jumped back: the fixes' stamps did too, so GNSS starts a new frame from the next fix.
