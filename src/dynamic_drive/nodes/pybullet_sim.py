@@ -33,10 +33,9 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
-from dynamic_drive.control.states import STOPPED
 from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
-from dynamic_drive.geometry import along_line, quat_conjugate, rotate, yaw_from_quaternion
+from dynamic_drive.geometry import quat_conjugate, rotate, yaw_from_quaternion
 from dynamic_drive.lockstep import COMMAND_TOPIC, FIX_COUNT_TOPIC, LockstepConfig, StampedCommands, TickCounter
 from dynamic_drive.markers import terrain_triangles
 from dynamic_drive.msg import ControllerState
@@ -45,7 +44,7 @@ from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
 from dynamic_drive.simulation.ode_api import OdeUnavailableError
-from dynamic_drive.simulation.pacing import InputPacer, PacingConfig, end_on_stop_reasons
+from dynamic_drive.simulation.pacing import InputPacer, PacingConfig, RunEnd
 from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOM, TICK, StepSchedule, clock_ns
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.trajectory_file import write_trajectory
@@ -319,12 +318,10 @@ class PybulletSimNode:
                                                                                           pacing.clock_rate))
         self.wanted_subscribers = _parse_wanted_subscribers(pacing.wait_for_subscribers)
         try:
-            self.end_on_stop = end_on_stop_reasons(pacing.end_on_stop)
-        except ValueError as error:
-            fail_startup(str(error))
-        try:
             self.sim = Simulation(config)
-        except (ValueError, OdeUnavailableError) as error:   # e.g. an unknown location, or no libode for ODE
+            start = self.sim.location
+            self.run_end = RunEnd(pacing, (start.x, start.y, start.yaw))
+        except (ValueError, OdeUnavailableError) as error:   # e.g. an unknown location, no libode for ODE, ~end_on_stop
             fail_startup(str(error))
         self.lock = threading.Lock()
         self.pending_cmd: Optional[Tuple[float, float]] = None
@@ -345,8 +342,7 @@ class PybulletSimNode:
                                                 tcp_nodelay=True)
         else:
             rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=1, tcp_nodelay=True)
-        self.drive_ended: Optional[Tuple[float, str]] = None   # (sim s, stop reason): ~end_on_stop's first
-        if self.end_on_stop:
+        if self.run_end.stop_reasons:
             rospy.Subscriber("drive_state", ControllerState, self._on_drive_state, queue_size=10)
         self.sync_topics = [t.strip() for t in pacing.sync_topics.split(",") if t.strip()]
         for topic in self.sync_topics:
@@ -436,10 +432,7 @@ class PybulletSimNode:
             self.rejected_cmds += 1
 
     def _on_drive_state(self, msg: ControllerState) -> None:
-        # The first stop for one of ~end_on_stop's reasons, at its tick's stamp: when the run ends does not depend
-        # on when the message arrives. The driving node does not drive again on its own after such a stop.
-        if self.drive_ended is None and msg.phase == STOPPED and msg.stop_reason in self.end_on_stop:
-            self.drive_ended = (msg.header.stamp.to_sec(), msg.stop_reason)
+        self.run_end.drive_state(msg.header.stamp.to_sec(), msg.phase, msg.stop_reason)
 
     def _on_sync_message(self, msg: rospy.AnyMsg, topic: str) -> None:
         # A std_msgs/Header first: uint32 seq, then the stamp as uint32 secs, uint32 nsecs (little endian).
@@ -494,8 +487,6 @@ class PybulletSimNode:
                                  FIX: self.sensors.fix_rate,
                                  TICK: pacing.lockstep_rate if lockstep else 0.0})
         rtf = pacing.real_time_factor
-        end_at = None   # sim time at which to stop, once end_distance is reached
-        start = self.sim.location
         self.clock_pub.publish(Clock(clock=_ros_time(0.0)))
         self._hold_until_connected()
         wall_start = time.monotonic()
@@ -528,28 +519,19 @@ class PybulletSimNode:
                 self._lockstep_tick(now, IMU in due)
             elif CLOCK in due and lockstep:
                 self.clock_pub.publish(Clock(clock=_ros_time(now)))
-            if pacing.duration and now >= pacing.duration:
-                rospy.loginfo("pybullet_sim: duration %.1f s reached", pacing.duration)
-                break
-            if sim.steps % 24 == 0:   # every 24 physics steps (0.048 s at 500 Hz, 0.024 s at 1000 Hz)
+            position = None
+            if sim.steps % 24 == 0:   # the position is a physics-engine query: looked at every 24 steps
+                x, y, _ = sim.position()
                 if not sim.on_terrain():
-                    x, y, _ = sim.position()
                     rospy.logerr("pybullet_sim: the robot left the %s map at (%.1f, %.1f), t = %.1f s; stopping "
                                  "(the world's map ends there)", sim.config.world, x, y, now)
                     self.left_terrain = True
                     break
-                if pacing.end_distance and end_at is None:
-                    x, y, _ = sim.position()
-                    along = abs(along_line(x, y, (start.x, start.y, start.yaw)))
-                    if along >= pacing.end_distance:
-                        end_at = now + pacing.end_settle
-                        rospy.loginfo("pybullet_sim: %.1f m along the start line at t = %.1f s", along, now)
-            if end_at is None and self.drive_ended is not None:
-                ended, reason = self.drive_ended
-                end_at = max(ended + pacing.end_settle, now)
-                rospy.loginfo("pybullet_sim: the drive ended (%s) at t = %.2f s; stopping at t = %.2f s", reason,
-                              ended, end_at)
-            if end_at is not None and now >= end_at:
+                position = (x, y)
+            ending = self.run_end.update(now, position)
+            if ending:
+                rospy.loginfo("pybullet_sim: %s", ending)
+            if self.run_end.over(now):
                 break
             if rtf > 0.0:
                 lag = wall_start + now / rtf - time.monotonic()

@@ -14,12 +14,16 @@ heard and its own topics have their subscribers, so that nothing runs before the
 An input that stays silent for the whole wait is given up (a node that died or was never there must not slow
 the run down) until its next message.
 
+A run ends at ``~duration``, ``~end_settle`` after the robot is ``~end_distance`` along its start line, or
+``~end_settle`` after the driving node first stops for one of ``~end_on_stop``'s reasons: :class:`RunEnd`.
+
 Lockstep (``~lockstep``) replaces that following by a handshake: :mod:`dynamic_drive.lockstep`.
 """
 from dataclasses import dataclass
-from typing import Dict, FrozenSet, List, Optional
+from typing import Dict, FrozenSet, List, Optional, Tuple
 
-from dynamic_drive.control.states import STOP_REASONS
+from dynamic_drive.control.states import STOP_REASONS, STOPPED
+from dynamic_drive.geometry import along_line
 from dynamic_drive.params import param
 
 
@@ -98,3 +102,54 @@ class InputPacer:
         for name in names:
             self._latest[name] = None
             self.given_up[name] = self.given_up.get(name, 0) + 1
+
+
+class RunEnd:
+    """When a run ends (sim seconds): at ``~duration``, or earlier: ``~end_settle`` after the robot is first
+    ``~end_distance`` along its start line, or ``~end_settle`` after the driving node's first stop for one of
+    ``~end_on_stop``'s reasons, counted from that stop's stamp (the end does not depend on when its message
+    arrives)."""
+
+    def __init__(self, pacing: PacingConfig, start: Tuple[float, float, float]) -> None:
+        """``start``: the start line (x, y in the world frame, m; yaw, rad), as ``geometry.along_line`` takes it.
+        ValueError naming ``~end_on_stop`` for a word that is not a stop reason."""
+        self.pacing = pacing
+        self.start = start
+        self.stop_reasons = end_on_stop_reasons(pacing.end_on_stop)
+        self.end_at: Optional[float] = None   # sim s; set once, by whichever end comes first
+        self.drive_ended: Optional[Tuple[float, str]] = None   # (stamp, sim s; stop reason)
+
+    def drive_state(self, stamp: float, phase: str, stop_reason: str) -> None:
+        """The driving node's state at ``stamp`` (sim s). Only its first stop for one of the reasons counts: the
+        driving node does not drive again on its own after such a stop."""
+        if self.drive_ended is None and phase == STOPPED and stop_reason in self.stop_reasons:
+            self.drive_ended = (stamp, stop_reason)
+
+    def wants_position(self) -> bool:
+        """Whether :meth:`update` still needs the robot's position (``~end_distance`` set and not yet reached)."""
+        return bool(self.pacing.end_distance) and self.end_at is None
+
+    def update(self, now: float, position: Optional[Tuple[float, float]] = None) -> Optional[str]:
+        """At sim time ``now``, with the robot's (x, y) in the world frame (m) when the caller has it: a line for
+        the log when this step settles the end, else None."""
+        duration = self.pacing.duration
+        if duration and now >= duration and (self.end_at is None or self.end_at > now):
+            self.end_at = now
+            return "duration {:.1f} s reached".format(duration)
+        if self.end_at is not None:
+            return None
+        if position is not None and self.pacing.end_distance:
+            along = abs(along_line(position[0], position[1], self.start))
+            if along >= self.pacing.end_distance:
+                self.end_at = now + self.pacing.end_settle
+                return "{:.1f} m along the start line at t = {:.1f} s".format(along, now)
+        ended = self.drive_ended   # read once: the subscriber's thread sets it
+        if ended is not None:
+            self.end_at = max(ended[0] + self.pacing.end_settle, now)
+            return "the drive ended ({}) at t = {:.2f} s; stopping at t = {:.2f} s".format(ended[1], ended[0],
+                                                                                        self.end_at)
+        return None
+
+    def over(self, now: float) -> bool:
+        """Whether the run is over at sim time ``now`` (after :meth:`update` at ``now``)."""
+        return self.end_at is not None and now >= self.end_at
