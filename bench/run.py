@@ -22,7 +22,7 @@ import tempfile
 import threading
 import time
 import timeit
-from typing import Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from ros_probe import LOAD_END, LOAD_START  # bench/, this script's folder
 
@@ -65,6 +65,10 @@ KEYS = {
     "control2_200hz": "deviation of the `cmd_vel` inter-arrival time from the 5 ms period at `~rate` 200, and CPU",
     "stall_zero_twist_ms": "last `euler_angles` message -> first zero Twist, `~sensor_timeout` 0.2 s",
     "sim_rtf_physics_only": "the simulator's physics alone on the inspection world (no ROS), x real time",
+    "physics_cpu_s_per_sim_s": "CPU s of the physics alone per simulated s (a constant 0.8 m/s command at 25 Hz, no "
+                               "ROS) for each world's robot from a start of the campaigns, at the simulator's "
+                               "settings (the worlds' step, 200 Bullet iterations) and, `_earlier`, at the 240 Hz and "
+                               "10 iterations it had before (issue 25)",
     "sim_rtf_inspection": "the simulator with euler_angles and control2 (line mode) in the loop on the inspection "
                           "world, flat out at the nodes' default rates (`roslaunch dynamic_drive sim.launch "
                           "real_time_factor:=0 ...`, so with SCHED_BATCH nodes)",
@@ -82,10 +86,13 @@ KEYS = {
     "replay_bag_wall_s": "the same `rosrun dynamic_drive replay_bag` from start to exit, plot included",
     "memory_mb": "peak resident memory of each node",
     "campaign_quick_wall_s": "one `experiments --quick` (`make demo`'s campaign; lockstep, 2 jobs) from start to "
-                             "exit, with the count of runs and failed runs and the mean wall time of one run",
+                             "exit, with the count of runs and failed runs, the mean wall time of one run and "
+                             "`physics_floor_s`: what its runs' physics alone would take on its 2 CPUs (each run's "
+                             "simulated s x `physics_cpu_s_per_sim_s` of its world, start, robot and speed, halved)",
     "campaign_full_wall_s": "one `experiments --full` (lockstep, 2 jobs) from start to exit (once: it takes "
-                            "minutes), with the count of runs and failed runs and the mean wall time of one run "
-                            "(`run_wall_s_mean`: runs x it / workers estimates a cluster's wall time)",
+                            "minutes), with the count of runs and failed runs, the mean wall time of one run "
+                            "(`run_wall_s_mean`: runs x it / workers estimates a cluster's wall time) and its "
+                            "`physics_floor_s`",
 }
 
 
@@ -331,6 +338,59 @@ def bench_physics(seconds: float) -> float:
         sim.close()
 
 
+# The settings the simulator had before it took the worlds' own (issue 25): Bullet's 240 Hz and 10 iterations.
+EARLIER_PHYSICS = {"physics_rate": 240.0, "solver_iterations": 10}
+# The thesis's robot on a start of each world the campaigns drive on.
+PHYSICS_CASES = (("empty", "location1", "turtlebot3"), ("agriculture", "location2", "husky"),
+                 ("inspection", "location3", "husky"), ("inspection", "location4", "husky"))
+
+
+def physics_cpu_s_per_sim_s(world: str, location: str, robot: str, speed: float = 0.8, seconds: float = 10.0,
+                            **settings: float) -> float:
+    """CPU seconds of the physics alone per simulated second (Simulation.step, ``speed`` m/s commanded at the
+    campaign's 25 Hz; no ROS, no sensors) for ``robot`` from ``location``'s start, at the simulator's settings
+    or those ``settings`` (SimConfig fields) change."""
+    from dynamic_drive.simulation.world import SimConfig, Simulation
+
+    sim = Simulation(SimConfig(world=world, location=location, robot=robot, **settings))
+    try:
+        steps = int(seconds * sim.physics_rate)
+        per_command = max(1, int(round(sim.physics_rate / CAMPAIGN_RATES["control_rate"])))
+        start = time.process_time()
+        for k in range(steps):
+            if k % per_command == 0:
+                sim.set_cmd_vel(speed, 0.0)
+            sim.step()
+        return (time.process_time() - start) / seconds
+    finally:
+        sim.close()
+
+
+def bench_physics_cost() -> Dict[str, float]:
+    """:func:`physics_cpu_s_per_sim_s` of each PHYSICS_CASES at the simulator's settings and at EARLIER_PHYSICS."""
+    costs = {}
+    for world, location, robot in PHYSICS_CASES:
+        name = "{}_{}_{}".format(world, location, robot)
+        costs[name] = physics_cpu_s_per_sim_s(world, location, robot)
+        costs[name + "_earlier"] = physics_cpu_s_per_sim_s(world, location, robot, **EARLIER_PHYSICS)
+    return costs
+
+
+def physics_floor_s(runs: List[Dict[str, Any]], jobs: int) -> float:
+    """The wall time (s) a campaign's ``runs`` (summary.json's rows) would take on ``jobs`` CPUs if the
+    simulator did nothing but its physics: each run's simulated seconds at its own world's, start's, robot's and
+    speed's physics cost, spread evenly; nothing else of the graph, no start-up."""
+    costs: Dict[Tuple[Any, ...], float] = {}
+    total = 0.0
+    for run in runs:
+        key = (run["world"], run["location"], run["robot"], run["speed"])
+        if key not in costs:
+            costs[key] = physics_cpu_s_per_sim_s(run["world"], run["location"], run["robot"], float(run["speed"]),
+                                                 seconds=5.0)
+        total += float(run["sim_s"]) * costs[key]
+    return total / jobs
+
+
 def bench_sim_with_nodes(seconds: float, rates: Dict[str, float], extra: Tuple[str, ...] = (),
                          pinned: bool = False) -> Dict[str, float]:
     """The simulator flat out with euler_angles and control2 (line mode) on the inspection world, at ``rates``
@@ -410,6 +470,9 @@ def bench_replay(seconds: float = 400.0, rate: float = 30.0) -> Dict[str, float]
     return {"x_realtime": seconds / elapsed, "command_wall_s": command}
 
 
+CAMPAIGN_JOBS = 2   # experiments' default --jobs, which bench_campaign runs with
+
+
 def bench_campaign(kind: str, out: str = "") -> Dict[str, float]:
     """Wall time of one ``experiments --KIND`` (once: it takes minutes), from start to exit; its results stay in
     ``out`` if given."""
@@ -423,7 +486,8 @@ def bench_campaign(kind: str, out: str = "") -> Dict[str, float]:
         runs = json.load(handle)
     walls = [r["wall_s"] for r in runs if not r.get("error")]
     result = dict(summary([wall]), total_runs=len(runs), failed_runs=sum(1 for r in runs if r.get("error")),
-                  exit_status=proc.returncode, run_wall_s_mean=statistics.fmean(walls) if walls else None)
+                  exit_status=proc.returncode, run_wall_s_mean=statistics.fmean(walls) if walls else None,
+                  physics_floor_s=physics_floor_s(runs, CAMPAIGN_JOBS))
     if not keep:
         shutil.rmtree(out, ignore_errors=True)
     return result
@@ -468,6 +532,7 @@ def main() -> None:
     print("simulator ...", flush=True)
     ticks_sim = cpu_ticks()
     physics = summary([bench_physics(20.0) for _ in range(args.repeats)])
+    physics_cost = repeat(bench_physics_cost, args.repeats)
     with_nodes = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES), args.repeats)
     # The same without sim.launch's flat-out SCHED_BATCH for the nodes, and pinned (needs a second CPU).
     normal_scheduling = repeat(lambda: bench_sim_with_nodes(40.0, NODE_DEFAULT_RATES, ("batch_nodes:=false",)),
@@ -497,7 +562,8 @@ def main() -> None:
                            "cpu_percent": c200["cpu_percent"]},
         "stall_zero_twist_ms": {"p50": stalls["p50_ms"], "max": stalls["max_ms"], "stalls": stalls["stalls"],
                                 "stopped": stalls["stopped"]},
-        "sim_rtf_physics_only": physics, "sim_rtf_inspection": with_nodes["rtf"],
+        "sim_rtf_physics_only": physics, "physics_cpu_s_per_sim_s": physics_cost,
+        "sim_rtf_inspection": with_nodes["rtf"],
         "sim_rtf_inspection_normal_scheduling": normal_scheduling["rtf"],
         "sim_rtf_inspection_pinned": pinned["rtf"],
         "sim_rtf_inspection_campaign_rates": campaign_rates["rtf"],
@@ -560,19 +626,37 @@ def document(results: Dict[str, object]) -> str:
     return "\n".join(lines)
 
 
+def physics_bound(results: Dict[str, object], key: str) -> Optional[float]:
+    """What the simulator's physics alone gives for target ``key`` (None: not a simulator target, or not
+    measured): the physics-only real-time factor for ``sim_rtf_inspection``, a campaign's ``physics_floor_s``."""
+    if key == "sim_rtf_inspection":
+        value = results.get("sim_rtf_physics_only")
+        return float(value["median"]) if isinstance(value, dict) and "median" in value else None
+    value = results.get(key)
+    if key.startswith("campaign_") and isinstance(value, dict) and value.get("physics_floor_s") is not None:
+        return float(value["physics_floor_s"])
+    return None
+
+
 def verdicts(results: Dict[str, object]) -> str:
-    """The targets (TARGETS) against ``results``, as a markdown table."""
-    lines = ["| target | measured | verdict |", "|---|---|---|"]
+    """The targets (TARGETS) against ``results``, as a markdown table, with what the physics alone gives."""
+    lines = ["| target | measured | verdict | physics alone |", "|---|---|---|---|"]
     for key, (sense, bound, statistic) in TARGETS.items():
         value = results.get(key)
+        physics = physics_bound(results, key)
+        alone = "-" if physics is None else "{:.3g}".format(physics)
         if not isinstance(value, dict) or statistic not in value:
-            lines.append("| `{}` {} {:g} | not measured | - |".format(key, sense, bound))
+            lines.append("| `{}` {} {:g} | not measured | - | {} |".format(key, sense, bound, alone))
             continue
         measured = float(value[statistic])
         met = measured >= bound if sense == "at least" else measured <= bound
-        lines.append("| `{}` {} {:g} ({}) | {:.3g} | {} |".format(
+        lines.append("| `{}` {} {:g} ({}) | {:.3g} | {} | {} |".format(
             key, sense, bound, "every run" if statistic != "median" else "median", measured,
-            "met" if met else "NOT met"))
+            "met" if met else "NOT met", alone))
+    lines += ["", "Physics alone: the simulator's physics by itself at its settings, no ROS, no start-up "
+              "(`sim_rtf_physics_only`; a campaign's `physics_floor_s`). A simulator target beyond it cannot be met "
+              "by any change to the graph around the physics, only by cheaper physics (`physics_cpu_s_per_sim_s`: "
+              "the settings the simulator had before issue 25 cost a fraction of today's)."]
     return "\n".join(lines)
 
 
