@@ -52,16 +52,14 @@ def test_end_on_stop_takes_stop_reasons_and_names_itself_for_any_other_word():
 
 def test_a_run_ends_end_settle_after_it_is_end_distance_along_its_start_line():
     run = RunEnd(PacingConfig(end_distance=10.0, end_settle=2.0), (1.0, 1.0, math.pi / 2))   # heading north
-    assert run.wants_position()
     assert run.update(5.0, (1.0, 10.9)) is None and not run.over(5.0)     # 9.9 m along
     assert run.update(6.0, (3.0, 11.0)) == "10.0 m along the start line at t = 6.0 s"   # sideways does not count
-    assert not run.wants_position() and not run.over(7.9) and run.over(8.0)
+    assert not run.over(7.9) and run.over(8.0)
     assert run.update(7.0, (1.0, 30.0)) is None and run.end_at == 8.0   # set once
 
 
 def test_a_run_ends_end_settle_after_the_drives_stamp_of_its_first_stop_for_a_listed_reason():
     run = RunEnd(PacingConfig(end_on_stop="distance_reached", end_settle=2.0), (0.0, 0.0, 0.0))
-    assert not run.wants_position()
     run.drive_state(3.0, "STOPPED", "no_yaw_initial")      # not a listed reason
     run.drive_state(3.5, "TRACKING", "distance_reached")   # not a stop
     assert run.update(4.0) is None and not run.over(100.0)

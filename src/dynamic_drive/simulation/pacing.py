@@ -117,17 +117,13 @@ class RunEnd:
         self.start = start
         self.stop_reasons = end_on_stop_reasons(pacing.end_on_stop)
         self.end_at: Optional[float] = None   # sim s; set once, by whichever end comes first
-        self.drive_ended: Optional[Tuple[float, str]] = None   # (stamp, sim s; stop reason)
+        self.drive_ended: Optional[Tuple[float, str]] = None   # the first such stop: (its stamp, sim s; reason)
 
     def drive_state(self, stamp: float, phase: str, stop_reason: str) -> None:
         """The driving node's state at ``stamp`` (sim s). Only its first stop for one of the reasons counts: the
         driving node does not drive again on its own after such a stop."""
         if self.drive_ended is None and phase == STOPPED and stop_reason in self.stop_reasons:
             self.drive_ended = (stamp, stop_reason)
-
-    def wants_position(self) -> bool:
-        """Whether :meth:`update` still needs the robot's position (``~end_distance`` set and not yet reached)."""
-        return bool(self.pacing.end_distance) and self.end_at is None
 
     def update(self, now: float, position: Optional[Tuple[float, float]] = None) -> Optional[str]:
         """At sim time ``now``, with the robot's (x, y) in the world frame (m) when the caller has it: a line for
