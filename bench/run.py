@@ -626,11 +626,14 @@ def document(results: Dict[str, object]) -> str:
     return "\n".join(lines)
 
 
-def physics_bound(results: Dict[str, object], key: str) -> Optional[float]:
-    """What the simulator's physics alone gives for target ``key`` (None: not a simulator target, or not
-    measured): the physics-only real-time factor for ``sim_rtf_inspection``, a campaign's ``physics_floor_s``."""
-    if key == "sim_rtf_inspection":
-        value = results.get("sim_rtf_physics_only")
+def floor(results: Dict[str, object], key: str) -> Optional[float]:
+    """What target ``key``'s floor gives, the part no change of the measured code can remove (None: no floor,
+    or not measured): the physics-only real-time factor for ``sim_rtf_inspection``, a campaign's
+    ``physics_floor_s``, rospy's own CPU for control2's wiring (``rospy_floor_cpu_percent``) for
+    ``control2_cpu_percent`` (medians)."""
+    source = {"sim_rtf_inspection": "sim_rtf_physics_only", "control2_cpu_percent": "rospy_floor_cpu_percent"}
+    if key in source:
+        value = results.get(source[key])
         return float(value["median"]) if isinstance(value, dict) and "median" in value else None
     value = results.get(key)
     if key.startswith("campaign_") and isinstance(value, dict) and value.get("physics_floor_s") is not None:
@@ -639,24 +642,27 @@ def physics_bound(results: Dict[str, object], key: str) -> Optional[float]:
 
 
 def verdicts(results: Dict[str, object]) -> str:
-    """The targets (TARGETS) against ``results``, as a markdown table, with what the physics alone gives."""
-    lines = ["| target | measured | verdict | physics alone |", "|---|---|---|---|"]
+    """The targets (TARGETS) against ``results``, as a markdown table, with each one's floor."""
+    lines = ["| target | measured | verdict | floor |", "|---|---|---|---|"]
     for key, (sense, bound, statistic) in TARGETS.items():
         value = results.get(key)
-        physics = physics_bound(results, key)
-        alone = "-" if physics is None else "{:.3g}".format(physics)
+        lowest = floor(results, key)
+        shown = "-" if lowest is None else "{:.3g}".format(lowest)
         if not isinstance(value, dict) or statistic not in value:
-            lines.append("| `{}` {} {:g} | not measured | - | {} |".format(key, sense, bound, alone))
+            lines.append("| `{}` {} {:g} | not measured | - | {} |".format(key, sense, bound, shown))
             continue
         measured = float(value[statistic])
         met = measured >= bound if sense == "at least" else measured <= bound
         lines.append("| `{}` {} {:g} ({}) | {:.3g} | {} | {} |".format(
             key, sense, bound, "every run" if statistic != "median" else "median", measured,
-            "met" if met else "NOT met", alone))
-    lines += ["", "Physics alone: the simulator's physics by itself at its settings, no ROS, no start-up "
-              "(`sim_rtf_physics_only`; a campaign's `physics_floor_s`). A simulator target beyond it cannot be met "
-              "by any change to the graph around the physics, only by cheaper physics (`physics_cpu_s_per_sim_s`: "
-              "the settings the simulator had before issue 25 cost a fraction of today's)."]
+            "met" if met else "NOT met", shown))
+    lines += ["", "Floor: the part of a figure that no change to our code around it can remove (medians): for the "
+              "simulator its physics by itself at its settings, no ROS, no start-up (`sim_rtf_physics_only`; a "
+              "campaign's `physics_floor_s`); for control2 rospy alone with control2's wiring "
+              "(`rospy_floor_cpu_percent`). A target beyond its floor is out of reach of that code: for the "
+              "simulator only cheaper physics would reach it (`physics_cpu_s_per_sim_s`: the settings it had before "
+              "issue 25 cost a fraction of today's), for control2 a faster machine or a lighter client library "
+              "than rospy."]
     return "\n".join(lines)
 
 

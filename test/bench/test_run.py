@@ -29,18 +29,21 @@ def test_each_target_is_judged_on_its_statistic():
                "replay_offline_x_realtime": {"median": 1200.0, "min": 1000.0, "max": 1300.0}}
     text = run.verdicts(results)
     assert "`sim_rtf_inspection` at least 20 (median) | 21 | met | - |" in text
-    assert "`control2_cpu_percent` at most 3 (every run) | 3.1 | NOT met | - |" in text   # its worst run
+    assert "`control2_cpu_percent` at most 3 (every run) | 3.1 | NOT met | - |" in text   # its worst run; no floor
     assert "`replay_offline_x_realtime` at least 1000 (every run) | 1e+03 | met | - |" in text
     assert "`campaign_full_wall_s` at most 600 | not measured | - | - |" in text
 
 
-def test_a_simulator_target_is_shown_beside_what_its_physics_alone_gives():
+def test_a_target_is_shown_beside_its_floor():
     results = {"sim_rtf_inspection": {"median": 10.0, "min": 9.0, "max": 11.0},
                "sim_rtf_physics_only": {"median": 16.0, "min": 15.0, "max": 17.0},
-               "campaign_quick_wall_s": {"median": 205.0, "min": 205.0, "max": 205.0, "physics_floor_s": 120.0}}
+               "campaign_quick_wall_s": {"median": 205.0, "min": 205.0, "max": 205.0, "physics_floor_s": 120.0},
+               "control2_cpu_percent": {"median": 3.5, "min": 3.2, "max": 3.9},
+               "rospy_floor_cpu_percent": {"median": 2.0, "min": 1.9, "max": 2.2}}
     text = run.verdicts(results)
     assert "`sim_rtf_inspection` at least 20 (median) | 10 | NOT met | 16 |" in text
     assert "`campaign_quick_wall_s` at most 90 (every run) | 205 | NOT met | 120 |" in text
+    assert "`control2_cpu_percent` at most 3 (every run) | 3.9 | NOT met | 2 |" in text
 
 
 def test_a_campaigns_physics_floor_is_its_runs_simulated_seconds_at_their_physics_cost(monkeypatch):
