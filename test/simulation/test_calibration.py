@@ -29,3 +29,17 @@ def test_a_doubled_rate_moves_the_finals_mean_only_beyond_two_standard_errors_of
     assert abs(difference) <= two_se   # within the spread: the same mean
     difference, two_se = mean_shift([1.0, 1.01, 0.99], [2.0, 2.01, 1.99])
     assert abs(difference) > two_se
+
+
+@pytest.mark.parametrize("location, rate, speed", [("location1", 1000.0, 0.25), ("location2", 1000.0, 0.8053)])
+def test_the_sensitivity_check_drives_the_asked_locations_cell_at_its_worlds_rate_and_multiples(
+        monkeypatch, capsys, location, rate, speed):
+    from dynamic_drive.simulation import calibration
+
+    calls = []
+    monkeypatch.setattr(calibration, "teleop_lateral",
+                        lambda *args: calls.append(args) or 0.0)
+    calibration.main(["--sensitivity", "--location", location])
+    assert calls == [(location, speed, rate * factor, iterations) for iterations, factor in calibration.SENSITIVITY]
+    assert "| solver iterations | physics Hz | {} Teleop at {:g} m/s".format(
+        location.replace("location", "location "), speed) in capsys.readouterr().out

@@ -95,7 +95,7 @@ def campaign_command_steps(sim: Simulation) -> int:
 
 def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solver_iterations: int = 0,
                    physics_engine: str = "bullet", start_shift: Tuple[float, float] = (0.0, 0.0)) -> float:
-    """A Teleop run of a thesis cell on locations 2-4 without ROS: the Husky from the thesis's Teleop start pose
+    """A Teleop run of a thesis cell without ROS: the location's robot from the thesis's Teleop start pose
     at a constant ``speed`` (m/s), read where it is as far along the thesis's start line as the thesis's final;
     its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own;
     ``solver_iterations`` 0: the simulator's default (Bullet's; ODE takes the world's); ``start_shift``: the start
@@ -307,6 +307,9 @@ def climb_with_turns(speed: float, turn: float, give_up: float = 15.0) -> Tuple[
 
 # (solver iterations, physics rate as a multiple of the world's) of the sensitivity check
 SENSITIVITY = ((50, 1.0), (100, 1.0), (200, 1.0), (500, 1.0), (200, 2.0), (200, 4.0))
+# The Teleop cell each location's sensitivity check drives, m/s: location 2's middle speed; location 1's fastest,
+# the quick campaign's (the Turtlebot's runs are most of the tests' physics)
+SENSITIVITY_SPEEDS = {"location1": 0.25, "location2": 0.8053}
 
 
 def sensitivity_rows(location: str = "location2", speed: float = 0.8053) -> List[Tuple[int, float, float]]:
@@ -354,8 +357,9 @@ def main(argv: Optional[List[str]] = None) -> None:
     """``python -m dynamic_drive.simulation.calibration``: commanded vs achieved yaw rate on flat ground, and the
     Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
     bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it;
-    ``--sensitivity``: one Teleop cell under other solver iterations and physics rates; ``--start-sensitivity``:
-    a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth of a milliradian;
+    ``--sensitivity``: one Teleop cell (``--location``'s) under other solver iterations and physics rates;
+    ``--start-sensitivity``: a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth
+    of a milliradian;
     ``--rest``: the Husky at rest on the start poses of locations 2-4, and turning on the spot; ``--cross-slope``:
     the Husky driven straight across a uniform 22 % cross slope in both engines, and its sideways slide there
     at speeds from the terrain policy's ~min_speed to its cap; ``--climb-turns``: the Husky up location 3's
@@ -363,6 +367,9 @@ def main(argv: Optional[List[str]] = None) -> None:
     ``--sensitivity`` and ``--climb-turns`` are Bullet's)."""
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("--physics-engine", default="bullet", choices=ENGINES)
+    parser.add_argument("--location", default="location2", choices=sorted(SENSITIVITY_SPEEDS),
+                        help="--sensitivity's cell: location 2's Husky at 0.8053 m/s, or location 1's Turtlebot at "
+                             "0.25 m/s")
     known, args = parser.parse_known_args(argv)
     engine = known.physics_engine
     if "--fit-turtlebot3" in args:
@@ -394,9 +401,11 @@ def main(argv: Optional[List[str]] = None) -> None:
                                                             "yes" if abs(difference) <= two_se else "no"))
         return
     if "--sensitivity" in args:
-        print("| solver iterations | physics Hz | location 2 Teleop at 0.8053 m/s, lateral m |")
+        speed = SENSITIVITY_SPEEDS[known.location]
+        print("| solver iterations | physics Hz | {} Teleop at {:g} m/s, lateral m |".format(
+            known.location.replace("location", "location "), speed))
         print("|---|---|---|")
-        for iterations, rate, lateral in sensitivity_rows():
+        for iterations, rate, lateral in sensitivity_rows(known.location, speed):
             print("| {} | {:.0f} | {:+.3f} |".format(iterations, rate, lateral))
         return
     if "--cross-slope" in args:
