@@ -50,6 +50,7 @@ def test_driving_off_a_heightfield_is_noticed_but_a_plane_has_no_edge():
     sim = Simulation(SimConfig(world="small", **QUIET), terrain=small)
     try:
         assert sim.on_terrain()
+        assert not sim.on_terrain((4.1, 0.0, 0.0))   # a position the caller has is the one looked at
         drive(sim, 1.0, 0.0, 3.0)
         assert sim.on_terrain() and sim.position()[0] == pytest.approx(3.0, abs=0.2)
         drive(sim, 1.0, 0.0, 1.5)

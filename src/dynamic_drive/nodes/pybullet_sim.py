@@ -521,8 +521,9 @@ class PybulletSimNode:
                 self.clock_pub.publish(Clock(clock=_ros_time(now)))
             position = None
             if sim.steps % 24 == 0:   # the position is a physics-engine query: looked at every 24 steps
-                x, y, _ = sim.position()
-                if not sim.on_terrain():
+                here = sim.position()
+                x, y, _ = here
+                if not sim.on_terrain(here):
                     rospy.logerr("pybullet_sim: the robot left the %s map at (%.1f, %.1f), t = %.1f s; stopping "
                                  "(the world's map ends there)", sim.config.world, x, y, now)
                     self.left_terrain = True

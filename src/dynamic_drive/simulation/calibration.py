@@ -120,9 +120,10 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
         while sim.time < 3.0 * abs(along) / min(speed, sim.robot.max_linear) + 10.0:
             sim.set_cmd_vel(sign * speed, 0.0)
             sim.step(command_period)
-            if not sim.on_terrain():
+            here = sim.position()
+            if not sim.on_terrain(here):
                 return float("nan")   # it left the map before getting there
-            x, y, _ = sim.position()
+            x, y, _ = here
             points.append((x, y))
             reading = reading_at(points[-2:] if len(points) > 1 else points, start, along)
             if reading is not None:

@@ -241,12 +241,13 @@ class Simulation:
     def yaw(self) -> float:
         return yaw_from_quaternion(*self.orientation())
 
-    def on_terrain(self) -> bool:
-        """Whether base_link is still over the map. A heightfield ends at the map's edge and the robot falls
-        off it; the flat world's plane has no edge."""
+    def on_terrain(self, position: Optional[Tuple[float, float, float]] = None) -> bool:
+        """Whether base_link is still over the map (at ``position``, m in the world, as :meth:`position` gave it:
+        a caller that has it saves the physics engine a query; default: now). A heightfield ends at the map's
+        edge and the robot falls off it; the flat world's plane has no edge."""
         if self._flat:
             return True
-        x, y, _ = self.position()
+        x, y, _ = self.position() if position is None else position
         return self.terrain.contains(x, y)
 
     def velocity(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
