@@ -44,7 +44,6 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-tqdm</exec_depend>
-  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-pymap3d</exec_depend>
   <!-- the simulator's ODE physics (~physics_engine ode) loads libode.so.8: libode8 on Debian 12 and Ubuntu 20.04,
        libode8t64 on Debian 13; libode-dev depends on whichever the release has -->
   <exec_depend>libode-dev</exec_depend>
@@ -60,6 +59,8 @@
   <test_depend>xvfb</test_depend>
   <test_depend>scrot</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-collada</test_depend>
+  <!-- test_geodesy checks geodesy against it -->
+  <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pymap3d</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest-xdist</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-pytest</test_depend>
   <test_depend condition="$ROS_PYTHON_VERSION == 3">python3-hypothesis</test_depend>
