@@ -32,7 +32,7 @@ def test_a_position_off_the_earth_is_refused(position):
 
 
 def test_the_frame_agrees_with_pymap3d_to_nanometres():
-    """pymap3d (Debian's python3-pymap3d) is the reference: every conversion within 1e-8 m and 1e-12 deg of its,
+    """pymap3d (Debian's python3-pymap3d) is the reference: every conversion within 1e-8 m and 1e-12 deg of pymap3d's,
     over random datums and points up to 5 km away, at every latitude but the poles'."""
     pymap3d = pytest.importorskip("pymap3d")
     rng = random.Random(0)

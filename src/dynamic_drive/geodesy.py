@@ -8,7 +8,8 @@ with :meth:`LocalEnu.to_geodetic`); control2 makes one about the first accepted 
 Why not pymap3d (which the tests keep as the reference): it computes with numpy's float64 sine, cosine and
 arctangent when numpy is installed, and numpy picks their implementation by the CPU it runs on (SVML's on
 AVX-512), so the same fix had other last bits on another host, and a lockstep run with GNSS, which amplifies
-them, was not the same run there. ``math`` calls the C library's, the same on every x86-64 host with FMA.
+them, was not the same run there. ``math`` calls the C library's, as the rest of the runs' Python does (whose
+odometry runs repeated to the last digit across those hosts).
 """
 import math
 from typing import Tuple
