@@ -185,7 +185,8 @@ def _feature(kind: str, spec: Dict[str, Any], gx: np.ndarray, gy: np.ndarray) ->
         t = np.clip((along - spec["start"]) / (spec["end"] - spec["start"]), 0.0, 1.0)
         return spec["rise"] * t * t * (3.0 - 2.0 * t)
     if kind == "roughness":
-        # Sum of seeded random plane waves: smooth, isotropic, no grid artefacts, same on every machine.
+        # Sum of seeded random plane waves: smooth, isotropic, no grid artefacts, the same waves on every machine
+        # (numpy's cosine, chosen by CPU, may differ in the heights' last bits: docs/pose_sources.md on geodesy).
         rng = np.random.RandomState(spec.get("seed", 0))
         total = np.zeros_like(gx)
         waves = int(spec.get("waves", 24))
