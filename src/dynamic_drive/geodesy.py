@@ -53,8 +53,9 @@ def ecef_to_geodetic(x: float, y: float, z: float) -> Vec:
     second_e2 = WGS84_E2 / (1.0 - WGS84_E2)
     phi = math.atan2(z + second_e2 * WGS84_B * math.sin(theta) ** 3, p - WGS84_E2 * WGS84_A * math.cos(theta) ** 3)
     for _ in range(LATITUDE_ITERATIONS):
-        normal = WGS84_A / math.sqrt(1.0 - WGS84_E2 * math.sin(phi) ** 2)
-        phi = math.atan2(z + WGS84_E2 * normal * math.sin(phi), p)
+        sin_phi = math.sin(phi)
+        normal = WGS84_A / math.sqrt(1.0 - WGS84_E2 * sin_phi ** 2)
+        phi = math.atan2(z + WGS84_E2 * normal * sin_phi, p)
     sin_phi, cos_phi = math.sin(phi), math.cos(phi)
     normal = WGS84_A / math.sqrt(1.0 - WGS84_E2 * sin_phi * sin_phi)
     # The better conditioned of the two heights: from the equatorial distance away from the poles, else from z.
