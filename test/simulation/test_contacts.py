@@ -5,11 +5,13 @@ import math
 import pytest
 
 from dynamic_drive.simulation.calibration import (
+    RIDE_SPEEDS,
     cross_slope_drift,
     cross_slope_slide,
     drift_at_rest,
     flat_turn_rate,
     quiet_config,
+    ride_roughness,
 )
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import build_terrain
@@ -71,19 +73,42 @@ def test_the_skid_steer_turns_for_the_thesiss_commands():
 
 @pytest.mark.parametrize("mesh_cell", (0.0, 1.0))
 @pytest.mark.parametrize("engine", ("bullet", "ode"))
-def test_driven_straight_across_a_slope_the_husky_goes_downhill(engine, mesh_cell):
-    # Location 4's 22 % cross slope without its relief, as a heightfield and as a triangle mesh: gravity takes
-    # the robot downhill (here its right), by centimetres in ODE and decimetres in Bullet (docs/validation.md:
-    # the mechanism of Bullet's drift at location 4).
+def test_driven_straight_across_a_slope_coulomb_holds_the_husky_in_bullet_and_odes_turning_pyramid_does_not(
+        engine, mesh_cell):
+    # Location 4's 22 % cross slope without its relief, as a heightfield and as a triangle mesh. Rolling straight,
+    # no wheel slides along its axle, so Coulomb friction (mu 1 against a 0.22 sideways share of the load) holds
+    # the Husky on its line in Bullet; ODE's second friction direction, normal x fdir1 unnormalised, loses its
+    # length twice a wheel revolution and gravity takes the robot downhill, here its right, by centimetres
+    # (docs/simulator.md).
     along, left, _ = cross_slope_drift(engine, seconds=8.0, mesh_cell=mesh_cell)
-    assert along > 7.5 and left < -0.02, (along, left)
+    assert along > 7.5, along
+    if engine == "bullet":
+        assert abs(left) < 0.005, left
+    else:
+        assert left < -0.02, left
 
 
-def test_on_a_cross_slope_the_husky_slides_by_a_share_of_its_speed_in_bullet_and_in_bursts_in_ode():
-    # The premise of line mode's roll feed-forward, one heading at any speed: slowed from 1.0 to 0.2 m/s, the
-    # heading that cancels the Husky's sideways slide (slide / speed) does not grow in Bullet; in ODE it does,
-    # because Gazebo's second friction direction leaves a rolling wheel without sideways grip twice a
-    # revolution and a slower wheel slides longer each time (docs/simulator.md).
+def test_on_a_cross_slope_the_husky_holds_in_bullet_at_every_speed_and_slides_in_bursts_in_ode():
+    # The premise of line mode's roll feed-forward, one heading at any speed: the heading that cancels the
+    # Husky's sideways slide (slide / speed) does not grow when it slows in Bullet, where there is no slide to
+    # cancel; in ODE it does, because Gazebo's second friction direction leaves a rolling wheel without sideways
+    # grip twice a revolution and a slower wheel slides longer each time (docs/simulator.md).
     crab = {engine: [-cross_slope_slide(engine, speed) / speed for speed in (0.2, 1.0)] for engine in ("bullet", "ode")}
-    assert crab["bullet"][0] <= crab["bullet"][1] and crab["bullet"][1] > 0.005, crab
+    assert max(abs(value) for value in crab["bullet"]) < 0.001, crab
     assert crab["ode"][0] > 2.0 * crab["ode"][1] > 0.0, crab
+
+
+# The bound a real Husky's ride stays under outdoors (issue 41: a 2015 recording at 0.3-1.0 m/s read 0.62 / 0.31 /
+# 0.68 m/s^2), and base_link's climb rate on a plane: on round wheels a flat plane gives the IMU's noise alone.
+RIDE_ACCELERATION_SD = 1.0   # m/s^2, each axis
+RIDE_CLIMB_SD = 0.01         # m/s
+
+
+@pytest.mark.parametrize("speed", RIDE_SPEEDS)
+@pytest.mark.parametrize("robot, engine", [("husky", "bullet"), ("husky", "ode"), ("tracked", "bullet")])
+def test_on_a_flat_plane_the_robot_rolls_without_bouncing(robot, engine, speed):
+    # Bullet's URDF importer makes a cylinder a 32-sided prism unless asked for its implicit cylinder: rolling
+    # on it, the Husky bounced on the prism's edges at 1.2-6 m/s^2 (z) while ODE's round cylinder read the
+    # IMU's noise (docs/simulator.md, "Contact model").
+    accelerations, climb = ride_roughness(robot, speed, physics_engine=engine)
+    assert max(accelerations) <= RIDE_ACCELERATION_SD and climb <= RIDE_CLIMB_SD, (accelerations, climb)

@@ -110,7 +110,7 @@ class BulletRobot:
         # Husky's 8.5 cm to the right and 2.9 cm up; test_bullet_physics checks it is kept).
         with _quiet_stdout():
             self.robot_id = c.loadURDF(urdf_path(spec.name), [0.0, 0.0, OUT_OF_THE_WAY], [0, 0, 0, 1],
-                                       flags=c.URDF_USE_INERTIA_FROM_FILE)
+                                       flags=c.URDF_USE_INERTIA_FROM_FILE | c.URDF_USE_IMPLICIT_CYLINDER)
         c.changeDynamics(self.robot_id, -1, lateralFriction=spec.base_friction, contactStiffness=spec.base_kp,
                          contactDamping=spec.base_kd, rollingFriction=0.0, spinningFriction=0.0, linearDamping=0.0,
                          angularDamping=0.0, restitution=0.0)

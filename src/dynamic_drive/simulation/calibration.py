@@ -45,6 +45,34 @@ def flat_turn_rate(robot: str, linear: float, angular: float, seconds: float = 6
         sim.close()
 
 
+# Straight runs on the empty world at which the ride is measured (m/s; a robot's own limit caps them).
+RIDE_SPEEDS = (0.3, 0.6, 1.0)
+
+
+def ride_roughness(robot: str, speed: float, physics_engine: str = "bullet", seconds: float = 10.0,
+                   settle: float = 2.0, imu_rate: float = 50.0) -> Tuple[Tuple[float, float, float], float]:
+    """How hard ``robot`` shakes on a flat plane driven straight at ``speed`` m/s: the standard deviations of its
+    IMU's linear acceleration (x, y, z in imu_link, m/s^2, the description's IMU noise included) and of base_link's
+    vertical velocity (m/s, world frame), sampled at ``imu_rate`` Hz from ``settle`` s to ``seconds`` s of sim
+    time. A robot rolling on round wheels reads its IMU's noise alone; a wheel that is a polygon, or a contact
+    that bounces, reads more."""
+    sim = Simulation(SimConfig(world="empty", robot=robot, physics_engine=physics_engine))
+    try:
+        steps = max(1, int(round(sim.physics_rate / imu_rate)))
+        accelerations, climbs = [], []
+        while sim.time < seconds:
+            sim.set_cmd_vel(speed, 0.0)
+            sim.step(steps)
+            reading = sim.imu()
+            if sim.time >= settle:
+                accelerations.append(reading.linear_acceleration)
+                climbs.append(sim.velocity()[0][2])
+        sd = np.std(np.array(accelerations), axis=0)
+        return (float(sd[0]), float(sd[1]), float(sd[2])), float(np.std(climbs))
+    finally:
+        sim.close()
+
+
 def teleop_drift(speed: float, seed: int, distance: float = 50.0, robot: str = "turtlebot3",
                  yaw_rate_bias: float = 0.0) -> float:
     """Sideways drift (m) of a constant ``speed`` command (m/s, no controller) once the robot is ``distance``
@@ -361,6 +389,7 @@ def main(argv: Optional[List[str]] = None) -> None:
     ``--sensitivity``: one Teleop cell (``--location``'s) under other solver iterations and physics rates;
     ``--start-sensitivity``: a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth
     of a milliradian;
+    ``--ride``: each robot driven straight on a flat plane, how hard its IMU and base shake;
     ``--rest``: the Husky at rest on the start poses of locations 2-4, and turning on the spot; ``--cross-slope``:
     the Husky driven straight across a uniform 22 % cross slope in both engines, and its sideways slide there
     at speeds from the terrain policy's ~min_speed to its cap; ``--climb-turns``: the Husky up location 3's
@@ -423,6 +452,19 @@ def main(argv: Optional[List[str]] = None) -> None:
             for speed in SLIDE_SPEEDS:
                 slide = cross_slope_slide(each, speed)
                 print("| {} | {} | {:+.4f} | {:.4f} |".format(each, speed, slide, math.asin(min(1.0, -slide / speed))))
+        return
+    if "--ride" in args:
+        print("| engine | robot | speed m/s | acceleration sd x / y / z, m/s^2 | vertical velocity sd, m/s |")
+        print("|---|---|---|---|---|")
+        for robot in ROBOTS:
+            for speed in RIDE_SPEEDS:
+                try:
+                    (ax, ay, az), climb = ride_roughness(robot, speed, physics_engine=engine)
+                except ValueError:   # refused: it sinks in this engine
+                    print("| {} | {} | {} | refused: sinks | - |".format(engine, robot, speed))
+                    continue
+                print("| {} | {} | {:g} | {:.3f} / {:.3f} / {:.3f} | {:.4f} |".format(
+                    engine, robot, min(speed, ROBOTS[robot].max_linear), ax, ay, az, climb))
         return
     if "--rest" in args:
         print("| engine | world | location | moved in 10 s at rest, mm | turned, rad |")

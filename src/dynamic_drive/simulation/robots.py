@@ -30,7 +30,7 @@ from dynamic_drive.simulation.sensors import HUSKY_IMU, SILENT_IMU, ImuNoise
 
 # rad/s: the Turtlebot's yaw-rate bias, fitted to the thesis's Teleop drift on location 1 (Table 6) by
 # `python -m dynamic_drive.simulation.calibration --fit-turtlebot3` (docs/simulator.md); no other cell was used.
-TURTLEBOT3_TRACK_BIAS = 8.153e-4
+TURTLEBOT3_TRACK_BIAS = 8.449e-4
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,9 @@ DROP_HEIGHT = 0.02   # m above the ground at which the robot is put before it la
 # m: a surface this far above the lowest one under a start pose is an obstacle over the robot (a roof). The
 # inspection world's two meshes of one terrain lie up to a few decimetres apart, which is not one.
 OBSTACLE_HEIGHT = 1.0
+# Rays along and across the footprint that find the highest ground under it before a drop (nine by nine: on the
+# Husky's footprint 0.09 m apart across and 0.12 m along, so each wheel has rays under it).
+BUMP_GRID = (9, 9)
 
 
 @dataclass(frozen=True)
@@ -129,7 +132,9 @@ class Simulation:
     def _ground_under_footprint(self, x: float, y: float, yaw: float) -> Tuple[float, float, float, float]:
         """The ground plane under the robot at pose (x m, y m, yaw rad), (height under its middle m, roll rad, pitch
         rad, the highest ground above that plane m),
-        fitted to vertical rays at nine points of its footprint; ValueError, naming the location, when the pose
+        fitted to vertical rays at nine points of its footprint (the highest ground found on a finer grid of
+        BUMP_GRID points over the same footprint, so that a crest between two of the nine, under a wheel, is
+        found too); ValueError, naming the location, when the pose
         is off the terrain or inside or on an obstacle: the nine tops are not one plane within a wheel radius
         (a wall, a step, a fence under the robot), or there is something more than OBSTACLE_HEIGHT above
         the lowest surface (a roof over it)."""
@@ -155,7 +160,13 @@ class Simulation:
             raise ValueError("{}: inside or on an obstacle (the surface under the robot is {:.2f} m off a plane, "
                              "and {:.2f} m above the lowest surface)".format(where, unevenness, overhead))
         along, across = float(plane[1]), float(plane[2])   # dz per m forward, per m to the left
-        return float(plane[0]), math.atan(across), -math.atan(along), max(0.0, float((tops - design @ plane).max()))
+        nx, ny = BUMP_GRID
+        grid = [(dx, dy) for dx in np.linspace(-half_x, half_x, nx) for dy in np.linspace(-half_y, half_y, ny)]
+        heights = self.physics.ground_heights(
+            [(x + dx * cos_yaw - dy * sin_yaw, y + dx * sin_yaw + dy * cos_yaw) for dx, dy in grid], from_above=True)
+        above = [h - (plane[0] + dx * along + dy * across) for h, (dx, dy) in zip(heights, grid) if h is not None]
+        bump = max([0.0] + above + [float((tops - design @ plane).max())])
+        return float(plane[0]), math.atan(across), -math.atan(along), bump
 
     def put_down(self, x: float, y: float, yaw: float) -> None:
         """base_link put at (x m, y m, yaw rad), DROP_HEIGHT above the ground, parallel to the ground under it
