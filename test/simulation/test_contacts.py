@@ -44,10 +44,12 @@ def slope(grade):
 
 
 @pytest.mark.parametrize("engine", ("bullet", "ode"))
-@pytest.mark.parametrize("robot, holds, slides", [("husky", 0.85, 1.15), ("turtlebot3", 0.07, 0.15)])
+@pytest.mark.parametrize("robot, holds, slides", [("husky", 0.85, 1.15), ("turtlebot3", 0.07, 0.15),
+                                                  ("tracked", 0.85, 1.15)])
 def test_a_slope_steeper_than_the_friction_allows_slides_and_one_below_holds(robot, holds, slides, engine):
     # Facing up a plane with the brakes on: Coulomb friction holds while the grade (tan of the slope) is below
-    # mu (Husky 1.0, Turtlebot 0.1), and the robot slides down once it is above.
+    # mu (Husky 1.0, Turtlebot 0.1; the tracks' 1.48 against the ground's 1.0: the lower, 1.0), and the robot
+    # slides down once it is above (the tracked robot before it tips, at 61 degrees).
     for grade, slid in ((holds, False), (slides, True)):
         sim = Simulation(quiet_config(world="slope", robot=robot, physics_engine=engine), terrain=slope(grade))
         try:
@@ -105,10 +107,54 @@ RIDE_CLIMB_SD = 0.01         # m/s
 
 
 @pytest.mark.parametrize("speed", RIDE_SPEEDS)
-@pytest.mark.parametrize("robot, engine", [("husky", "bullet"), ("husky", "ode"), ("tracked", "bullet")])
+@pytest.mark.parametrize("robot, engine", [("husky", "bullet"), ("husky", "ode"), ("tracked", "bullet"),
+                                           ("tracked", "ode")])
 def test_on_a_flat_plane_the_robot_rolls_without_bouncing(robot, engine, speed):
     # Bullet's URDF importer makes a cylinder a 32-sided prism unless asked for its implicit cylinder: rolling
     # on it, the Husky bounced on the prism's edges at 1.2-6 m/s^2 (z) while ODE's round cylinder read the
     # IMU's noise (docs/simulator.md, "Contact model").
     accelerations, climb = ride_roughness(robot, speed, physics_engine=engine)
     assert max(accelerations) <= RIDE_ACCELERATION_SD and climb <= RIDE_CLIMB_SD, (accelerations, climb)
+
+
+def plane(degrees, start_x=0.0):
+    return build_terrain({"name": "slope", "size": [16.0, 16.0], "cell": 0.1,
+                          "features": [{"type": "plane", "grade_x": math.tan(math.radians(degrees))}],
+                          "locations": {"middle": {"x": start_x, "y": 0.0}}})
+
+
+@pytest.mark.parametrize("engine", ("bullet", "ode"))
+def test_the_tracked_robot_climbs_30_degrees_straight_up_with_little_slip(engine):
+    # A slope mower's climb (the LV400 Pro is rated to 56 degrees): up a 30 degree plane at 0.5 m/s the belts
+    # hold the ground (mu 1 against a 0.58 share of the weight along it), so the robot goes as far as its
+    # tracks turn, within 10 % (longitudinal slip = 1 - distance / track travel).
+    sim = Simulation(quiet_config(world="slope", robot="tracked", physics_engine=engine), terrain=plane(30.0, -3.0))
+    try:
+        drive_for = int(round(2.0 * sim.physics_rate))
+        for _ in range(drive_for):
+            sim.set_cmd_vel(0.5, 0.0)
+            sim.step()
+        start, travel = sim.position(), 0.0
+        for _ in range(3 * drive_for):
+            sim.set_cmd_vel(0.5, 0.0)
+            sim.step()
+            travel += sum(sim.wheel_speeds()) / 2.0 * sim.robot.wheel_radius * sim.dt
+        distance = math.dist(start, sim.position())
+        assert travel > 2.9 and 1.0 - distance / travel <= 0.10, (distance, travel)
+        assert sim.position()[2] - start[2] > 1.4   # it climbed: 3 m along a 30 degree plane is 1.5 m up
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize("engine, low, high", [
+    # Bullet aligns each contact's first friction direction with its slip: a belt sliding sideways in the turn
+    # loses some of its grip along the track, and the robot turns at about its command.
+    ("bullet", 0.9, 1.3),
+    # ODE's pyramid keeps the belt's direction first: its grip along the track is whole while it slides
+    # sideways, so the belts turn the robot as their speeds say, wheel_separation_multiplier (1.5) times the
+    # command.
+    ("ode", 1.45, 1.55)])
+def test_the_tracked_robot_turns_on_flat_ground_at_a_stated_share_of_its_command(engine, low, high):
+    for linear, angular in ((0.0, 0.5), (0.5, 0.1), (1.0, -0.3)):
+        ratio = flat_turn_rate("tracked", linear, angular, physics_engine=engine) / angular
+        assert low <= ratio <= high, (linear, angular, ratio)

@@ -88,11 +88,11 @@ def test_a_missing_libode_is_an_error_that_says_what_to_install(monkeypatch):
         ode_api.library()
 
 
-@pytest.mark.parametrize("robot, world, location, rate", [("tracked", "empty", "", 0.0),
-                                                          ("husky", "agriculture", "location2", 2000.0)])
+@pytest.mark.parametrize("robot, world, location, rate", [("husky", "agriculture", "location2", 2000.0)])
 def test_a_robot_its_contacts_cannot_carry_is_refused_not_sunk(robot, world, location, rate):
     # ODE caps how fast a contact pushes back at max_vel (0.01 m/s): at rest that bounds its force by
-    # max_vel (dt kp + kd), which the 875 kg tracked robot exceeds at 1000 Hz, and the Husky at 2000 Hz.
+    # max_vel (dt kp + kd), which the Husky's wheels (kp 1e7) exceed at 2000 Hz. (The tracked robot's belts have
+    # SDF's default surface, kp 1e12: they carry its 875 kg at any rate.)
     with pytest.raises(ValueError, match=r"sank .* into the ground at rest"):
         Simulation(SimConfig(world=world, location=location, robot=robot, physics_engine="ode", physics_rate=rate))
 

@@ -6,7 +6,7 @@ import pytest
 
 from dynamic_drive.orientation import euler_from_quaternion
 from dynamic_drive.simulation.drive import TrackDisturbance
-from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.simulation.robots import ROBOTS, chassis_spheres
 from dynamic_drive.simulation.sensors import GRAVITY, ImuNoise
 from dynamic_drive.simulation.terrain import build_terrain
 from dynamic_drive.simulation.world import SimConfig, Simulation
@@ -29,15 +29,18 @@ def flat():
 
 @pytest.mark.parametrize("robot", sorted(ROBOTS))
 def test_a_crest_between_the_tracks_high_centres_the_robot(robot):
-    # A 0.3 m ridge along the robot's axis, narrower than its track: the belly lands on it and the wheels hang.
-    # Without the chassis' collision spheres the robot would sit on its wheels, base_link one radius up.
+    # A ridge along the robot's axis, narrower than its track and 0.15 m higher than its belly's clearance: the
+    # belly lands on it and the wheels hang. Without the chassis' collision spheres the robot would sit on its
+    # wheels, base_link one radius up.
+    spec = ROBOTS[robot]
+    clearance = spec.wheel_radius + min(z - radius for _, _, z, radius in chassis_spheres(spec))
     ridge = build_terrain({"name": "ridge", "size": [6.0, 6.0], "cell": 0.05,
-                           "features": [{"type": "ridge", "angle": 0.0, "sigma": 0.08, "height": 0.3}],
+                           "features": [{"type": "ridge", "angle": 0.0, "sigma": 0.08, "height": clearance + 0.15}],
                            "locations": {"middle": {"x": 0.0, "y": 0.0}}})
     sim = Simulation(SimConfig(world="ridge", robot=robot, **QUIET), terrain=ridge)
     try:
         drive(sim, 0.0, 0.0, 1.0)
-        assert sim.position()[2] > 0.3
+        assert sim.position()[2] > spec.wheel_radius + 0.1
     finally:
         sim.close()
 
@@ -214,16 +217,16 @@ def test_the_skid_steer_robots_start_at_every_location_of_the_thesis_worlds(robo
     try:
         (x, y, z), _ = sim.pose()
         loc, spec = sim.location, ROBOTS[robot]
-        # The thesis's Husky within 1 cm and 1e-3 rad; the tracked robot's fourteen rigid road wheels, under its
-        # high centre of mass, land less repeatably on location 4's rough slope: within 10 cm and 0.05 rad.
+        # The thesis's Husky within 1 cm and 1e-3 rad; the tracked robot's two rigid 1.7 m belts land less
+        # repeatably on location 4's rough slope: within 10 cm and 0.05 rad.
         distance, turn = (0.01, 1e-3) if robot == "husky" else (0.1, 0.05)
         assert math.hypot(x - loc.x, y - loc.y) <= distance and abs(sim.yaw() - loc.yaw) <= turn
         if robot == "husky":   # the tracked robot's 1.9 m footprint spans dips under its middle
             assert z - sim.terrain.height_at(x, y) == pytest.approx(spec.wheel_radius, abs=0.06)
         wheels = {contact[3] for contact in pybullet.getContactPoints(sim.physics.robot_id, sim.physics.terrain_id,
                                                                       physicsClientId=sim.physics.cid)} - {-1}
-        # On its wheels (link -1 is the chassis): the Husky on three or four; the tracked robot's rigid road
-        # wheels may rest on as few as two of fourteen on location 4's uneven ground (docs/simulator.md).
+        # On its wheels or tracks (link -1 is the chassis): the Husky on three or four wheels, the tracked robot
+        # on both its belts.
         assert len(wheels) >= (3 if robot == "husky" else 2)
     finally:
         sim.close()

@@ -38,6 +38,12 @@ def _quiet_stdout():
         os.close(saved)
 
 
+def _against_ground(mu: float) -> float:
+    """The friction coefficient to give a robot's collision so that Bullet's product with the ground's is the
+    lower of the two (ODE's and Gazebo's rule)."""
+    return min(mu, GROUND.mu) / GROUND.mu
+
+
 class BulletRobot:
     """``spec`` on ``terrain`` in a pybullet world stepped at ``step_size`` s with ``iterations`` solver
     iterations; the robot waits out of the way until :meth:`place` puts it down."""
@@ -111,7 +117,10 @@ class BulletRobot:
         with _quiet_stdout():
             self.robot_id = c.loadURDF(urdf_path(spec.name), [0.0, 0.0, OUT_OF_THE_WAY], [0, 0, 0, 1],
                                        flags=c.URDF_USE_INERTIA_FROM_FILE | c.URDF_USE_IMPLICIT_CYLINDER)
-        c.changeDynamics(self.robot_id, -1, lateralFriction=spec.base_friction, contactStiffness=spec.base_kp,
+        # Bullet multiplies the two surfaces' friction; ODE (and Gazebo) take the lower: the robot's side is given
+        # the ratio that makes the product the lower of the two, against the ground's GROUND.mu.
+        c.changeDynamics(self.robot_id, -1, lateralFriction=_against_ground(spec.base_friction),
+                         contactStiffness=spec.base_kp,
                          contactDamping=spec.base_kd, rollingFriction=0.0, spinningFriction=0.0, linearDamping=0.0,
                          angularDamping=0.0, restitution=0.0)
         joints = {c.getJointInfo(self.robot_id, j)[1].decode(): j for j in range(c.getNumJoints(self.robot_id))}
@@ -122,7 +131,8 @@ class BulletRobot:
         self._right = [joints[name] for name, _, y in spec.wheels() if y < 0]
         self._joints = self._left + self._right
         for joint in self._joints:
-            c.changeDynamics(self.robot_id, joint, lateralFriction=friction, contactStiffness=spec.wheel_kp,
+            c.changeDynamics(self.robot_id, joint, lateralFriction=_against_ground(friction),
+                             contactStiffness=spec.wheel_kp,
                              contactDamping=spec.wheel_kd, rollingFriction=0.0, spinningFriction=0.0,
                              linearDamping=0.0, angularDamping=0.0, jointDamping=0.0, restitution=0.0)
             # No joint friction motor: pybullet's default velocity motor on every joint would brake the wheel.
@@ -132,6 +142,13 @@ class BulletRobot:
         torque = spec.max_wheel_torque
         self._max_torque = (torque if math.isfinite(torque)
                             else 100.0 * spec.total_mass * GRAVITY * spec.wheel_radius)
+        # A track is a belt link on a prismatic joint along base_link's x: its motor slides the belt backwards
+        # under the robot at the track's speed, the contacts' friction holds the belt to the ground, and so the
+        # robot drives forward on it, as Gazebo's tracked-vehicle plugins move a track's contact surface. After
+        # every step the belt is put back under the robot at the same sliding speed: the patch never moves
+        # along the robot. The motor's bound is the wheel's torque at the sprocket's radius.
+        self._belts = spec.track is not None
+        self._belt_force = self._max_torque / spec.wheel_radius
         self._wheel_command: Optional[Tuple[float, float]] = None
         # pybullet reports the base's inertial frame: at its centre of mass (the description's inertial origin)
         # and turned onto the inertia's principal axes (pybullet keeps only a diagonal inertia). base_link is
@@ -171,9 +188,14 @@ class BulletRobot:
             return   # pybullet keeps the motors' targets: most steps change nothing
         self._wheel_command = (left, right)
         count = len(self._left)
+        if self._belts:   # the belt slides backwards at the track's surface speed, m/s
+            radius = self.spec.wheel_radius
+            targets, force = [-left * radius] * count + [-right * radius] * count, self._belt_force
+        else:
+            targets, force = [left] * count + [right] * count, self._max_torque
         pybullet.setJointMotorControlArray(self.robot_id, self._joints, pybullet.VELOCITY_CONTROL,
-                                           targetVelocities=[left] * count + [right] * count,
-                                           forces=[self._max_torque] * len(self._joints), physicsClientId=self.cid)
+                                           targetVelocities=targets, forces=[force] * len(self._joints),
+                                           physicsClientId=self.cid)
 
     def wheel_speeds(self) -> Tuple[float, float]:
         """The measured mean joint speed of each side's wheels, (left, right) rad/s (the encoders)."""
@@ -181,10 +203,16 @@ class BulletRobot:
         count = len(self._left)
         left = sum(state[1] for state in states[:count]) / count
         right = sum(state[1] for state in states[count:]) / count
+        if self._belts:   # the sprocket turns forward as the belt slides backwards under the robot
+            return -left / self.spec.wheel_radius, -right / self.spec.wheel_radius
         return left, right
 
     def step(self) -> None:
         pybullet.stepSimulation(physicsClientId=self.cid)
+        if self._belts:
+            for joint, state in zip(self._joints, pybullet.getJointStates(self.robot_id, self._joints,
+                                                                          physicsClientId=self.cid)):
+                pybullet.resetJointState(self.robot_id, joint, 0.0, state[1], physicsClientId=self.cid)
 
     def base_state(self) -> BaseState:
         com, principal = pybullet.getBasePositionAndOrientation(self.robot_id, physicsClientId=self.cid)

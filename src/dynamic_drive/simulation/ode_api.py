@@ -21,6 +21,7 @@ CONTACT_FDIR1 = 0x002
 CONTACT_BOUNCE = 0x004
 CONTACT_SOFT_ERP = 0x008
 CONTACT_SOFT_CFM = 0x010
+CONTACT_MOTION1 = 0x020   # the surface moves at motion1 m/s along fdir1 (a track's belt)
 CONTACT_SLIP1 = 0x100
 CONTACT_SLIP2 = 0x200
 CONTACT_APPROX1 = 0x7000   # the friction pyramid: each direction's bound is mu x the normal force

@@ -15,7 +15,11 @@ What Gazebo does, and so this does (gazebo/physics/ode/ODEPhysics.cc, ODELink.cc
 * the contact's correcting speed capped at the body's ``max_vel`` (SDF's 0.01 m/s unless the description sets
   one) and its penetration allowance the body's ``min_depth``; Debian's ODE 0.16 has these per world, not per
   body: a robot is the only moving thing here, so its wheels' values are the world's;
-* a wheel joint driven at its commanded velocity through ODE's hinge motor, its force bounded by ``fmax``.
+* a wheel joint driven at its commanded velocity through ODE's hinge motor, its force bounded by ``fmax``;
+* a track (SimpleTrackedVehiclePlugin's way) a collision fixed to the chassis whose contacts move: each
+  contact's first friction direction is the belt's, tangent to the track in the robot's x-z plane, and its
+  surface moves along it at the track's speed (``dContactMotion1``), so that the belt, not a wheel, pushes
+  the robot along.
 
 Everything is in the world frame (m, rad, s); quaternions are (x, y, z, w) at this module's interface and ODE's
 (w, x, y, z) inside it.
@@ -29,7 +33,7 @@ import numpy as np
 from dynamic_drive.geometry import quat_from_euler, rotate
 from dynamic_drive.simulation import ode_api as api
 from dynamic_drive.simulation.physics import GROUND, BaseState, Quaternion, Surface, Vector
-from dynamic_drive.simulation.robots import RobotSpec, chassis_com, chassis_inertia, wheel_inertia
+from dynamic_drive.simulation.robots import RobotSpec, chassis_com, chassis_inertia, track_points, wheel_inertia
 from dynamic_drive.simulation.sensors import GRAVITY
 from dynamic_drive.simulation.terrain import Terrain, grid_mesh
 
@@ -37,9 +41,12 @@ MAX_CONTACTS = 20          # SDF's <max_contacts>, per colliding pair
 MAX_COLLIDE_RETURNS = 250  # what ODEPhysics asks dCollide for before it keeps the best MAX_CONTACTS
 FRESH_PROCESS_SEED = 0   # ODE's random seed when a process starts (ode/src/misc.cpp)
 GLOBAL_ERP, GLOBAL_CFM = 0.2, 0.0   # SDF's <constraints> defaults
+RAY_NUDGES = (0.0, 1e-5, -1e-5)   # m: where a ray that met nothing is tried again, beside its x and y
 RAY_MARGIN = 10.0          # m above the terrain's top (below its bottom) at which the ground-finding rays start
 CONTACT_MODE = (api.CONTACT_BOUNCE | api.CONTACT_MU2 | api.CONTACT_SOFT_ERP | api.CONTACT_SOFT_CFM
                 | api.CONTACT_APPROX1 | api.CONTACT_SLIP1 | api.CONTACT_SLIP2)   # ODEPhysics::Collide's
+# A belt contact whose normal is within ~25 degrees of the robot's y axis touches the track's side, not its belt.
+BELT_MIN_TANGENT = 0.4
 CYLINDER_ALONG_Y = (math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5))   # a URDF wheel's collision origin rpy (pi/2, 0, 0)
 
 
@@ -73,10 +80,10 @@ def kept_contacts(depths: Sequence[float], most: int = MAX_CONTACTS) -> List[int
 class _Geom:
     """A robot collision: its ODE geom, its body, its contacts' parameters with the ground and its fdir1."""
 
-    __slots__ = ("body", "cfm", "erp", "fdir1", "geom", "mu", "mu2")
+    __slots__ = ("belt", "body", "cfm", "erp", "fdir1", "geom", "mu", "mu2")
 
-    def __init__(self, geom: int, body: int, surface: Surface, step_size: float) -> None:
-        self.geom, self.body, self.fdir1 = geom, body, surface.fdir1
+    def __init__(self, geom: int, body: int, surface: Surface, step_size: float, belt: Optional[int]) -> None:
+        self.geom, self.body, self.fdir1, self.belt = geom, body, surface.fdir1, belt   # belt: 0 left, 1 right
         self.mu, self.mu2, self.erp, self.cfm = contact_surface(surface, GROUND, step_size)
 
 
@@ -127,6 +134,8 @@ class OdeRobot:
         self._hinges: List[Tuple[int, Vector]] = []     # (joint, its axis in the chassis body's frame)
         self._left: List[int] = []    # indices into _hinges
         self._right: List[int] = []
+        self._belt_speeds = [0.0, 0.0]   # m/s, the left and the right track's surface
+        self._sprocket_radius = 0.0      # m: a track's speed is its sprocket's rad/s x this
         self.chassis: Optional[int] = None
         self.com_in_base: Vector = (0.0, 0.0, 0.0)
         self._deepest = 0.0
@@ -151,21 +160,27 @@ class OdeRobot:
     def add_box(self, body: int, size: Vector, offset: Vector, surface: Surface) -> None:
         self._attach(self.lib.dCreateBox(None, *size), body, offset, None, surface)
 
-    def add_sphere(self, body: int, radius: float, offset: Vector, surface: Surface) -> None:
-        self._attach(self.lib.dCreateSphere(None, radius), body, offset, None, surface)
+    def add_sphere(self, body: int, radius: float, offset: Vector, surface: Surface,
+                   belt: Optional[int] = None) -> None:
+        """A sphere at ``offset`` in the body; ``belt`` 0 or 1: part of the left or the right track's belt."""
+        self._attach(self.lib.dCreateSphere(None, radius), body, offset, None, surface, belt)
+
+    def add_tracks(self, sprocket_radius: float) -> None:
+        """The robot drives on tracks (:meth:`add_sphere` with ``belt``) whose sprockets have this radius, m."""
+        self._sprocket_radius = sprocket_radius
 
     def add_cylinder(self, body: int, radius: float, length: float, rotation: Quaternion, surface: Surface) -> None:
         """A cylinder (its axis its own z) at the body's origin, turned by ``rotation`` in the body."""
         self._attach(self.lib.dCreateCylinder(None, radius, length), body, (0.0, 0.0, 0.0), rotation, surface)
 
     def _attach(self, geom: int, body: int, offset: Vector, rotation: Optional[Quaternion],
-                surface: Surface) -> None:
+                surface: Surface, belt: Optional[int] = None) -> None:
         lib = self.lib
         lib.dGeomSetBody(geom, body)
         lib.dGeomSetOffsetPosition(geom, *offset)
         if rotation is not None:
             lib.dGeomSetOffsetQuaternion(geom, _to_ode(rotation))
-        self._geoms.append(_Geom(geom, body, surface, self.dt))
+        self._geoms.append(_Geom(geom, body, surface, self.dt, belt))
 
     def add_wheel_hinge(self, body: int, axis_in_chassis: Vector, fmax: float, left: bool) -> None:
         """``body`` on a hinge to the chassis through its origin about ``axis_in_chassis``, with a velocity motor
@@ -184,9 +199,16 @@ class OdeRobot:
         lib, hits = self.lib, self._hits
         out: List[Optional[float]] = []
         for x, y in points:
-            lib.dGeomRaySet(self._ray, x, y, self._ray_top, 0.0, 0.0, -1.0)
-            count = lib.dCollide(self._ray, self.terrain, MAX_COLLIDE_RETURNS, hits, ctypes.sizeof(api.ContactGeom))
-            heights = [hits[i].pos[2] for i in range(count)]
+            heights: List[float] = []
+            # A ray down a shared edge of two triangles can slip between them in ODE's single-precision collider:
+            # on a miss the ray is tried again a hair beside it.
+            for nudge in RAY_NUDGES:
+                lib.dGeomRaySet(self._ray, x + nudge, y + nudge, self._ray_top, 0.0, 0.0, -1.0)
+                count = lib.dCollide(self._ray, self.terrain, MAX_COLLIDE_RETURNS, hits,
+                                     ctypes.sizeof(api.ContactGeom))
+                heights = [hits[i].pos[2] for i in range(count)]
+                if heights:
+                    break
             out.append((max(heights) if from_above else min(heights)) if heights else None)
         return out
 
@@ -208,14 +230,20 @@ class OdeRobot:
 
     # -- stepping -------------------------------------------------------------------------------------------
     def set_wheel_speeds(self, left: float, right: float) -> None:
-        """Each side's hinge motors' target, rad/s (positive: about the axle, forward)."""
+        """Each side's hinge motors' target, or its track's sprocket, rad/s (positive: about the axle, forward)."""
+        if self._sprocket_radius:
+            self._belt_speeds = [left * self._sprocket_radius, right * self._sprocket_radius]
+            return
         lib = self.lib
         for side, speed in ((self._left, left), (self._right, right)):
             for index in side:
                 lib.dJointSetHingeParam(self._hinges[index][0], api.PARAM_VEL, speed)
 
     def wheel_speeds(self) -> Tuple[float, float]:
-        """The measured mean hinge speed of each side, (left, right) rad/s (the encoders)."""
+        """The measured mean hinge speed of each side, (left, right) rad/s (the encoders); a track's sprocket
+        turns at its belt's speed, which the contacts impose."""
+        if self._sprocket_radius:
+            return self._belt_speeds[0] / self._sprocket_radius, self._belt_speeds[1] / self._sprocket_radius
         rate = self.lib.dJointGetHingeAngleRate
         left, right = (sum(rate(self._hinges[i][0]) for i in side) / len(side) for side in (self._left, self._right))
         return left, right
@@ -247,14 +275,39 @@ class OdeRobot:
                 contact.fdir1[1] = r[4] * fx + r[5] * fy + r[6] * fz
                 contact.fdir1[2] = r[8] * fx + r[9] * fy + r[10] * fz
             kept = range(count) if count <= MAX_CONTACTS else kept_contacts([hits[i].depth for i in range(count)])
+            across: Optional[Vector] = None
+            belt_speed = 0.0
+            if item.belt is not None:
+                r = lib.dGeomGetRotation(item.geom)
+                across, belt_speed = (r[1], r[5], r[9]), self._belt_speeds[item.belt]   # the robot's y axis
             for i in kept:
                 contact.geom = hits[i]
                 deepest = max(deepest, hits[i].depth)
+                if across is not None:
+                    self._move_belt(contact, across, belt_speed, s)
                 joint = lib.dJointCreateContact(self.world, self.contacts, ctypes.byref(contact))
                 lib.dJointAttach(joint, item.body, None)
         self._deepest = deepest
         lib.dWorldQuickStep(self.world, dt)
         lib.dJointGroupEmpty(self.contacts)
+
+    @staticmethod
+    def _move_belt(contact: api.Contact, across: Vector, speed: float, s: api.SurfaceParameters) -> None:
+        """Make ``contact`` (its geom set) a moving belt's: first friction direction along the belt where it
+        touches (the robot's y axis x the contact normal, which points from the ground into the robot: forward
+        under the track, up at its front), its surface moving at ``speed`` m/s along it. A contact on the belt's
+        side (its normal along y) has no belt direction and stays plain Coulomb."""
+        n = contact.geom.normal
+        ux = across[1] * n[2] - across[2] * n[1]
+        uy = across[2] * n[0] - across[0] * n[2]
+        uz = across[0] * n[1] - across[1] * n[0]
+        length = math.sqrt(ux * ux + uy * uy + uz * uz)
+        if length < BELT_MIN_TANGENT:
+            s.mode = CONTACT_MODE
+            return
+        s.mode = CONTACT_MODE | api.CONTACT_FDIR1 | api.CONTACT_MOTION1
+        contact.fdir1[0], contact.fdir1[1], contact.fdir1[2] = ux / length, uy / length, uz / length
+        s.motion1 = speed
 
     def deepest_penetration(self) -> float:
         """The deepest contact of the last step, m."""
@@ -298,13 +351,23 @@ def build_robot(terrain: Terrain, spec: RobotSpec, friction: float, step_size: f
                          spec.wheel_min_depth)
     com = chassis_com(spec)
     robot.com_in_base = com
-    chassis = robot.add_body(spec.chassis_mass, chassis_inertia(spec), (0.0, 0.0, 0.0))
+    # A track's belt has no body of its own: its mass rides in the chassis'.
+    belts = spec.wheel_mass * len(spec.wheels()) if spec.track is not None else 0.0
+    chassis = robot.add_body(spec.chassis_mass + belts, chassis_inertia(spec), (0.0, 0.0, 0.0))
     base = Surface(spec.base_friction, spec.base_friction, spec.base_kp, spec.base_kd)
     robot.add_box(chassis, spec.chassis_size,
                   (spec.chassis_offset_x - com[0], -com[1], spec.chassis_offset_z - com[2]), base)
     for x, y, z, radius in spec.casters:
         robot.add_sphere(chassis, radius, (x - com[0], y - com[1], z - com[2]), base)
     wheel = Surface(friction, friction, spec.wheel_kp, spec.wheel_kd, spec.wheel_fdir1)
+    if spec.track is not None:
+        # Gazebo's tracked vehicles: the belt's collision moves with the chassis (its mass in the chassis'), its
+        # contacts' surfaces at the track's speed.
+        robot.add_tracks(spec.wheel_radius)
+        for index, (_, _, y) in enumerate(spec.wheels()):
+            for x in track_points(spec):
+                robot.add_sphere(chassis, spec.wheel_radius, (x - com[0], y - com[1], -com[2]), wheel, belt=index)
+        return robot
     for _, x, y in spec.wheels():
         body = robot.add_body(spec.wheel_mass, wheel_inertia(spec), (x - com[0], y - com[1], -com[2]))
         robot.add_cylinder(body, spec.wheel_radius, spec.wheel_width, CYLINDER_ALONG_Y, wheel)

@@ -16,8 +16,11 @@ a slope, although no campaign run ever put load on the chassis; a sphere clear o
 nothing, and the grid still catches a crest under the belly (tested: the robot is high-centred on a ridge
 between its tracks).
 
-* ``tracked``: a slope mower shaped like the thesis's target machine, the Green Climber LV400 Pro (Table 1:
-  1860 x 1570 x 1110 mm, 875 kg). Each track is modelled as seven road wheels driven at one speed.
+* ``tracked``: a slope mower sized as the thesis's target machine, the Green Climber LV400 Pro (Table 1:
+  1860 x 1570 x 1110 mm, 875 kg, 26.9 kW, work gradient up to 56 degrees), on two rubber tracks
+  (:class:`TrackSpec`): each track one contact patch along its length, its surface driven at the track's
+  speed the way Gazebo's tracked-vehicle plugins drive a belt (ODE: the contacts' surface motion along the
+  track; Bullet: a belt link sliding along the track, docs/simulator.md).
 
 ``python -m dynamic_drive.simulation.robots`` rewrites urdf/ (a test checks the files match).
 """
@@ -31,6 +34,23 @@ from dynamic_drive.simulation.sensors import HUSKY_IMU, SILENT_IMU, ImuNoise
 # rad/s: the Turtlebot's yaw-rate bias, fitted to the thesis's Teleop drift on location 1 (Table 6) by
 # `python -m dynamic_drive.simulation.calibration --fit-turtlebot3` (docs/simulator.md); no other cell was used.
 TURTLEBOT3_TRACK_BIAS = 8.449e-4
+# The tracked robot's rubber-on-ground friction: the least that holds the LV400 Pro on Table 1's 56 degrees.
+TRACK_MU = math.tan(math.radians(56.0))
+
+
+@dataclass(frozen=True)
+class TrackSpec:
+    """A rubber track on each side of a tracked robot (SI units). The robot's ``wheel_radius`` is the drive
+    sprocket's pitch radius (track speed = sprocket rad/s x it; base_link at its height), ``wheel_width`` the
+    track's width, ``wheel_separation`` the tracks' gauge (centre to centre), ``wheel_mass`` the mass of the
+    part that moves with the belt, and ``friction`` the rubber's Coulomb coefficient along and across it."""
+
+    contact_length: float   # m: the flat run on the ground, between the sprocket's and the idler's axles
+    segments: int           # the belt's collision spheres are segments + 1, evenly along the flat run
+
+    def support_x(self) -> Tuple[float, float]:
+        """x of the contact patch's rear and front ends in base_link, m (where the robot tips over on a plane)."""
+        return -self.contact_length / 2.0, self.contact_length / 2.0
 
 
 @dataclass(frozen=True)
@@ -81,18 +101,29 @@ class RobotSpec:
     track_bias: float = 0.0
     # navsat_link (the GNSS antenna) in base_link, m; the origin where the description mounts none.
     antenna_xyz: Tuple[float, float, float] = (0.0, 0.0, 0.0)
+    # Tracks instead of wheels: one track a side, wheel_x (0.0,), driven as ``wheels()`` names them.
+    track: Optional[TrackSpec] = None
 
     @property
     def total_mass(self) -> float:
         return self.chassis_mass + self.wheel_mass * 2 * len(self.wheel_x)
 
     def wheels(self) -> List[Tuple[str, float, float]]:
-        """(joint name, x, y) of every wheel: left first (y > 0), front to back."""
+        """(joint name, x, y) of every wheel, or of each track's drive: left first (y > 0), front to back."""
         out = []
         for side, sign in (("left", 1.0), ("right", -1.0)):
+            if self.track is not None:
+                out.append((f"{side}_track", 0.0, sign * self.wheel_separation / 2.0))
+                continue
             for index, x in enumerate(self.wheel_x):
                 out.append((f"{side}_wheel_{index}", x, sign * self.wheel_separation / 2.0))
         return out
+
+    def support_x(self) -> List[float]:
+        """x in base_link of what the robot stands on, front to back: its axles, or its tracks' patch ends, and
+        its casters (m)."""
+        ends = list(self.track.support_x()) if self.track is not None else list(self.wheel_x)
+        return ends + [caster[0] for caster in self.casters]
 
 
 # husky_description's base_link is the middle of the bottom plate, its wheel axles 0.03282 m above it; ours is at
@@ -141,14 +172,31 @@ ROBOTS: Dict[str, RobotSpec] = {
         casters=((-0.177, 0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045), (-0.177, -0.064, -0.004 - TURTLEBOT3_AXLE, 0.0045)),
         friction=0.1, wheel_kp=5e5, wheel_kd=10.0, base_friction=0.1, base_kp=1e6, base_kd=100.0,
         wheel_max_vel=0.1, wheel_min_depth=0.001, cmd_timeout=math.inf, track_bias=TURTLEBOT3_TRACK_BIAS),
-    # Not from a description (none is published): the Husky's contacts and IMU, the machine's own drive, and
-    # an antenna on a 1 m mast above base_link.
+    # The Green Climber LV400 Pro as far as the thesis's Table 1 gives it: 1860 x 1570 x 1110 mm, 875 kg, 26.9 kW,
+    # work gradient up to 56 degrees "at the maximum width". No description is published; the rest is ours:
+    # - tracks 0.30 m wide at 1.27 m gauge: together Table 1's 1.57 m width; a 1.44 m flat run between sprocket
+    #   and idler axles, each of 0.15 m pitch radius (1.74 m over the track, inside Table 1's 1.86 m);
+    # - rubber on the ground at mu = tan 56 deg (TRACK_MU): the least that holds the machine on its rated
+    #   gradient; each contact takes the lower of the two surfaces' mu, so on the worlds' ground (SDF's 1) the
+    #   tracks grip at 1 and the machine holds up to 45 degrees;
+    # - the centre of mass 0.40 m above the ground on the centre line: Table 1's 56 degrees at 1.27 m gauge needs
+    #   it below 0.635 / tan 56 deg = 0.43 m (the rated gradient would tip it otherwise);
+    # - the body between the tracks a box from 0.25 m above the ground to Table 1's 1.11 m (a track's top is
+    #   0.30 m up): with less clearance the inspection world's crests between the tracks carried it;
+    # - the drive unbounded (grip-limited, as Gazebo's tracked-vehicle plugins drive a belt): Table 1's 26.9 kW
+    #   is more than the steepest rated climb at the top speed takes (875 kg x g x sin 56 deg x 1.6 m/s =
+    #   11.4 kW);
+    # - tracks' contact surface SDF's default (kp 1e12, kd 1), the Husky's IMU plugin; the IMU 0.45 m and the
+    #   GNSS antenna on a 1 m mast above base_link (where the real machine carries them is not published);
+    # - 1 kg of each track moves with its belt (Bullet's belt link); the rest of the 875 kg is the chassis'.
     "tracked": RobotSpec(
-        name="tracked", chassis_size=(1.86, 0.95, 0.75), chassis_offset_z=0.30, chassis_mass=763.0,
-        wheel_radius=0.15, wheel_width=0.30, wheel_mass=8.0, wheel_x=(0.72, 0.48, 0.24, 0.0, -0.24, -0.48, -0.72),
-        wheel_separation=1.27, wheel_separation_multiplier=1.5, imu_xyz=(0.0, 0.0, 0.45),
-        max_wheel_torque=350.0, imu=HUSKY_IMU, max_linear=1.6, max_angular=1.0, wheel_kp=1e7,
-        antenna_xyz=(0.0, 0.0, 1.0)),
+        name="tracked", chassis_size=(1.86, 0.95, 0.86), chassis_offset_z=0.25 + 0.43 - 0.15,
+        chassis_mass=875.0 - 2 * 1.0,
+        wheel_radius=0.15, wheel_width=0.30, wheel_mass=1.0, wheel_x=(0.0,), wheel_separation=1.27,
+        wheel_separation_multiplier=1.5, imu_xyz=(0.0, 0.0, 0.45), max_wheel_torque=math.inf, imu=HUSKY_IMU,
+        max_linear=1.6, max_angular=1.0, chassis_com=(0.0, 0.0, 0.40 - 0.15), friction=TRACK_MU, wheel_kp=1e12,
+        wheel_kd=1.0, wheel_fdir1=None, antenna_xyz=(0.0, 0.0, 1.0),
+        track=TrackSpec(contact_length=1.44, segments=12)),
 }
 
 
@@ -169,10 +217,23 @@ def chassis_inertia(spec: RobotSpec) -> Inertia:
 
 
 def wheel_inertia(spec: RobotSpec) -> Inertia:
-    """A wheel's inertia about its centre, its axle along y: a solid cylinder's."""
+    """A wheel's inertia about its centre, its axle along y: a solid cylinder's; a track's belt: its box's."""
     r, w, m = spec.wheel_radius, spec.wheel_width, spec.wheel_mass
+    if spec.track is not None:
+        x, z = spec.track.contact_length + 2.0 * r, 2.0 * r
+        return m * (w * w + z * z) / 12.0, 0.0, 0.0, m * (x * x + z * z) / 12.0, 0.0, m * (x * x + w * w) / 12.0
     across = m * (3 * r * r + w * w) / 12.0
     return across, 0.0, 0.0, m * r * r / 2.0, 0.0, across
+
+
+def track_points(spec: RobotSpec) -> List[float]:
+    """x in a track's frame (at the sprocket's axle height, in the middle of its length) of the spheres its belt
+    collides as, m: ``segments`` + 1 of the sprocket's radius, evenly from the idler's axle to the sprocket's,
+    so that the belt's bottom touches flat ground at as many points spread along its flat run and rounds its ends
+    like the sprocket and the idler (a tracked robot's only)."""
+    assert spec.track is not None, spec.name
+    length, count = spec.track.contact_length, spec.track.segments
+    return [-length / 2.0 + length * i / count for i in range(count + 1)]
 
 
 def _inertia_xml(inertia: Inertia) -> str:
@@ -194,7 +255,7 @@ def tip_over_angles(spec: RobotSpec) -> Tuple[float, float]:
     com = chassis_com(spec)
     x, y = spec.chassis_mass * com[0] / mass, spec.chassis_mass * com[1] / mass
     height = spec.wheel_radius + spec.chassis_mass * com[2] / mass   # above the ground
-    supports = list(spec.wheel_x) + [caster[0] for caster in spec.casters]
+    supports = spec.support_x()
     roll = math.atan2(max(0.0, spec.wheel_separation / 2.0 - abs(y)), height)
     pitch = math.atan2(max(0.0, min(max(supports) - x, x - min(supports))), height)
     return roll, pitch
@@ -249,6 +310,8 @@ def urdf_text(spec: RobotSpec) -> str:
         '<origin xyz="{} {} {}" rpy="0 0 0"/></joint>'.format(*spec.imu_xyz),
     ]
     cylinder = f'<origin rpy="{math.pi / 2:.6f} 0 0"/><geometry><cylinder radius="{r}" length="{w}"/></geometry>'
+    if spec.track is not None:
+        return "\n".join(lines + _track_links(spec) + ["</robot>"]) + "\n"
     for joint, x, y in spec.wheels():
         link = joint.replace("_wheel_", "_wheel_link_")
         lines += [
@@ -262,6 +325,30 @@ def urdf_text(spec: RobotSpec) -> str:
         ]
     lines.append("</robot>")
     return "\n".join(lines) + "\n"
+
+
+def _track_links(spec: RobotSpec) -> List[str]:
+    """Each track a link on a prismatic joint along base_link's x (the belt that the simulator slides under the
+    robot: docs/simulator.md), colliding as :func:`track_points`' spheres."""
+    r, w = spec.wheel_radius, spec.wheel_width
+    collisions = [f'    <collision><origin xyz="{x:.4f} 0 0"/><geometry><sphere radius="{r}"/></geometry></collision>'
+                  for x in track_points(spec)]
+    run = spec.track.contact_length if spec.track is not None else 0.0
+    lines = []
+    for joint, x, y in spec.wheels():
+        link = joint + "_link"
+        lines += [
+            f'  <link name="{link}">',
+            f'    <inertial><mass value="{spec.wheel_mass:.4f}"/>{_inertia_xml(wheel_inertia(spec))}</inertial>',
+            f'    <visual><geometry><box size="{run + 2 * r:.4f} {w} {2 * r}"/></geometry>'
+            '<material name="black"><color rgba="0.1 0.1 0.1 1"/></material></visual>',
+        ] + collisions + [
+            "  </link>",
+            f'  <joint name="{joint}" type="prismatic"><parent link="base_link"/><child link="{link}"/>'
+            f'<origin xyz="{x} {y} 0"/><axis xyz="1 0 0"/>'
+            '<limit lower="-1000" upper="1000" effort="1e9" velocity="100"/></joint>',
+        ]
+    return lines
 
 
 def urdf_dir() -> str:
