@@ -22,7 +22,7 @@ import tempfile
 import threading
 import time
 import timeit
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 
 from ros_probe import LOAD_END, LOAD_START  # bench/, this script's folder
 
@@ -193,24 +193,36 @@ def probe(master: Master, *args: str, pid: Optional[int] = None) -> Tuple[dict, 
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     timer = threading.Timer(600.0, proc.kill)
     timer.start()
-    start: Optional[Tuple[float, float]] = None
-    cpu, last = float("nan"), ""
     try:
         assert proc.stdout is not None
-        for line in proc.stdout:
-            line = line.strip()
-            if pid is not None and line == LOAD_START and start is None:
-                start = (cpu_seconds(pid), time.perf_counter())
-            elif pid is not None and line == LOAD_END and start is not None:
-                cpu = (cpu_seconds(pid) - start[0]) / (time.perf_counter() - start[1]) * 100.0
-            elif line:
-                last = line
+        node_cpu = (lambda: cpu_seconds(pid)) if pid is not None else None
+        last, cpu = load_window_cpu(proc.stdout, node_cpu, time.perf_counter)
         proc.wait()
     finally:
         timer.cancel()
     if proc.returncode != 0:
         raise RuntimeError("ros_probe.py {} exited {}".format(" ".join(args), proc.returncode))
     return json.loads(last), cpu
+
+
+def load_window_cpu(lines: Iterable[str], node_cpu: Optional[Callable[[], float]],
+                    clock: Callable[[], float]) -> Tuple[str, float]:
+    """Read a probe's output ``lines``: (its last line that is not a window mark, the CPU per cent of one core
+    that ``node_cpu`` (CPU seconds so far) grew by between the LOAD_START and LOAD_END lines, over ``clock``'s
+    seconds between them; nan without ``node_cpu`` or without both marks)."""
+    start: Optional[Tuple[float, float]] = None
+    cpu, last = float("nan"), ""
+    for line in lines:
+        line = line.strip()
+        if line == LOAD_START:
+            if node_cpu is not None and start is None:
+                start = (node_cpu(), clock())
+        elif line == LOAD_END:
+            if node_cpu is not None and start is not None:
+                cpu = (node_cpu() - start[0]) / (clock() - start[1]) * 100.0
+        elif line:
+            last = line
+    return last, cpu
 
 
 def measure_node(node_args: List[str], probe_args: List[str], script: Optional[str] = None

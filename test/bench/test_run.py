@@ -1,7 +1,7 @@
 """The benchmark harness (bench/run.py): docs/benchmarks.md is what bench/results.json says."""
 import json
+import math
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -56,24 +56,22 @@ def test_a_campaigns_physics_floor_is_its_runs_simulated_seconds_at_their_physic
     assert run.physics_floor_s(runs, jobs=2) == (300.0 * 0.4 + 40.0 * 0.15) / 2
 
 
-def test_node_cpu_is_taken_over_the_probe_load_window_only(tmp_path, monkeypatch):
-    """A node busy only after the probe's LOAD_END (as one can be while a probe connects or warms up) measures
-    idle; one busy inside the window measures busy."""
-    flag = tmp_path / "busy"
-    node = subprocess.Popen([sys.executable, "-c", "import os, time\nwhile True:\n    if os.path.exists({!r}):\n"
-                             "        sum(range(10000))\n    else:\n        time.sleep(0.005)\n".format(str(flag))])
-    try:
-        for busy_inside, low, high in ((False, 0.0, 20.0), (True, 30.0, 110.0)):
-            (tmp_path / "ros_probe.py").write_text(
-                "import pathlib, time\nflag = pathlib.Path({!r})\n{}print('LOAD_START', flush=True)\n"
-                "time.sleep(0.6)\nprint('LOAD_END', flush=True)\n{}time.sleep(0.6)\nflag.unlink(missing_ok=True)\n"
-                "print('{{\"ok\": 1}}')\n".format(str(flag), "flag.touch()\n" if busy_inside else "",
-                                                   "flag.unlink(missing_ok=True)\n" if busy_inside else
-                                                   "flag.touch()\n"))
-            monkeypatch.setattr(run, "HERE", str(tmp_path))
-            result, cpu = run.probe(type("M", (), {"env": dict(os.environ)})(), pid=node.pid)
-            assert result == {"ok": 1}
-            assert low <= cpu <= high, (busy_inside, cpu)
-    finally:
-        node.kill()
-        node.wait()
+def test_node_cpu_is_taken_over_the_probe_load_window_only():
+    """The node's CPU counts between the probe's LOAD_START and LOAD_END only: its start-up before the window
+    and whatever it does after it (as one can while a probe connects, warms up or disconnects) do not. A fake
+    node and clock, advanced as each line is read: no timing, so a loaded machine cannot fail it."""
+    node, clock = {"cpu": 0.0}, {"t": 0.0}
+    # (line, node CPU seconds and wall seconds spent before the line is read)
+    script = [("connecting", 5.0, 5.0), (run.LOAD_START, 0.0, 0.0), ("load", 0.25, 0.5), (run.LOAD_END, 0.25, 0.5),
+              ("disconnecting", 9.0, 1.0), ('{"ok": 1}', 0.0, 0.0)]
+
+    def lines():
+        for line, cpu, wall in script:
+            node["cpu"] += cpu
+            clock["t"] += wall
+            yield line + "\n"
+
+    last, cpu = run.load_window_cpu(lines(), lambda: node["cpu"], lambda: clock["t"])
+    assert json.loads(last) == {"ok": 1}
+    assert cpu == 50.0   # 0.5 CPU s over the window's 1.0 s; the 14 s outside it left out
+    assert math.isnan(run.load_window_cpu(lines(), None, lambda: clock["t"])[1])
