@@ -118,3 +118,12 @@ def test_time_going_backwards_and_a_jump_are_refused():
     assert gnss.on_fix(fix_at(50.0, 0.0, MAST[2], stamp=10.2), MAST) == JUMP   # 50 m in 0.2 s
     assert gnss.on_fix(fix_at(0.3, 0.0, MAST[2], stamp=10.2), MAST) == ""      # 1.5 m/s: a robot can
     assert gnss.position() == pytest.approx((0.3, 0.0), abs=1e-6)
+
+
+@pytest.mark.parametrize("distance, refused", [(1.15, False), (1.25, True)])
+def test_a_jump_is_what_the_speed_limit_and_three_sigma_of_both_fixes_cannot_reach(distance, refused):
+    # gnss_max_speed 3 m/s over 0.2 s and 3 sigma of each 0.1 m fix: 0.6 + 0.6 = 1.2 m reach.
+    gnss = pose()
+    sigma = dict(variance_east=0.01, variance_north=0.01)
+    assert gnss.on_fix(fix_at(0.0, 0.0, MAST[2], stamp=10.0, **sigma), MAST) == ""
+    assert gnss.on_fix(fix_at(distance, 0.0, MAST[2], stamp=10.2, **sigma), MAST) == (JUMP if refused else "")

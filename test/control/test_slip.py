@@ -87,3 +87,17 @@ def test_the_core_estimates_slip_from_the_fixes_it_accepts():
     estimate = ctrl.slip_estimate(t + 0.05)
     assert estimate.valid and estimate.lateral_velocity == pytest.approx(0.15, abs=1e-6)
     assert estimate.longitudinal_slip == pytest.approx(0.0, abs=1e-6)
+
+
+def test_the_fixes_displacement_is_read_against_the_heading_at_the_middle_of_the_window():
+    # The base goes straight east at 1 m/s while its heading swings from -0.2 to +0.2 rad across the window (a
+    # turn that has not yet bent the path): against the window's mean heading, 0, that is no sideways motion.
+    # Read against its first (or last) heading it would be 0.2 m/s of slip.
+    estimator = SlipEstimator(SlipConfig(slip_window=1.0))
+    for k in range(11):
+        t = 1.0 + k / RATE
+        estimator.on_fix(t, t, 0.0, -0.2 + 0.4 * k / 10, None)
+    estimate = estimator.estimate(2.0, max_age=0.2)
+    assert estimate.valid
+    assert estimate.lateral_velocity == pytest.approx(0.0, abs=1e-9)
+    assert estimate.forward_velocity == pytest.approx(1.0, abs=1e-9)
