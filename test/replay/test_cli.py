@@ -467,3 +467,10 @@ def test_fixes_in_a_frame_without_transform_are_refused_by_name(tmp_path):
     assert status == 0
     dropped = summary(out)["messages"]["gnss"]["dropped"]
     assert dropped == {"no_transform": summary(out)["messages"]["gnss"]["read"]}
+
+
+def test_a_bag_reader_closes_its_file_when_its_with_block_ends_even_on_an_error():
+    with pytest.raises(RuntimeError), Bag1Reader(JACKAL) as reader:
+        assert reader.connections
+        raise RuntimeError("a caller's error")
+    assert reader._file.closed   # the file the reader opened

@@ -40,13 +40,10 @@ def _bag_messages(path: str, wanted: Tuple[str, ...]) -> Iterator[Tuple[str, byt
     """(topic, serialised message) of a bag's messages on the ``wanted`` topics, in the bag's order."""
     from dynamic_drive.replay.ros1_bag import Bag1Reader
 
-    reader = Bag1Reader(path)
-    try:
+    with Bag1Reader(path) as reader:
         topics = {c.id: c.topic for c in reader.connections if c.topic in wanted}
         for connection, _, raw in reader.messages(list(topics)):
             yield topics[connection], raw
-    finally:
-        reader.close()
 
 
 def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:

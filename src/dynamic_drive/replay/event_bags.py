@@ -128,8 +128,7 @@ def read_events(path: str, kinds: Iterable[str] = tuple(TOPICS)) -> List[Event]:
     """Events of the known topics in a bag, in bag order, timed by receive time."""
     wanted = {TOPICS[k][0] for k in kinds}
     events: List[Event] = []
-    reader = Bag1Reader(path)
-    try:
+    with Bag1Reader(path) as reader:
         topics = {c.id: c.topic for c in reader.connections if c.topic in wanted}
         for connection, timestamp, raw in reader.messages(list(topics)):
             kind = KIND_OF_TOPIC[topics[connection]]
@@ -137,6 +136,4 @@ def read_events(path: str, kinds: Iterable[str] = tuple(TOPICS)) -> List[Event]:
             event = from_message(kind, msg, timestamp / 1e9)
             event.time_ns = timestamp
             events.append(event)
-    finally:
-        reader.close()
     return events

@@ -190,7 +190,7 @@ class _ChunkInfo(NamedTuple):
 
 class Bag1Reader:
     """An indexed ROS 1 bag: its connections (:attr:`connections`), start and end (ns), and its messages in
-    receive-time order (:meth:`messages`)."""
+    receive-time order (:meth:`messages`). A context manager: ``with Bag1Reader(path) as bag:`` closes it."""
 
     def __init__(self, path: str) -> None:
         self.path = path
@@ -330,6 +330,12 @@ class Bag1Reader:
 
     def close(self) -> None:
         self._file.close()
+
+    def __enter__(self) -> "Bag1Reader":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 def _lz4(data: bytes) -> bytes:
