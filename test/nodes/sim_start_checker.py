@@ -29,8 +29,9 @@ class SimHoldsStart(unittest.TestCase):
                  (["_clock_rate:=5", "_max_lag:=0.1"], "~clock_rate"),
                  (["_physics_engine:=gazebo"], "~physics_engine"),
                  (["_physics_engine:=ode", "_gui:=true"], "~gui"),
-                 # ODE's contacts cannot carry the 875 kg tracked robot: refused while it settles, not sunk
-                 (["_physics_engine:=ode", "_robot:=tracked"], "physics_rate"))
+                 # ODE's contacts cannot carry the Husky at 2000 Hz: refused while it settles, not sunk
+                 (["_physics_engine:=ode", "_world:=agriculture", "_location:=location2", "_physics_rate:=2000"],
+                  "physics_rate"))
         for index, (params, fragment) in enumerate(cases):
             proc = subprocess.run(["rosrun", "dynamic_drive", "pybullet_sim", "__name:=bad_sim_{}".format(index)]
                                   + params, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
