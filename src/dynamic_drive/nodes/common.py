@@ -7,17 +7,37 @@ import threading
 import time
 import warnings
 from dataclasses import dataclass
-from typing import Any, Callable, Dict, Optional, Sequence, Type
+from typing import Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, Type
 
 import rospy
 from geometry_msgs.msg import TwistStamped
 from rosgraph_msgs.msg import Clock
+from tf2_msgs.msg import TFMessage
 
 from dynamic_drive import params
 from dynamic_drive.lockstep import COMMAND_TOPIC, TickCounter
 from dynamic_drive.params import Config, ParameterError, param
 
 WARN_PERIOD = 5.0   # s between repeated (throttled) warnings of one kind, in every node
+
+
+class Mount(NamedTuple):
+    """A static transform: ``child`` in ``parent``, its rotation (x, y, z, w) and translation (m)."""
+
+    parent: str
+    child: str
+    rotation: Tuple[float, float, float, float]
+    translation: Tuple[float, float, float]
+
+
+def static_mounts(msg: TFMessage) -> List[Mount]:
+    """The mounts a /tf_static message carries."""
+    mounts = []
+    for transform in msg.transforms:
+        t, r = transform.transform.translation, transform.transform.rotation
+        mounts.append(Mount(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w),
+                            (t.x, t.y, t.z)))
+    return mounts
 
 
 class Throttle:

@@ -71,6 +71,7 @@ from dynamic_drive.nodes.common import (
     lockstep_hello,
     make_publisher,
     publish_stamped_command,
+    static_mounts,
 )
 from dynamic_drive.params import ParameterError
 
@@ -303,10 +304,8 @@ class Control2Node:
 
     def _on_tf_static(self, msg: TFMessage) -> None:
         with self.lock:
-            for transform in msg.transforms:
-                t, r = transform.transform.translation, transform.transform.rotation
-                self.frames.add(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w),
-                                (t.x, t.y, t.z))
+            for mount in static_mounts(msg):
+                self.frames.add(mount.parent, mount.child, mount.rotation, mount.translation)
 
     def _on_fix(self, msg: NavSatFix) -> None:
         # A fix arrives now; in lockstep it is taken at the tick whose count includes it (its arrival: that tick).

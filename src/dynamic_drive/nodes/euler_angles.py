@@ -30,6 +30,7 @@ from dynamic_drive.nodes.common import (
     Throttle,
     load_config,
     make_publisher,
+    static_mounts,
 )
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
@@ -129,9 +130,8 @@ class EulerAnglesNode:
 
     def _on_tf_static(self, msg: TFMessage) -> None:
         with self.frames_lock:
-            for transform in msg.transforms:
-                r = transform.transform.rotation
-                self.pipeline.add_mount(transform.header.frame_id, transform.child_frame_id, (r.x, r.y, r.z, r.w))
+            for mount in static_mounts(msg):
+                self.pipeline.add_mount(mount.parent, mount.child, mount.rotation)
 
     def _on_imu(self, msg: Imu) -> None:
         q = msg.orientation
