@@ -26,6 +26,7 @@ from dynamic_drive.campaign.results import (
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.control.states import DISTANCE_REACHED
 from dynamic_drive.geometry import Line, yaw_from_quaternion
+from dynamic_drive.simulation.robots import ROBOTS, tilt_limits
 from dynamic_drive.simulation.trajectory_file import read_trajectory
 from dynamic_drive.teleop import TELEOP
 
@@ -93,6 +94,20 @@ def read_stop_reason(path: str) -> str:
     return reason
 
 
+
+# control2's ~max_roll and ~max_pitch defaults are the Husky's (control.tilt.TiltConfig).
+GUARD_DEFAULTS_ROBOT = "husky"
+
+
+def own_guard_limits(robot: str) -> Dict[str, float]:
+    """The tip-over guard limits a run of ``robot`` is given (launch arg: rad), its own (robots.tilt_limits) when
+    control2's defaults are another robot's; none for a robot that has no margin nose down (the Turtlebot on
+    flat ground: its pitch limit would be 0)."""
+    if robot == GUARD_DEFAULTS_ROBOT:
+        return {}
+    roll, pitch = tilt_limits(ROBOTS[robot])
+    return {"max_roll": roll, "max_pitch": pitch} if roll > 0.0 and pitch > 0.0 else {}
+
 class Runner:
     """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
 
@@ -132,6 +147,7 @@ class Runner:
             args.append("end_on_stop:=" + DISTANCE_REACHED)
         if spec.speed_policy:
             args.append("speed_policy:=" + spec.speed_policy)
+        args += ["{}:={:.3f}".format(name, value) for name, value in own_guard_limits(spec.robot).items()]
         if spec.start is not None:
             args.append("start_pose:={:.6f},{:.6f},{:.6f}".format(*spec.start))
         args += ["{}:={:g}".format(name, value) for name, value in sorted(spec.params.items())]
