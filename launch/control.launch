@@ -10,8 +10,8 @@
   <arg name="gnss_tilt_correction" default="true" doc="pose_source gnss: the antenna's lever arm taken out with roll and pitch too"/>
   <arg name="gnss_max_sigma" default="0.5" doc="pose_source gnss: fixes with a larger horizontal sigma (m) are refused"/>
   <arg name="speed_policy" default="constant" doc="constant | terrain: the speed scaled down with the slope, roll, slip and roughness (docs/reliability.md)"/>
-  <arg name="max_roll" default="" doc="the tip-over guard's roll limit, rad (empty: control2's default, the Husky's)"/>
-  <arg name="max_pitch" default="" doc="the tip-over guard's pitch limit, rad (empty: control2's default, the Husky's)"/>
+  <arg name="max_roll" default="0.57" doc="the tip-over guard's roll limit, rad (control2's default: the Husky's)"/>
+  <arg name="max_pitch" default="0.62" doc="the tip-over guard's pitch limit, rad (control2's default: the Husky's)"/>
   <arg name="e_stop_topic" default="e_stop"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
@@ -58,8 +58,8 @@
     <param name="gnss_tilt_correction" value="$(arg gnss_tilt_correction)"/>
     <param name="gnss_max_sigma" value="$(arg gnss_max_sigma)"/>
     <param name="speed_policy" value="$(arg speed_policy)"/>
-    <param if="$(eval arg('max_roll') != '')" name="max_roll" value="$(arg max_roll)"/>
-    <param if="$(eval arg('max_pitch') != '')" name="max_pitch" value="$(arg max_pitch)"/>
+    <param name="max_roll" value="$(arg max_roll)"/>
+    <param name="max_pitch" value="$(arg max_pitch)"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="gain" value="$(arg gain)"/>

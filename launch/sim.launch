@@ -24,8 +24,8 @@
   <arg name="pose_source" default="odom" doc="control2's position: odom (odometry/filtered, the Husky's EKF), gnss (navsat/fix from the gnss receiver, odometry/filtered between fixes) or ground_truth (odometry/ground_truth: no robot has it; for comparison only)"/>
   <arg name="gnss_tilt_correction" default="true" doc="control2 with pose_source gnss: the mast's lean taken out with roll and pitch"/>
   <arg name="speed_policy" default="constant" doc="control2's speed: constant (the thesis's) or terrain (docs/reliability.md)"/>
-  <arg name="max_roll" default="" doc="control2's tip-over guard, rad (empty: its default, the Husky's; the campaign gives the tracked robot its own)"/>
-  <arg name="max_pitch" default="" doc="control2's tip-over guard, rad (empty: its default, the Husky's)"/>
+  <arg name="max_roll" default="0.57" doc="control2's tip-over guard, rad (its default: the Husky's; the campaign gives the tracked robot its own)"/>
+  <arg name="max_pitch" default="0.62" doc="control2's tip-over guard, rad (its default: the Husky's)"/>
   <arg name="gnss_max_sigma" default="0.5" doc="control2 with pose_source gnss: fixes with a larger horizontal sigma (m) are refused (sps's is 1.27 m)"/>
   <arg name="gnss" default="rtk" doc="navsat/fix's receiver: rtk | float | sps (a u-blox F9P's solutions) | none (docs/pose_sources.md)"/>
   <arg name="clock_rate" default="100.0" doc="/clock messages per sim second"/>

@@ -95,7 +95,7 @@ def read_stop_reason(path: str) -> str:
 
 
 
-# control2's ~max_roll and ~max_pitch defaults are the Husky's (control.tilt.TiltConfig).
+# control2's ~max_roll and ~max_pitch defaults (control.tilt.TiltConfig, sim.launch's args) are the Husky's.
 GUARD_DEFAULTS_ROBOT = "husky"
 
 
