@@ -108,12 +108,11 @@ def test_the_readme_agreement_counts_are_the_committed_campaigns():
     with open(os.path.join(root, "README.md")) as handle:
         readme = " ".join(handle.read().split())
     said = re.search(r"the listing Code agrees at (\d+) of (\d+) (?:judged )?slope locations on Bullet, (\d+) of "
-                     r"(\d+) (?:judged )?on ODE; Teleop at (\d+) of (\d+) on each; over 20 seeds the thesis's "
-                     r"Teleop lateral is inside our 95 % interval at (\d+) of (\d+) cells on Bullet, (\d+) of (\d+) "
-                     r"on ODE", readme)
+                     r"(\d+) (?:judged )?on ODE; Teleop at (\d+) of (\d+) on Bullet, (\d+) of (\d+) on ODE; over 20 "
+                     r"seeds the thesis's Teleop lateral is inside our 95 % interval at (\d+) of (\d+) cells on "
+                     r"Bullet, (\d+) of (\d+) on ODE", readme)
     assert said, "README's verdict against the thesis is not in the form this test reads"
     numbers = tuple(int(n) for n in said.groups())
-    teleop = counts("thesis_campaign", TELEOP_COLUMN)
-    assert teleop == counts(os.path.join("engine_campaign", "ode"), TELEOP_COLUMN)   # "on each"
-    assert numbers == (counts("thesis_campaign", CODE) + counts(os.path.join("engine_campaign", "ode"), CODE)
-                       + teleop + inside("montecarlo_teleop_bullet") + inside("montecarlo_teleop"))
+    ode = os.path.join("engine_campaign", "ode")
+    assert numbers == (counts("thesis_campaign", CODE) + counts(ode, CODE) + counts("thesis_campaign", TELEOP_COLUMN)
+                       + counts(ode, TELEOP_COLUMN) + inside("montecarlo_teleop_bullet") + inside("montecarlo_teleop"))

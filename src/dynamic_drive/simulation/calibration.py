@@ -457,14 +457,14 @@ def main(argv: Optional[List[str]] = None) -> None:
         print("| engine | robot | speed m/s | acceleration sd x / y / z, m/s^2 | vertical velocity sd, m/s |")
         print("|---|---|---|---|---|")
         for robot in ROBOTS:
-            for speed in RIDE_SPEEDS:
+            for speed in sorted({min(speed, ROBOTS[robot].max_linear) for speed in RIDE_SPEEDS}):
                 try:
                     (ax, ay, az), climb = ride_roughness(robot, speed, physics_engine=engine)
                 except ValueError:   # refused: it sinks in this engine
                     print("| {} | {} | {} | refused: sinks | - |".format(engine, robot, speed))
                     continue
-                print("| {} | {} | {:g} | {:.3f} / {:.3f} / {:.3f} | {:.4f} |".format(
-                    engine, robot, min(speed, ROBOTS[robot].max_linear), ax, ay, az, climb))
+                print("| {} | {} | {:g} | {:.3f} / {:.3f} / {:.3f} | {:.4f} |".format(engine, robot, speed, ax, ay,
+                                                                                  az, climb))
         return
     if "--rest" in args:
         print("| engine | world | location | moved in 10 s at rest, mm | turned, rad |")
