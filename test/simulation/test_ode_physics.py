@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dynamic_drive.simulation import ode_api
-from dynamic_drive.simulation.ode_physics import contact_surface, heightmap_triangles, kept_contacts
+from dynamic_drive.simulation.ode_physics import contact_surface, heightmap_mesh, kept_contacts
 from dynamic_drive.simulation.physics import GROUND, Surface, make_physics
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import build_terrain, load_world
@@ -50,7 +50,7 @@ def test_a_pair_keeps_its_first_nineteen_contacts_and_the_deepest_of_the_rest():
 def test_a_heightmap_becomes_two_upward_triangles_per_cell():
     terrain = build_terrain({"name": "bump", "size": [2.0, 1.0], "cell": 0.5,
                              "features": [{"type": "plane", "grade_x": 0.3}], "locations": {}})
-    vertices, indices = heightmap_triangles(terrain)
+    vertices, indices = heightmap_mesh(terrain)
     nx, ny = terrain.heights.shape
     assert len(indices) == 2 * (nx - 1) * (ny - 1)
     a, b, c = (vertices[indices[:, k]] for k in range(3))

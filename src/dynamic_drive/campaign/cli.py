@@ -132,7 +132,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                    "rates": rates, "lockstep": not args.free_running, "seeds": args.seeds,
                    "scheduler": args.scheduler or "", "only": args.only, "drivers": args.drivers,
                    "commit": commit, "physics_engine": args.physics_engine,
-                   "physics": _physics(specs, args.physics_engine), "runs": len(runs),
+                   "physics": _campaign_physics(specs, args.physics_engine), "runs": len(runs),
                    "failed": sum(1 for r in runs if r.error),
                    "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
     print(write_report(out_dir, runs))
@@ -159,7 +159,7 @@ def _commit() -> str:
     return head.stdout.strip() + ("+changes" if dirty.stdout.strip() else "")
 
 
-def _physics(specs: List[RunSpec], engine: str) -> Dict[str, Dict[str, float]]:
+def _campaign_physics(specs: List[RunSpec], engine: str) -> Dict[str, Dict[str, float]]:
     """Each world's physics as the simulator runs it in ``engine``: its step (s) and solver settings (Bullet's
     iterations; ODE's quick-step iterations and SOR, the Gazebo world's)."""
     from dynamic_drive.simulation.terrain import load_world

@@ -32,7 +32,7 @@ def policy_runs(runs: Sequence[RunSummary]) -> List[RunSummary]:
     return chosen if len({policy_of(r) for r in chosen}) > 1 else []
 
 
-def _cells(runs: Sequence[RunSummary]) -> Dict[Tuple[str, str], List[RunSummary]]:
+def _runs_by_policy(runs: Sequence[RunSummary]) -> Dict[Tuple[str, str], List[RunSummary]]:
     """The runs of each (location, policy): one, or one per seed (``--seeds``)."""
     cells: Dict[Tuple[str, str], List[RunSummary]] = {}
     for run in runs:
@@ -68,7 +68,7 @@ def policy_markdown(runs: Sequence[RunSummary]) -> str:
     ground truth's and control2's estimate), the time to finish (s, and against the constant policy's), and the
     targets' verdicts. A cell of several seeds gives mean +- standard deviation over its successful runs, and its
     verdicts are on the mean |final| and the mean times."""
-    cells = _cells(runs)
+    cells = _runs_by_policy(runs)
     seeds = max((len(cell) for cell in cells.values()), default=1)
     lines = ["| location | speed policy | final lateral m | largest lateral m | largest sideways speed m/s "
              "(truth / estimate) | time to finish s | against constant |" + (" runs |" if seeds > 1 else ""),
@@ -118,7 +118,7 @@ def plot_policies(runs: Sequence[RunSummary], path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cells = _cells(runs)
+    cells = _runs_by_policy(runs)
     locations = sorted({r.location for r in runs})
     colours = dict(zip(SPEED_POLICIES, ("tab:blue", "tab:orange")))
     figure, axes = plt.subplots(1, len(locations), figsize=(4.2 * len(locations), 3.8), sharey=True, squeeze=False)

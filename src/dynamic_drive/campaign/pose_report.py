@@ -27,14 +27,14 @@ def pose_runs(runs: Sequence[RunSummary]) -> List[RunSummary]:
     return controlled if len({r.pose_source for r in controlled}) > 1 else []
 
 
-def _cells(runs: Sequence[RunSummary]) -> Dict[Tuple[str, str], RunSummary]:
+def _runs_by_pose_source(runs: Sequence[RunSummary]) -> Dict[Tuple[str, str], RunSummary]:
     return {(r.location, r.pose_source): r for r in runs}
 
 
 def pose_markdown(runs: Sequence[RunSummary]) -> str:
     """Per location and pose source: final, largest and RMS lateral offset of the base from its line (m), and
     the RTK target's verdict."""
-    cells = _cells(runs)
+    cells = _runs_by_pose_source(runs)
     locations = sorted({r.location for r in runs})
     sources = [s for s in POSE_SOURCES if any(r.pose_source == s for r in runs)]
     lines = ["| location | pose source | mode | speed m/s | final lateral m | largest lateral m | RMS lateral m |",
@@ -94,7 +94,7 @@ def plot_pose_sources(runs: Sequence[RunSummary], path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cells = _cells(runs)
+    cells = _runs_by_pose_source(runs)
     locations = sorted({r.location for r in runs})
     sources = [s for s in POSE_SOURCES if any(r.pose_source == s for r in runs)]
     figure, axes = plt.subplots(1, len(locations), figsize=(4.2 * len(locations), 4.0), sharey=True, squeeze=False)

@@ -331,8 +331,8 @@ class OdeRobot:
         self.world = None
 
 
-def heightmap_triangles(terrain: Terrain) -> Tuple[np.ndarray, np.ndarray]:
-    """A heightmap terrain as triangles (terrain.grid_mesh)."""
+def heightmap_mesh(terrain: Terrain) -> Tuple[np.ndarray, np.ndarray]:
+    """A heightmap terrain as a triangle mesh for ODE: (vertices (n, 3) m, indices (m, 3)), terrain.grid_mesh."""
     return grid_mesh(terrain.xs, terrain.ys, terrain.heights)
 
 
@@ -346,7 +346,7 @@ def build_robot(terrain: Terrain, spec: RobotSpec, friction: float, step_size: f
                          spec.wheel_max_vel, spec.wheel_min_depth)
     else:
         triangles = ((terrain.mesh.vertices, terrain.mesh.indices) if terrain.mesh is not None
-                     else heightmap_triangles(terrain))
+                     else heightmap_mesh(terrain))
         robot = OdeRobot(triangles, 0.0, step_size, physics.iterations, physics.sor, spec.wheel_max_vel,
                          spec.wheel_min_depth)
     com = chassis_com(spec)

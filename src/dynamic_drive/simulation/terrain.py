@@ -213,7 +213,7 @@ def build_terrain(spec: Dict[str, Any]) -> Terrain:
         feature = dict(feature)
         heights += _feature(feature.pop("type"), feature, gx, gy)
     return Terrain(str(spec.get("name", "world")), xs, ys, heights, cell, _locations(spec),
-                   str(spec.get("description", "")), physics=_physics(spec))
+                   str(spec.get("description", "")), physics=_world_physics(spec))
 
 
 def _locations(spec: Dict[str, Any]) -> Dict[str, Location]:
@@ -222,7 +222,7 @@ def _locations(spec: Dict[str, Any]) -> Dict[str, Location]:
             for name, p in (spec.get("locations") or {}).items()}
 
 
-def _physics(spec: Dict[str, Any]) -> WorldPhysics:
+def _world_physics(spec: Dict[str, Any]) -> WorldPhysics:
     """The world's ``physics: {step_size: s, iterations: n, sor: w}`` (SDF's defaults where absent); ValueError if
     bad."""
     block = spec.get("physics") or {}
@@ -267,7 +267,8 @@ def _load_mesh(spec: Dict[str, Any], folder: str) -> Terrain:
     xs = x0 + cell * np.arange(raster.shape[0])
     ys = y0 + cell * np.arange(raster.shape[1])
     return Terrain(str(spec.get("name", "world")), xs, ys, raster, cell, _locations(spec),
-                   str(spec.get("description", "")), Mesh(vertices, indices.astype(np.int64), path), _physics(spec))
+                   str(spec.get("description", "")), Mesh(vertices, indices.astype(np.int64), path),
+                   _world_physics(spec))
 
 
 def load_world(name_or_path: str) -> Terrain:
