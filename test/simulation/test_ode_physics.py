@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from dynamic_drive.simulation import ode_api
+from dynamic_drive.simulation.engines import make_physics
 from dynamic_drive.simulation.ode_physics import contact_surface, heightmap_mesh, kept_contacts
-from dynamic_drive.simulation.physics import GROUND, Surface, make_physics
+from dynamic_drive.simulation.physics import GROUND, Surface
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.terrain import build_terrain, load_world
 from dynamic_drive.simulation.world import SimConfig, Simulation

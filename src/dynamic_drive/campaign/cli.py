@@ -23,7 +23,7 @@ from dynamic_drive.campaign.results import RunSummary, write_summary
 from dynamic_drive.campaign.runner import Runner
 from dynamic_drive.control.speed_policy import SPEED_POLICIES
 from dynamic_drive.files import atomic_write
-from dynamic_drive.simulation.physics import ENGINES
+from dynamic_drive.simulation.engines import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.teleop import DRIVERS
 

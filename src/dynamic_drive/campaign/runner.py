@@ -123,7 +123,7 @@ class Runner:
         self.rates = dict(CAMPAIGN_RATES if rates is None else rates)
         self.keep_logs = keep_logs
         self.lockstep = lockstep   # the simulator and the driving node in lockstep (dynamic_drive.lockstep)
-        self.physics_engine = physics_engine   # simulation.physics.ENGINES
+        self.physics_engine = physics_engine   # simulation.engines.ENGINES
         self.processes: Dict[str, subprocess.Popen] = {}
         self.cleanups: List[threading.Thread] = []
         self.lock = threading.Lock()

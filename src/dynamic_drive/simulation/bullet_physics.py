@@ -1,6 +1,6 @@
 """The robot and its terrain in pybullet (Bullet's own contacts on the descriptions' wheel cylinders). ROS-free.
 
-One of the simulator's two physics engines (:mod:`dynamic_drive.simulation.physics`); the other is ODE's,
+One of the simulator's two physics engines (:mod:`dynamic_drive.simulation.engines`); the other is ODE's,
 :mod:`dynamic_drive.simulation.ode_physics`.
 """
 import contextlib
@@ -13,10 +13,9 @@ from typing import List, Optional, Sequence, Tuple
 import pybullet
 from pybullet_utils import bullet_client
 
-from dynamic_drive.geometry import Quat, quat_conjugate, quat_multiply, rotate
+from dynamic_drive.geometry import GRAVITY, Quat, quat_conjugate, quat_multiply, rotate
 from dynamic_drive.simulation.physics import GROUND, OUT_OF_THE_WAY, BaseState, Vector
 from dynamic_drive.simulation.robots import RobotSpec, urdf_path
-from dynamic_drive.simulation.sensors import GRAVITY
 from dynamic_drive.simulation.terrain import Terrain
 
 RAY_START = 1000.0   # m above (below) the ground at which the ground-finding rays start

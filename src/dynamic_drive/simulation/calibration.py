@@ -12,7 +12,7 @@ from angles import shortest_angular_distance
 
 from dynamic_drive.geometry import along_line, quat_conjugate, rotate
 from dynamic_drive.simulation.drive import TrackDisturbance
-from dynamic_drive.simulation.physics import ENGINES
+from dynamic_drive.simulation.engines import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import SILENT_IMU
 from dynamic_drive.simulation.terrain import Mesh, Terrain, build_terrain, grid_mesh, load_world

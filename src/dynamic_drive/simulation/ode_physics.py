@@ -30,11 +30,10 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from dynamic_drive.geometry import quat_from_euler, rotate
+from dynamic_drive.geometry import GRAVITY, quat_from_euler, rotate
 from dynamic_drive.simulation import ode_api as api
 from dynamic_drive.simulation.physics import GROUND, BaseState, Quaternion, Surface, Vector
 from dynamic_drive.simulation.robots import RobotSpec, chassis_com, chassis_inertia, track_points, wheel_inertia
-from dynamic_drive.simulation.sensors import GRAVITY
 from dynamic_drive.simulation.terrain import Terrain, grid_mesh
 
 MAX_CONTACTS = 20          # SDF's <max_contacts>, per colliding pair
@@ -314,7 +313,7 @@ class OdeRobot:
         return self._deepest
 
     def show(self, position: Vector, yaw: float) -> None:
-        """No window (physics.make_physics refuses ~gui with ODE)."""
+        """No window (engines.make_physics refuses ~gui with ODE)."""
 
     def close(self) -> None:
         lib = self.lib

@@ -1,24 +1,18 @@
-"""The simulator's physics engines behind one interface: a robot on a static terrain that can be put down, driven
-at wheel speeds, stepped and read. ROS-free.
+"""What the simulator's physics engines share: the interface a robot on a static terrain has in each (put down,
+driven at wheel speeds, stepped, read), the ground's contact surface and the state types. ROS-free.
 
-* ``bullet`` (:mod:`~dynamic_drive.simulation.bullet_physics`): pybullet, Bullet's own contacts and solver.
-* ``ode`` (:mod:`~dynamic_drive.simulation.ode_physics`): the Open Dynamics Engine, Gazebo classic's, with
-  its contacts built as Gazebo's ODEPhysics builds them.
-
-docs/simulator.md ("Physics engines") compares the two.
+The engines (:mod:`~dynamic_drive.simulation.bullet_physics`, :mod:`~dynamic_drive.simulation.ode_physics`)
+build on this module; :mod:`~dynamic_drive.simulation.engines` chooses one. docs/simulator.md ("Physics
+engines") compares the two.
 """
 from dataclasses import dataclass
 from typing import List, Optional, Protocol, Sequence, Tuple
-
-from dynamic_drive.simulation.robots import RobotSpec
-from dynamic_drive.simulation.terrain import Terrain
 
 Vector = Tuple[float, float, float]
 Quaternion = Tuple[float, float, float, float]   # x, y, z, w
 # (centre of mass position m, orientation, linear velocity m/s, angular velocity rad/s) of the chassis, world frame
 BaseState = Tuple[Vector, Quaternion, Vector, Vector]
 
-ENGINES = ("bullet", "ode")
 OUT_OF_THE_WAY = 2000.0   # m: where a robot waits before it is put down, above the rays that find the ground
 
 
@@ -71,20 +65,3 @@ class RobotPhysics(Protocol):
 
     def close(self) -> None:
         """Free the engine's world."""
-
-
-def make_physics(engine: str, terrain: Terrain, spec: RobotSpec, friction: float, step_size: float,
-                 bullet_iterations: int, contact_threshold: float, gui: bool) -> RobotPhysics:
-    """``spec`` on ``terrain`` in ``engine`` (one of ENGINES), the wheels' friction coefficient ``friction``,
-    stepped at ``step_size`` s: Bullet with ``bullet_iterations`` solver iterations and ``contact_threshold``
-    m, ODE with the world's own solver settings (``terrain.physics``). ValueError naming what cannot be."""
-    if engine == "bullet":
-        from dynamic_drive.simulation.bullet_physics import BulletRobot
-        return BulletRobot(terrain, spec, friction, step_size, bullet_iterations, contact_threshold, gui)
-    if engine == "ode":
-        if gui:
-            raise ValueError("parameter ~gui = true: the window is pybullet's; allowed with ~physics_engine bullet "
-                             "only")
-        from dynamic_drive.simulation.ode_physics import build_robot
-        return build_robot(terrain, spec, friction, step_size)
-    raise ValueError("parameter ~physics_engine = {!r}: allowed: {}".format(engine, ", ".join(ENGINES)))

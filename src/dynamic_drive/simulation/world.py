@@ -1,5 +1,5 @@
 """The simulated world: a terrain (a world's mesh, a heightmap, or a plane), a skid-steered robot on it in one of
-the physics engines (:mod:`~dynamic_drive.simulation.physics`), its drive and sensors. ROS-free.
+the physics engines (:mod:`~dynamic_drive.simulation.engines`), its drive and sensors. ROS-free.
 
 Sim time starts at 0 when the robot has settled at its start pose and advances by ``1 / physics_rate`` per
 :meth:`Simulation.step`. Nothing here reads a wall clock; the same config and seed give the same run.
@@ -15,7 +15,7 @@ from angles import shortest_angular_distance
 from dynamic_drive.geometry import cross, rotate, yaw_from_quaternion
 from dynamic_drive.params import group, param
 from dynamic_drive.simulation.drive import DiffDriveController, TrackDisturbance, WheelOdometry
-from dynamic_drive.simulation.physics import ENGINES, make_physics
+from dynamic_drive.simulation.engines import ENGINES, make_physics
 from dynamic_drive.simulation.robots import ROBOTS
 from dynamic_drive.simulation.sensors import ImuModel, ImuNoise, ImuReading
 from dynamic_drive.simulation.terrain import Location, Terrain, load_world
