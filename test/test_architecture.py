@@ -60,3 +60,72 @@ def test_every_code_name_on_the_page_outside_the_map_exists():
                 part, name)
         checked += 1
     assert checked >= 20
+
+
+# The package's layers, lowest first: a module imports only from its own layer or below, never above.
+LAYERS = (
+    {"geometry", "params", "geodesy", "frames", "orientation", "lockstep", "files", "markers"},
+    {"control", "simulation", "teleop"},
+    {"pipeline"},
+    {"replay", "campaign"},
+    {"nodes"},
+)
+
+
+# Function-level imports kept, each for a dependency its caller does not always need (no cycle): replaying a
+# robot's bags needs neither pybullet (golden's generator) nor matplotlib (replay_bag --no-plot).
+LAZY_IMPORTS = {("dynamic_drive.replay.golden", "dynamic_drive.simulation.drive"),
+                ("dynamic_drive.replay.golden", "dynamic_drive.simulation.world"),
+                ("dynamic_drive.replay.cli", "dynamic_drive.replay.plot")}
+
+
+def _layer(dotted):
+    """The layer of a module named ``dynamic_drive.X...`` (None: not in a layer, e.g. the generated msg)."""
+    parts = dotted.split(".")
+    top = parts[1] if len(parts) > 1 else ""
+    for index, names in enumerate(LAYERS):
+        if top in names:
+            return index
+    return None
+
+
+def _imports(path):
+    """(line, imported dynamic_drive module, at module level) of every import of the package in a file."""
+    import ast
+
+    with open(path) as handle:
+        tree = ast.parse(handle.read())
+    top_level = {id(node) for node in tree.body}
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("dynamic_drive."):
+            found.append((node.lineno, node.module, id(node) in top_level))
+        elif isinstance(node, ast.Import):
+            found += [(node.lineno, alias.name, id(node) in top_level) for alias in node.names
+                      if alias.name.startswith("dynamic_drive.")]
+    return found
+
+
+def test_no_module_imports_from_a_layer_above_its_own_nor_inside_a_function_within_the_package():
+    upward, inside = [], []
+    for folder, _, found in os.walk(module_map.SOURCE):
+        if "__pycache__" in folder:
+            continue
+        for name in sorted(f for f in found if f.endswith(".py")):
+            path = os.path.join(folder, name)
+            relative = os.path.relpath(path, module_map.SOURCE)[:-3].replace(os.sep, ".")
+            _check_imports("dynamic_drive." + relative, path, upward, inside)
+    assert not upward, upward
+    assert not inside, inside
+
+
+def _check_imports(dotted, path, upward, inside):
+    own = _layer(dotted)
+    if own is None:
+        return
+    for line, imported, top_level in _imports(path):
+        theirs = _layer(imported)
+        if theirs is not None and theirs > own:
+            upward.append("{}:{} imports {}".format(dotted, line, imported))
+        if not top_level and theirs is not None and (dotted, imported) not in LAZY_IMPORTS:
+            inside.append("{}:{} imports {} inside a function".format(dotted, line, imported))

@@ -4,8 +4,8 @@ import math
 
 import pytest
 
+from dynamic_drive.campaign.calibration import quiet_config
 from dynamic_drive.orientation import euler_from_quaternion
-from dynamic_drive.simulation.calibration import quiet_config
 from dynamic_drive.simulation.robots import ROBOTS, chassis_com
 from dynamic_drive.simulation.world import Simulation
 

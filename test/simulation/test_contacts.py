@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from dynamic_drive.simulation.calibration import (
+from dynamic_drive.campaign.calibration import (
     RIDE_SPEEDS,
     cross_slope_drift,
     cross_slope_slide,

@@ -3,7 +3,10 @@ import math
 
 import pytest
 
-from dynamic_drive.simulation.pacing import InputPacer, PacingConfig, RunEnd
+from dynamic_drive.control.states import STOP_REASONS, STOPPED
+from dynamic_drive.simulation.pacing import DriveStates, InputPacer, PacingConfig, RunEnd
+
+STATES = DriveStates(STOPPED, STOP_REASONS)
 
 
 def test_an_input_lags_once_it_is_more_than_max_lag_behind():
@@ -44,14 +47,14 @@ def test_pacing_off_never_waits():
 def test_end_on_stop_takes_stop_reasons_and_names_itself_for_any_other_word():
     from dynamic_drive.simulation.pacing import end_on_stop_reasons
 
-    assert end_on_stop_reasons("") == frozenset()
-    assert end_on_stop_reasons(" distance_reached, tilt ,") == {"distance_reached", "tilt"}
+    assert end_on_stop_reasons("", STOP_REASONS) == frozenset()
+    assert end_on_stop_reasons(" distance_reached, tilt ,", STOP_REASONS) == {"distance_reached", "tilt"}
     with pytest.raises(ValueError, match=r"~end_on_stop = 'distance_reached,arrived': arrived is not a stop reason"):
-        end_on_stop_reasons("distance_reached,arrived")
+        end_on_stop_reasons("distance_reached,arrived", STOP_REASONS)
 
 
 def test_a_run_ends_end_settle_after_it_is_end_distance_along_its_start_line():
-    run = RunEnd(PacingConfig(end_distance=10.0, end_settle=2.0), (1.0, 1.0, math.pi / 2))   # heading north
+    run = RunEnd(PacingConfig(end_distance=10.0, end_settle=2.0), (1.0, 1.0, math.pi / 2), STATES)   # heading north
     assert run.update(5.0, (1.0, 10.9)) is None and not run.over(5.0)     # 9.9 m along
     assert run.update(6.0, (3.0, 11.0)) == "10.0 m along the start line at t = 6.0 s"   # sideways does not count
     assert not run.over(7.9) and run.over(8.0)
@@ -59,7 +62,7 @@ def test_a_run_ends_end_settle_after_it_is_end_distance_along_its_start_line():
 
 
 def test_a_run_ends_end_settle_after_the_drives_stamp_of_its_first_stop_for_a_listed_reason():
-    run = RunEnd(PacingConfig(end_on_stop="distance_reached", end_settle=2.0), (0.0, 0.0, 0.0))
+    run = RunEnd(PacingConfig(end_on_stop="distance_reached", end_settle=2.0), (0.0, 0.0, 0.0), STATES)
     run.drive_state(3.0, "STOPPED", "no_yaw_initial")      # not a listed reason
     run.drive_state(3.5, "TRACKING", "distance_reached")   # not a stop
     assert run.update(4.0) is None and not run.over(100.0)
@@ -68,14 +71,14 @@ def test_a_run_ends_end_settle_after_the_drives_stamp_of_its_first_stop_for_a_li
     # Heard late (at 10.5 s): the end is still 2 s after the stop's stamp, whenever its message arrived.
     assert run.update(10.5) == "the drive ended (distance_reached) at t = 10.00 s; stopping at t = 12.00 s"
     assert not run.over(11.99) and run.over(12.0)
-    late = RunEnd(PacingConfig(end_on_stop="distance_reached", end_settle=2.0), (0.0, 0.0, 0.0))
+    late = RunEnd(PacingConfig(end_on_stop="distance_reached", end_settle=2.0), (0.0, 0.0, 0.0), STATES)
     late.drive_state(10.0, "STOPPED", "distance_reached")
     late.update(15.0)                                      # heard after its settle: ends now, never in the past
     assert late.end_at == 15.0
 
 
 def test_duration_ends_a_run_first_and_cuts_a_settle_short():
-    run = RunEnd(PacingConfig(duration=20.0, end_distance=1.0, end_settle=5.0), (0.0, 0.0, 0.0))
+    run = RunEnd(PacingConfig(duration=20.0, end_distance=1.0, end_settle=5.0), (0.0, 0.0, 0.0), STATES)
     assert run.update(19.0, (1.0, 0.0)) == "1.0 m along the start line at t = 19.0 s"
     assert not run.over(19.99)
     assert run.update(20.0, (1.0, 0.0)) == "duration 20.0 s reached" and run.over(20.0)
@@ -83,4 +86,4 @@ def test_duration_ends_a_run_first_and_cuts_a_settle_short():
 
 def test_a_run_end_refuses_an_unknown_stop_reason_by_name():
     with pytest.raises(ValueError, match="~end_on_stop"):
-        RunEnd(PacingConfig(end_on_stop="arrived"), (0.0, 0.0, 0.0))
+        RunEnd(PacingConfig(end_on_stop="arrived"), (0.0, 0.0, 0.0), STATES)

@@ -7,12 +7,12 @@ import math
 import pytest
 
 from dynamic_drive import params
+from dynamic_drive.campaign.calibration import quiet_config
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.orientation import euler_from_quaternion
 from dynamic_drive.pipeline import DrivePipeline
-from dynamic_drive.simulation.calibration import quiet_config
 from dynamic_drive.simulation.terrain import load_world
 from dynamic_drive.simulation.world import Simulation
 

@@ -20,11 +20,13 @@ from dynamic_drive.campaign.grid import CAMPAIGN_RATES, NODE_DEFAULT_RATES, POSE
 from dynamic_drive.campaign.montecarlo import with_seeds
 from dynamic_drive.campaign.report import write_report
 from dynamic_drive.campaign.results import RunSummary, write_summary
-from dynamic_drive.campaign.runner import Runner
+from dynamic_drive.campaign.runner import Runner, run_on_worker
 from dynamic_drive.control.speed_policy import SPEED_POLICIES
 from dynamic_drive.files import atomic_write
 from dynamic_drive.simulation.engines import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
+from dynamic_drive.simulation.terrain import load_world
+from dynamic_drive.simulation.world import SimConfig
 from dynamic_drive.teleop import DRIVERS
 
 
@@ -162,9 +164,6 @@ def _commit() -> str:
 def _campaign_physics(specs: List[RunSpec], engine: str) -> Dict[str, Dict[str, float]]:
     """Each world's physics as the simulator runs it in ``engine``: its step (s) and solver settings (Bullet's
     iterations; ODE's quick-step iterations and SOR, the Gazebo world's)."""
-    from dynamic_drive.simulation.terrain import load_world
-    from dynamic_drive.simulation.world import SimConfig
-
     physics = {world: load_world(world).physics for world in sorted({spec.world for spec in specs})}
     if engine == "ode":
         return {world: {"step_size": p.step_size, "ode_iterations": p.iterations, "ode_sor": p.sor}
@@ -177,8 +176,6 @@ def _start_of(spec: RunSpec) -> Tuple[float, float, float]:
     """The start pose a spec runs from: its own, else its location's."""
     if spec.start is not None:
         return spec.start
-    from dynamic_drive.simulation.terrain import load_world
-
     loc = load_world(spec.world).locations[spec.location]
     return loc.x, loc.y, loc.yaw
 
@@ -187,8 +184,6 @@ def _run_on_cluster(address: str, specs: List[RunSpec], runner: Runner,
                     done: Callable[[int, RunSummary], None]) -> None:
     """The runs as tasks of a Dask distributed cluster (``--scheduler``), each a Runner of its own on a worker."""
     from distributed import Client, as_completed
-
-    from dynamic_drive.campaign.runner import run_on_worker
 
     with Client(address, timeout=30) as client:
         futures = {client.submit(run_on_worker, spec, runner.out_dir, runner.rtf, runner.keep_logs, runner.rates,

@@ -14,6 +14,7 @@ from dynamic_drive.campaign.thesis import THESIS_FINAL, THESIS_LOCATIONS, THESIS
 from dynamic_drive.campaign.validation import plot_validation, validation_markdown, validation_rows
 from dynamic_drive.control.config import CONTROL_MODES
 from dynamic_drive.files import atomic_write
+from dynamic_drive.simulation.terrain import load_world
 from dynamic_drive.teleop import TELEOP
 
 COLUMNS = CONTROL_MODES + (TELEOP,)   # the order of the drivers in every table and plot
@@ -227,8 +228,6 @@ def plot_runs(runs: Sequence[RunSummary], out_dir: str, terrain_loader: Optional
 def write_report(out_dir: str, runs: Optional[List[RunSummary]] = None) -> str:
     """``tables.md`` and the plots of the campaign in ``out_dir``, of ``runs`` (default: its summary.json);
     returns the tables."""
-    from dynamic_drive.simulation.terrain import load_world
-
     runs = load_summary(out_dir) if runs is None else runs
     header = "Campaign results"
     config_path = os.path.join(out_dir, "campaign.json")

@@ -26,6 +26,7 @@ from dynamic_drive.campaign.results import (
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.control.states import DISTANCE_REACHED
 from dynamic_drive.geometry import Line, yaw_from_quaternion
+from dynamic_drive.replay.ros1_bag import Bag1Reader
 from dynamic_drive.simulation.robots import ROBOTS, tilt_limits
 from dynamic_drive.simulation.trajectory_file import read_trajectory
 from dynamic_drive.teleop import TELEOP
@@ -39,8 +40,6 @@ ODOMETRY_SHORTFALL = 0.1
 
 def _bag_messages(path: str, wanted: Tuple[str, ...]) -> Iterator[Tuple[str, bytes]]:
     """(topic, serialised message) of a bag's messages on the ``wanted`` topics, in the bag's order."""
-    from dynamic_drive.replay.ros1_bag import Bag1Reader
-
     with Bag1Reader(path) as reader:
         topics = {c.id: c.topic for c in reader.connections if c.topic in wanted}
         for connection, _, raw in reader.messages(list(topics)):

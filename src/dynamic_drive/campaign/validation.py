@@ -19,6 +19,7 @@ import statistics
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
+from dynamic_drive.campaign.montecarlo import estimate
 from dynamic_drive.campaign.results import RunSummary, finite_mean
 from dynamic_drive.campaign.thesis import (
     CODE,
@@ -194,8 +195,6 @@ MIN_SEEDS = 3   # runs of a cell that make an interval: a Monte Carlo's seeds, n
 def _intervals_markdown(runs: Sequence[RunSummary]) -> List[str]:
     """With several seeds per cell: how many Teleop cells of locations 2-4 have the thesis's lateral inside
     our 95 % interval of the mean."""
-    from dynamic_drive.campaign.montecarlo import estimate
-
     inside, total, rows = 0, 0, []
     for location in SLOPES:
         for speed in THESIS_LOCATIONS[location][2]:

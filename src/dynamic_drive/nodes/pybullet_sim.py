@@ -33,6 +33,7 @@ from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
+from dynamic_drive.control.states import STOP_REASONS, STOPPED
 from dynamic_drive.frames import odom_tree
 from dynamic_drive.geodesy import LocalEnu
 from dynamic_drive.geometry import quat_conjugate, rotate, yaw_from_quaternion
@@ -44,7 +45,7 @@ from dynamic_drive.params import param
 from dynamic_drive.simulation.fused_odometry import FusedOdometry
 from dynamic_drive.simulation.gnss import GNSS_CHOICES, RECEIVERS, WORLD_DATUM, Fix, GnssReceiver
 from dynamic_drive.simulation.ode_api import OdeUnavailableError
-from dynamic_drive.simulation.pacing import InputPacer, PacingConfig, RunEnd
+from dynamic_drive.simulation.pacing import DriveStates, InputPacer, PacingConfig, RunEnd
 from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOM, TICK, StepSchedule, clock_ns
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.trajectory_file import write_trajectory
@@ -320,7 +321,7 @@ class PybulletSimNode:
         try:
             self.sim = Simulation(config)
             start = self.sim.location
-            self.run_end = RunEnd(pacing, (start.x, start.y, start.yaw))
+            self.run_end = RunEnd(pacing, (start.x, start.y, start.yaw), DriveStates(STOPPED, STOP_REASONS))
         except (ValueError, OdeUnavailableError) as error:   # e.g. an unknown location, no libode for ODE, ~end_on_stop
             fail_startup(str(error))
         self.lock = threading.Lock()

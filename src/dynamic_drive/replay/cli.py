@@ -22,6 +22,7 @@ from typing import IO, Any, Callable, Dict, List, Optional
 from dynamic_drive import params
 from dynamic_drive.control.config import CONTROL_MODES
 from dynamic_drive.replay.compare import Tolerances, compare_outputs
+from dynamic_drive.replay.event_bags import EventWriter, read_events
 from dynamic_drive.replay.events import Event
 from dynamic_drive.replay.offline import BagReplay, ReplayConfig
 from dynamic_drive.replay.robot_inputs import FLAGS, BagError, InputBag, open_inputs
@@ -96,8 +97,6 @@ def default_out(bag: str) -> str:
 def load_outputs(path: str) -> List[Event]:
     """The outputs of another replay's folder (its outputs.bag) or of a bag the nodes' outputs were recorded
     in. Raises BagError."""
-    from dynamic_drive.replay.event_bags import read_events
-
     bag = os.path.join(path, "outputs.bag") if os.path.isdir(path) else path
     if not os.path.isfile(bag):
         raise BagError("{}: no outputs.bag to compare with".format(path))
@@ -125,8 +124,6 @@ def replay_inputs(bag: InputBag, config: ReplayConfig, emit: Callable[[Event], N
 
 def run(args: argparse.Namespace, out_dir: str, log: IO[str]) -> int:
     """The replay into ``out_dir`` (a fresh folder). Returns the exit status."""
-    from dynamic_drive.replay.event_bags import EventWriter
-
     config = ReplayConfig()
     if args.mode:
         config = dataclasses.replace(config, control=params.replace(config.control, mode=args.mode))

@@ -20,9 +20,8 @@ A run ends at ``~duration``, ``~end_settle`` after the robot is ``~end_distance`
 Lockstep (``~lockstep``) replaces that following by a handshake: :mod:`dynamic_drive.lockstep`.
 """
 from dataclasses import dataclass
-from typing import Dict, FrozenSet, List, Optional, Tuple
+from typing import Dict, FrozenSet, List, NamedTuple, Optional, Sequence, Tuple
 
-from dynamic_drive.control.states import STOP_REASONS, STOPPED
 from dynamic_drive.geometry import along_line
 from dynamic_drive.params import param
 
@@ -57,14 +56,22 @@ class PacingConfig:
                                  min_exclusive=True)
 
 
-def end_on_stop_reasons(text: str) -> FrozenSet[str]:
-    """``~end_on_stop`` as a set of stop reasons (control.states.STOP_REASONS); ValueError naming the parameter
-    for any other word."""
+class DriveStates(NamedTuple):
+    """What the driving node's ``drive_state`` says, as data (control.states owns the words): its stopped
+    phase and every stop reason it gives."""
+
+    stopped: str
+    stop_reasons: Sequence[str]
+
+
+def end_on_stop_reasons(text: str, known: Sequence[str]) -> FrozenSet[str]:
+    """``~end_on_stop`` as a set of stop reasons, each one of ``known``; ValueError naming the parameter for any
+    other word."""
     reasons = frozenset(word.strip() for word in text.split(",") if word.strip())
-    unknown = sorted(reasons.difference(STOP_REASONS))
+    unknown = sorted(reasons.difference(known))
     if unknown:
         raise ValueError("parameter ~end_on_stop = {!r}: {} is not a stop reason; allowed: comma-separated, each one "
-                         "of {}".format(text, ", ".join(unknown), ", ".join(STOP_REASONS)))
+                         "of {}".format(text, ", ".join(unknown), ", ".join(known)))
     return reasons
 
 
@@ -110,19 +117,21 @@ class RunEnd:
     ``~end_on_stop``'s reasons, counted from that stop's stamp (the end does not depend on when its message
     arrives)."""
 
-    def __init__(self, pacing: PacingConfig, start: Tuple[float, float, float]) -> None:
-        """``start``: the start line (x, y in the world frame, m; yaw, rad), as ``geometry.along_line`` takes it.
-        ValueError naming ``~end_on_stop`` for a word that is not a stop reason."""
+    def __init__(self, pacing: PacingConfig, start: Tuple[float, float, float], states: DriveStates) -> None:
+        """``start``: the start line (x, y in the world frame, m; yaw, rad), as ``geometry.along_line`` takes it;
+        ``states``: the driving node's words. ValueError naming ``~end_on_stop`` for a word that is not one of its
+        stop reasons."""
         self.pacing = pacing
         self.start = start
-        self.stop_reasons = end_on_stop_reasons(pacing.end_on_stop)
+        self.stopped = states.stopped
+        self.stop_reasons = end_on_stop_reasons(pacing.end_on_stop, states.stop_reasons)
         self.end_at: Optional[float] = None   # sim s; set once, by whichever end comes first
         self.drive_ended: Optional[Tuple[float, str]] = None   # the first such stop: (its stamp, sim s; reason)
 
     def drive_state(self, stamp: float, phase: str, stop_reason: str) -> None:
         """The driving node's state at ``stamp`` (sim s). Only its first stop for one of the reasons counts: the
         driving node does not drive again on its own after such a stop."""
-        if self.drive_ended is None and phase == STOPPED and stop_reason in self.stop_reasons:
+        if self.drive_ended is None and phase == self.stopped and stop_reason in self.stop_reasons:
             self.drive_ended = (stamp, stop_reason)
 
     def update(self, now: float, position: Optional[Tuple[float, float]] = None) -> Optional[str]:

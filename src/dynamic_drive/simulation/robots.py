@@ -32,7 +32,7 @@ from typing import Dict, List, Optional, Tuple
 from dynamic_drive.simulation.sensors import HUSKY_IMU, SILENT_IMU, ImuNoise
 
 # rad/s: the Turtlebot's yaw-rate bias, fitted to the thesis's Teleop drift on location 1 (Table 6) by
-# `python -m dynamic_drive.simulation.calibration --fit-turtlebot3` (docs/simulator.md); no other cell was used.
+# `python -m dynamic_drive.campaign.calibration --fit-turtlebot3` (docs/simulator.md); no other cell was used.
 TURTLEBOT3_TRACK_BIAS = 8.449e-4
 # The tracked robot's rubber-on-ground friction: the least that holds the LV400 Pro on Table 1's 56 degrees.
 TRACK_MU = math.tan(math.radians(56.0))

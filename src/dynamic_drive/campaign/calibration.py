@@ -10,7 +10,18 @@ from typing import Any, List, Optional, Tuple
 import numpy as np
 from angles import shortest_angular_distance
 
-from dynamic_drive.geometry import along_line, quat_conjugate, rotate
+from dynamic_drive.campaign.grid import CAMPAIGN_RATES
+from dynamic_drive.campaign.montecarlo import estimate
+from dynamic_drive.campaign.thesis import (
+    CODE,
+    SPEEDS_SLOPES,
+    TELEOP_COLUMN,
+    THESIS_LOCATIONS,
+    THESIS_START,
+    thesis_along,
+)
+from dynamic_drive.campaign.validation import reading_at
+from dynamic_drive.geometry import along_line, lateral_offset, quat_conjugate, rotate
 from dynamic_drive.simulation.drive import TrackDisturbance
 from dynamic_drive.simulation.engines import ENGINES
 from dynamic_drive.simulation.robots import ROBOTS
@@ -116,8 +127,6 @@ def shifted_start(start: Tuple[float, float, float], left: float, turn: float) -
 
 def campaign_command_steps(sim: Simulation) -> int:
     """Physics steps from one command to the next at the campaign's control rate (campaign.grid.CAMPAIGN_RATES)."""
-    from dynamic_drive.campaign.grid import CAMPAIGN_RATES
-
     return int(round(sim.physics_rate / CAMPAIGN_RATES["control_rate"]))
 
 
@@ -128,10 +137,6 @@ def teleop_lateral(location: str, speed: float, physics_rate: float = 0.0, solve
     its lateral deviation from that line, m (NaN if it left the map first). ``physics_rate`` 0: the world's own;
     ``solver_iterations`` 0: the simulator's default (Bullet's; ODE takes the world's); ``start_shift``: the start
     moved (m to the left of the start line, rad counter-clockwise), the lateral still from the thesis's line."""
-    from dynamic_drive.campaign.thesis import TELEOP_COLUMN, THESIS_LOCATIONS, THESIS_START, thesis_along
-    from dynamic_drive.campaign.validation import reading_at
-    from dynamic_drive.geometry import lateral_offset
-
     world, robot, _, _ = THESIS_LOCATIONS[location]
     start = THESIS_START[location][speed][TELEOP_COLUMN]
     along = thesis_along(location, speed, TELEOP_COLUMN)
@@ -175,7 +180,6 @@ def convergence_rows(physics_engine: str = "bullet") -> List[Tuple[str, float, f
     """(location, speed, physics rate Hz, lateral at it, lateral at twice it; NaN where the run never got as far
     as the thesis's final, inf where the simulator refuses the rate: the robot sinks) of every Teleop cell of
     locations 2-4 (:func:`teleop_lateral`)."""
-    from dynamic_drive.campaign.thesis import SPEEDS_SLOPES, THESIS_LOCATIONS
     rows = []
     for location in ("location2", "location3", "location4"):
         rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
@@ -312,8 +316,6 @@ def climb_with_turns(speed: float, turn: float, give_up: float = 15.0) -> Tuple[
     """The Husky, without noise, driven up location 3's climb at ``speed`` m/s, turning +-``turn`` rad/s (a square
     wave) while on CLIMB_SPAN and straight elsewhere: (the farthest it got along its line, m; the sim time it
     got there, s). It gets over when it passes CLIMB_PAST; it stalled when it gains no ground for ``give_up`` s."""
-    from dynamic_drive.campaign.thesis import CODE, THESIS_START
-
     start = THESIS_START["location3"][1.0718][CODE]
     sim = Simulation(quiet_config(world="inspection", location="location3", robot="husky", start=start))
     try:
@@ -343,7 +345,6 @@ SENSITIVITY_SPEEDS = {"location1": 0.25, "location2": 0.8053}
 
 def sensitivity_rows(location: str = "location2", speed: float = 0.8053) -> List[Tuple[int, float, float]]:
     """(solver iterations, physics rate Hz, Teleop lateral m) of one Teleop cell under SENSITIVITY's settings."""
-    from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
     rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
     return [(iterations, rate * factor, teleop_lateral(location, speed, rate * factor, iterations))
             for iterations, factor in SENSITIVITY]
@@ -360,7 +361,6 @@ def start_sensitivity_rows(speed: float = 0.8053, physics_engine: str = "bullet"
     there, inf: the robot sinks at this rate) of the cell at ``speed`` on locations 2-4, at the world's physics
     rate times each of ``rate_factors``: how far a run's final moves for a start no measurement could tell from
     the table's, and whether the finals' mean over those starts moves when the rate doubles."""
-    from dynamic_drive.campaign.thesis import THESIS_LOCATIONS
     rows = []
     for location in ("location2", "location3", "location4"):
         rate = 1.0 / load_world(THESIS_LOCATIONS[location][0]).physics.step_size
@@ -374,8 +374,6 @@ def mean_shift(once: List[float], twice: List[float]) -> Tuple[float, float]:
     """(difference of the means, twice its standard error) of two samples of finals (each of at least two, all
     finite): the starts' spread decides whether a doubled rate moved the finals' mean (agreement: |difference|
     <= 2 SE). Mean and sd as the Monte Carlo campaign takes them (campaign.montecarlo.estimate)."""
-    from dynamic_drive.campaign.montecarlo import estimate
-
     first, second = estimate(once), estimate(twice)
     assert first is not None and second is not None
     return (second.mean - first.mean,
@@ -383,7 +381,7 @@ def mean_shift(once: List[float], twice: List[float]) -> Tuple[float, float]:
 
 
 def main(argv: Optional[List[str]] = None) -> None:
-    """``python -m dynamic_drive.simulation.calibration``: commanded vs achieved yaw rate on flat ground, and the
+    """``python -m dynamic_drive.campaign.calibration``: commanded vs achieved yaw rate on flat ground, and the
     Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
     bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it;
     ``--sensitivity``: one Teleop cell (``--location``'s) under other solver iterations and physics rates;

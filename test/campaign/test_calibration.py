@@ -1,10 +1,10 @@
-"""The simulator's calibration checks (simulation.calibration): the parts that are arithmetic, without a run."""
+"""The simulator's calibration checks (campaign.calibration): the parts that are arithmetic, without a run."""
 import math
 
 import pytest
 
+from dynamic_drive.campaign.calibration import START_SHIFTS, mean_shift, shifted_start
 from dynamic_drive.geometry import along_line, lateral_offset
-from dynamic_drive.simulation.calibration import START_SHIFTS, mean_shift, shifted_start
 
 
 @pytest.mark.parametrize("yaw", [0.0, 1.2, -2.9])
@@ -34,7 +34,7 @@ def test_a_doubled_rate_moves_the_finals_mean_only_beyond_two_standard_errors_of
 @pytest.mark.parametrize("location, rate, speed", [("location1", 1000.0, 0.25), ("location2", 1000.0, 0.8053)])
 def test_the_sensitivity_check_drives_the_asked_locations_cell_at_its_worlds_rate_and_multiples(
         monkeypatch, capsys, location, rate, speed):
-    from dynamic_drive.simulation import calibration
+    from dynamic_drive.campaign import calibration
 
     calls = []
     monkeypatch.setattr(calibration, "teleop_lateral",

@@ -1,12 +1,12 @@
-"""Every mode against the kinematic robot (simulation.kinematic, through the real cores)."""
+"""Every mode against the kinematic robot (campaign.kinematic, through the real cores)."""
 import math
 import random
 
 import pytest
 
+from dynamic_drive.campaign.kinematic import KinematicDisturbance, simulate
 from dynamic_drive.control.config import ControlConfig
 from dynamic_drive.control.controller import StraightLineController
-from dynamic_drive.simulation.kinematic import KinematicDisturbance, simulate
 
 SLIP = KinematicDisturbance(lateral_slip=0.01)   # 1 cm/s sideways: a cross slope
 

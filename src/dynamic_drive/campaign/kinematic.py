@@ -6,7 +6,7 @@ about 8.8e-4 rad/s reproduces the thesis's Teleop drift in Table 6: docs/simulat
 (sliding sideways on a cross slope: invisible to a heading controller). The IMU yaw carries seeded gaussian
 noise. The cores are wired by :class:`dynamic_drive.pipeline.DrivePipeline`, as the nodes are.
 
-``python -m dynamic_drive.simulation.kinematic`` prints the 50 m table of docs/simulator.md.
+``python -m dynamic_drive.campaign.kinematic`` prints the 50 m table of docs/simulator.md.
 """
 import argparse
 import math
