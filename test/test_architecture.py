@@ -129,3 +129,30 @@ def _check_imports(dotted, path, upward, inside):
             upward.append("{}:{} imports {}".format(dotted, line, imported))
         if not top_level and theirs is not None and (dotted, imported) not in LAZY_IMPORTS:
             inside.append("{}:{} imports {} inside a function".format(dotted, line, imported))
+
+
+def test_the_package_has_no_import_cycle():
+    graph = {}
+    for folder, _, found in os.walk(module_map.SOURCE):
+        if "__pycache__" in folder:
+            continue
+        for name in found:
+            if name.endswith(".py"):
+                path = os.path.join(folder, name)
+                dotted = "dynamic_drive." + os.path.relpath(path, module_map.SOURCE)[:-3].replace(os.sep, ".")
+                dotted = dotted[:-len(".__init__")] if dotted.endswith(".__init__") else dotted
+                graph[dotted] = {imported for _, imported, _ in _imports(path)}
+    state = {}
+
+    def visit(module, path):
+        state[module] = "open"
+        for imported in sorted(graph.get(module, ())):
+            if state.get(imported) == "open":
+                raise AssertionError("import cycle: " + " -> ".join(path + [imported]))
+            if imported in graph and imported not in state:
+                visit(imported, path + [imported])
+        state[module] = "done"
+
+    for module in sorted(graph):
+        if module not in state:
+            visit(module, [module])
