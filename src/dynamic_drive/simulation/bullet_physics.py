@@ -1,4 +1,5 @@
-"""The robot and its terrain in pybullet (Bullet's own contacts on the descriptions' wheel cylinders). ROS-free.
+"""The robot and its terrain in pybullet (Bullet's own contacts on the descriptions' wheel cylinders, or on a tracked
+robot's belts). ROS-free.
 
 One of the simulator's two physics engines (:mod:`dynamic_drive.simulation.engines`); the other is ODE's,
 :mod:`dynamic_drive.simulation.ode_physics`.
