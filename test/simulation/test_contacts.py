@@ -21,7 +21,7 @@ from dynamic_drive.simulation.world import Simulation
 @pytest.mark.parametrize("engine, world, location", [
     ("bullet", "agriculture", "location2"), ("bullet", "inspection", "location3"),
     ("bullet", "inspection", "location4"),
-    # ODE at the inspection world's SOR 0.5 and 50 iterations lets the Husky creep there (docs/simulator.md)
+    # ODE at the inspection world's SOR 0.5 and 50 iterations lets the Husky creep there (docs/physics.md)
     ("ode", "agriculture", "location2"), ("ode", "empty", "")])
 def test_the_husky_at_rest_on_the_thesiss_start_poses_holds(engine, world, location):
     # The slip-proportional tyre force this replaced let it creep 4.4 cm (location 2) and 7.7 cm (location 4)
@@ -63,7 +63,7 @@ def test_the_skid_steer_turns_for_the_thesiss_commands():
     husky = ROBOTS["husky"]
     # The thesis's turn, gain 0.2 x speed, at its Husky speeds (1.5692 m/s is driven at the Husky's 1.0 m/s
     # limit): the robot turns that way, at its slowest speed within 20 % of the command. What it achieves against
-    # wheel_separation_multiplier 1.875's intent (about the commanded rate) is reported in docs/simulator.md.
+    # wheel_separation_multiplier 1.875's intent (about the commanded rate) is reported in docs/physics.md.
     for speed in (0.8053, 1.0718, 1.5692):
         for sign in (1.0, -1.0):
             command = sign * 0.2 * speed
@@ -81,7 +81,7 @@ def test_driven_straight_across_a_slope_coulomb_holds_the_husky_in_bullet_and_od
     # no wheel slides along its axle, so Coulomb friction (mu 1 against a 0.22 sideways share of the load) holds
     # the Husky on its line in Bullet; ODE's second friction direction, normal x fdir1 unnormalised, loses its
     # length twice a wheel revolution and gravity takes the robot downhill, here its right, by centimetres
-    # (docs/simulator.md).
+    # (docs/physics.md).
     along, left, _ = cross_slope_drift(engine, seconds=8.0, mesh_cell=mesh_cell)
     assert along > 7.5, along
     if engine == "bullet":
@@ -94,7 +94,7 @@ def test_on_a_cross_slope_the_husky_holds_in_bullet_at_every_speed_and_slides_in
     # The premise of line mode's roll feed-forward, one heading at any speed: the heading that cancels the
     # Husky's sideways slide (slide / speed) does not grow when it slows in Bullet, where there is no slide to
     # cancel; in ODE it does, because Gazebo's second friction direction leaves a rolling wheel without sideways
-    # grip twice a revolution and a slower wheel slides longer each time (docs/simulator.md).
+    # grip twice a revolution and a slower wheel slides longer each time (docs/physics.md).
     crab = {engine: [-cross_slope_slide(engine, speed) / speed for speed in (0.2, 1.0)] for engine in ("bullet", "ode")}
     assert max(abs(value) for value in crab["bullet"]) < 0.001, crab
     assert crab["ode"][0] > 2.0 * crab["ode"][1] > 0.0, crab
@@ -112,7 +112,7 @@ RIDE_CLIMB_SD = 0.01         # m/s
 def test_on_a_flat_plane_the_robot_rolls_without_bouncing(robot, engine, speed):
     # Bullet's URDF importer makes a cylinder a 32-sided prism unless asked for its implicit cylinder: rolling
     # on it, the Husky bounced on the prism's edges at 1.2-6 m/s^2 (z) while ODE's round cylinder read the
-    # IMU's noise (docs/simulator.md, "Contact model").
+    # IMU's noise (docs/physics.md, "Contact model").
     accelerations, climb = ride_roughness(robot, speed, physics_engine=engine)
     assert max(accelerations) <= RIDE_ACCELERATION_SD and climb <= RIDE_CLIMB_SD, (accelerations, climb)
 

@@ -138,7 +138,7 @@ def test_skid_steering_turns_in_the_commanded_direction(robot, linear, angular):
         achieved = math.atan2(math.sin(sim.yaw() - yaw0), math.cos(sim.yaw() - yaw0)) / 3.0
         # Between a skid that halves the turn and no sideways slip at all, where the wheels' speed difference
         # (wheel_separation_multiplier times a plain diff drive's) turns the robot by the multiplier (measured
-        # ratios: docs/simulator.md).
+        # ratios: docs/physics.md).
         assert 0.5 <= achieved / angular <= 1.05 * ROBOTS[robot].wheel_separation_multiplier
     finally:
         sim.close()

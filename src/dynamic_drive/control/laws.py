@@ -18,8 +18,9 @@ limits and saturates the angular command of every law the same way).
   by ``atan(k_cross * e / (k_soft + |v|))``) plus an integral of the offset and a roll feed-forward that points
   uphill on a cross slope, so sideways sliding, which no heading controller sees, is corrected too. The
   feed-forward is a heading, ``k_roll * sin(roll)``, whatever the speed: a tyre or a track that holds on a
-  slope slides sideways by a slip angle, a share of its speed (the sideways speed to cancel falls with the
-  speed, and faster in Bullet: ``calibration.cross_slope_slide``, docs/simulator.md). Where the fixes measure
+  slope slides sideways by a slip angle, a share of its speed (the simulator's Coulomb contacts do not slide
+  at all in Bullet, and slide more as the robot slows in ODE: ``calibration.cross_slope_slide``,
+  docs/physics.md). Where the fixes measure
   that slip angle (``~pose_source gnss``, tilt-corrected fixes of at most ``slip_max_sigma``), the measured one
   replaces the roll's guess: headed ``-k_slip * slip_angle`` off the line, the base's ground velocity is along it.
 * :class:`ListingLaw` -- what Annex B does when it runs, one pass of its loops per tick (docs/thesis.md lists

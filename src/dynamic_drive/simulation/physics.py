@@ -2,7 +2,7 @@
 driven at wheel speeds, stepped, read), the ground's contact surface and the state types. ROS-free.
 
 The engines (:mod:`~dynamic_drive.simulation.bullet_physics`, :mod:`~dynamic_drive.simulation.ode_physics`)
-build on this module; :mod:`~dynamic_drive.simulation.engines` chooses one. docs/simulator.md ("Physics
+build on this module; :mod:`~dynamic_drive.simulation.engines` chooses one. docs/physics.md ("Physics
 engines") compares the two.
 """
 from dataclasses import dataclass

@@ -20,7 +20,7 @@ between its tracks).
   1860 x 1570 x 1110 mm, 875 kg, 26.9 kW, work gradient up to 56 degrees), on two rubber tracks
   (:class:`TrackSpec`): each track one contact patch along its length, its surface driven at the track's
   speed the way Gazebo's tracked-vehicle plugins drive a belt (ODE: the contacts' surface motion along the
-  track; Bullet: a belt link sliding along the track, docs/simulator.md).
+  track; Bullet: a belt link sliding along the track, docs/physics.md).
 
 ``python -m dynamic_drive.simulation.robots`` rewrites urdf/ (a test checks the files match).
 """
@@ -329,7 +329,7 @@ def urdf_text(spec: RobotSpec) -> str:
 
 def _track_links(spec: RobotSpec) -> List[str]:
     """Each track a link on a prismatic joint along base_link's x (the belt that the simulator slides under the
-    robot: docs/simulator.md), colliding as :func:`track_points`' spheres."""
+    robot: docs/physics.md), colliding as :func:`track_points`' spheres."""
     r, w = spec.wheel_radius, spec.wheel_width
     collisions = [f'    <collision><origin xyz="{x:.4f} 0 0"/><geometry><sphere radius="{r}"/></geometry></collision>'
                   for x in track_points(spec)]

@@ -56,8 +56,8 @@ class SimConfig:
                                     "(Husky 0.25; the Turtlebot's never)", 0.0, 10.0)
     friction: float = param(0.0, "the wheels' friction coefficient (mu1 = mu2); 0 = the robot's own, from its "
                                  "description (Husky 1.0, Turtlebot 0.1)", 0.0, 3.0)
-    # The worlds' Gazebo ran ODE quick's SOR at 50 iterations; Bullet's sequential impulses at 50 leave a
-    # skid-steer's Teleop run far from where more iterations take it (docs/simulator.md, "Contact model").
+    # The worlds' Gazebo ran ODE quick's SOR at 50 iterations. Bullet's sequential impulses run 200, the count
+    # every committed campaign ran at (docs/physics.md, "Convergence and start sensitivity", measures others).
     solver_iterations: int = param(200, "Bullet's constraint solver iterations per step (ODE takes the world's)",
                                    1, 1000)
     # Bullet's own 0.02 gave each wheel speculative contacts with 3-4 neighbouring terrain triangles for the 2-4
