@@ -25,6 +25,7 @@ from dynamic_drive.campaign.results import (
 )
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.control.states import DISTANCE_REACHED
+from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.geometry import Line, yaw_from_quaternion
 from dynamic_drive.replay.ros1_bag import Bag1Reader
 from dynamic_drive.simulation.robots import ROBOTS, tilt_limits
@@ -93,19 +94,16 @@ def read_stop_reason(path: str) -> str:
     return reason
 
 
-
-# control2's ~max_roll and ~max_pitch defaults (control.tilt.TiltConfig, sim.launch's args) are the Husky's.
-GUARD_DEFAULTS_ROBOT = "husky"
-
-
 def own_guard_limits(robot: str) -> Dict[str, float]:
-    """The tip-over guard limits a run of ``robot`` is given (launch arg: rad), its own (robots.tilt_limits) when
-    control2's defaults are another robot's; none for a robot that has no margin nose down (the Turtlebot on
-    flat ground: its pitch limit would be 0)."""
-    if robot == GUARD_DEFAULTS_ROBOT:
-        return {}
+    """The tip-over guard limits a run of ``robot`` is given (launch args, rad): its own (robots.tilt_limits)
+    where they are not control2's defaults (control.tilt.TiltConfig: the Husky's, to their two decimals); none
+    for a robot that has no margin nose down (the Turtlebot on flat ground: its pitch limit would be 0)."""
     roll, pitch = tilt_limits(ROBOTS[robot])
-    return {"max_roll": roll, "max_pitch": pitch} if roll > 0.0 and pitch > 0.0 else {}
+    defaults = TiltConfig()
+    if roll <= 0.0 or pitch <= 0.0 or (round(roll, 2), round(pitch, 2)) == (defaults.max_roll, defaults.max_pitch):
+        return {}
+    return {"max_roll": roll, "max_pitch": pitch}
+
 
 class Runner:
     """Runs RunSpecs as roslaunch processes, each with its own master, ROS_HOME and bag."""
