@@ -37,10 +37,10 @@ def test_the_husky_at_rest_on_the_thesiss_start_poses_holds(engine, world, locat
         sim.close()
 
 
-def slope(grade):
-    return build_terrain({"name": "slope", "size": [12.0, 12.0], "cell": 0.1,
+def slope(grade, size=12.0, start_x=0.0):
+    return build_terrain({"name": "slope", "size": [size, size], "cell": 0.1,
                           "features": [{"type": "plane", "grade_x": grade}],
-                          "locations": {"middle": {"x": 0.0, "y": 0.0}}})
+                          "locations": {"middle": {"x": start_x, "y": 0.0}}})
 
 
 @pytest.mark.parametrize("engine", ("bullet", "ode"))
@@ -117,18 +117,13 @@ def test_on_a_flat_plane_the_robot_rolls_without_bouncing(robot, engine, speed):
     assert max(accelerations) <= RIDE_ACCELERATION_SD and climb <= RIDE_CLIMB_SD, (accelerations, climb)
 
 
-def plane(degrees, start_x=0.0):
-    return build_terrain({"name": "slope", "size": [16.0, 16.0], "cell": 0.1,
-                          "features": [{"type": "plane", "grade_x": math.tan(math.radians(degrees))}],
-                          "locations": {"middle": {"x": start_x, "y": 0.0}}})
-
-
 @pytest.mark.parametrize("engine", ("bullet", "ode"))
 def test_the_tracked_robot_climbs_30_degrees_straight_up_with_little_slip(engine):
     # A slope mower's climb (the LV400 Pro is rated to 56 degrees): up a 30 degree plane at 0.5 m/s the belts
     # hold the ground (mu 1 against a 0.58 share of the weight along it), so the robot goes as far as its
     # tracks turn, within 10 % (longitudinal slip = 1 - distance / track travel).
-    sim = Simulation(quiet_config(world="slope", robot="tracked", physics_engine=engine), terrain=plane(30.0, -3.0))
+    climb = slope(math.tan(math.radians(30.0)), size=16.0, start_x=-3.0)
+    sim = Simulation(quiet_config(world="slope", robot="tracked", physics_engine=engine), terrain=climb)
     try:
         drive_for = int(round(2.0 * sim.physics_rate))
         for _ in range(drive_for):
