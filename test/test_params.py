@@ -68,7 +68,19 @@ def test_replace_validates_and_leaves_the_original_alone():
     with pytest.raises(ParameterError, match="too large"):
         params.replace(config, gain=6.0)
     with pytest.raises(ParameterError, match="unknown parameter"):
-        params.replace(config, imu_noise=0.2)   # a group's parameter: replace the group instead
+        params.replace(config, noise=0.2)   # a group's parameter goes by its prefixed name
+
+
+def test_replace_reaches_a_groups_parameters_by_their_prefixed_names_and_validates_them():
+    config = Outer()
+    changed = params.replace(config, imu_noise=0.2, gain=1.0)
+    assert (changed.inner.noise, changed.gain, config.inner.noise) == (0.2, 1.0, 0.1)
+    with pytest.raises(ParameterError, match="imu_noise"):
+        params.replace(config, imu_noise=2.0)
+
+
+def test_flat_values_name_every_parameter_as_the_node_does():
+    assert params.flat_values(Outer()) == {"gain": 0.2, "mode": "a", "count": 3, "on": True, "imu_noise": 0.1}
 
 
 def test_markdown_table_escapes_bars_and_writes_booleans_as_ros_does():

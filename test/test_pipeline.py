@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.pipeline import DrivePipeline
 
 
@@ -12,7 +12,7 @@ def yaw_quaternion(yaw):
 
 
 def test_the_first_orientation_starts_the_line_and_later_ones_steer():
-    pipeline = DrivePipeline(control=ControlConfig(autostart=True, mode="pid", speed=0.5))
+    pipeline = DrivePipeline(controller=ControllerConfig(control=ControlConfig(autostart=True, mode="pid", speed=0.5)))
     first = pipeline.on_imu(*yaw_quaternion(0.3), 0.0, 0.0)
     assert first.yaw_initial_captured and first.yaw_initial == pytest.approx(0.3)
     assert pipeline.tick(0.0).linear == 0.5

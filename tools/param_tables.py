@@ -46,9 +46,9 @@ TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|--
 def table(node_type: str) -> str:
     """The markdown table of every ~parameter of ``node_type`` (dynamic_drive.nodes.NODE_TYPE.CONFIGS), but those
     the robot's nodes take only under the simulator (SIMULATION_ONLY: their own table)."""
-    if node_type == "control2_modes":
+    if node_type == "control2_modes":   # every mode's gains, and the drive's parameters that only some modes use
         return params.markdown_table([spec for spec in params.specs(_config("dynamic_drive.control.config",
-                                                                            "ControlConfig"))
+                                                                            "ControllerConfig"))
                                       if MODE_PREFIX.match(spec.description)])
     if node_type in OTHER_TABLES:
         configs = [_config(module, name) for module, name in OTHER_TABLES[node_type]]

@@ -152,14 +152,37 @@ def load(config_class: Type[Config], raw: Mapping[str, Any], prefix: str = "") -
 
 
 def replace(config: Config, **changes: Any) -> Config:
-    """``config`` with ``changes`` to its own parameters (not its groups'), each validated: ParameterError on a
-    bad value or an unknown name, and ``config`` itself is never changed."""
-    own = {f.name: _spec(f, kind, "") for f, kind in _typed_fields(type(config)) if _PARAM in f.metadata}
-    unknown = sorted(set(changes) - set(own))
+    """``config`` with ``changes`` to its parameters (its groups' by their prefixed names), each validated:
+    ParameterError on a bad value or an unknown name, and ``config`` itself is never changed."""
+    return _replace(config, changes, "")
+
+
+def _replace(config: Config, changes: Mapping[str, Any], prefix: str) -> Config:
+    own = {prefix + f.name: (f.name, _spec(f, kind, prefix)) for f, kind in _typed_fields(type(config))
+           if _PARAM in f.metadata}
+    groups = [(f.name, prefix + f.metadata[_GROUP], {spec.name for spec in specs(kind, prefix + f.metadata[_GROUP])})
+              for f, kind in _typed_fields(type(config)) if _GROUP in f.metadata]
+    claimed = set(own).union(*(names for _, _, names in groups))
+    unknown = sorted(set(changes) - claimed)
     if unknown:
         raise ParameterError("unknown parameter(s): " + ", ".join(unknown))
-    checked = {name: own[name].check(value) for name, value in changes.items()}
+    checked = {own[name][0]: own[name][1].check(value) for name, value in changes.items() if name in own}
+    for field_name, group_prefix, names in groups:
+        mine = {name: value for name, value in changes.items() if name in names}
+        if mine:
+            checked[field_name] = _replace(getattr(config, field_name), mine, group_prefix)
     return dataclasses.replace(config, **checked)  # type: ignore[type-var]
+
+
+def flat_values(config: Config, prefix: str = "") -> Dict[str, Any]:
+    """{parameter name: value} of a config and its groups, in declaration order."""
+    values: Dict[str, Any] = {}
+    for f, _ in _typed_fields(type(config)):
+        if _GROUP in f.metadata:
+            values.update(flat_values(getattr(config, f.name), prefix + f.metadata[_GROUP]))
+        elif _PARAM in f.metadata:
+            values[prefix + f.name] = getattr(config, f.name)
+    return values
 
 
 def assign(configs: Sequence[Config], assignments: Sequence[str]) -> List[Config]:

@@ -9,28 +9,21 @@ starts a line from it).
 from collections import Counter
 from typing import Optional, Tuple
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControllerConfig
 from dynamic_drive.control.controller import ControlOutput, StraightLineController
-from dynamic_drive.control.gnss_pose import GnssPoseConfig
-from dynamic_drive.control.slip import SlipConfig
-from dynamic_drive.control.speed_policy import SpeedPolicyConfig
-from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.frames import ImuMount, MountConfig
 from dynamic_drive.geometry import Quat
 from dynamic_drive.orientation import NO_TRANSFORM, EulerResult, OrientationConfig, OrientationFilter
 
 
 class DrivePipeline:
-    """euler_angles' core feeding control2's. Without a control config it is Teleop: the orientation core alone
-    (sim.launch runs euler_angles in Teleop too) and :meth:`tick` must not be called."""
+    """euler_angles' core feeding control2's. Without a controller config it is Teleop: the orientation core
+    alone (sim.launch runs euler_angles in Teleop too) and :meth:`tick` must not be called."""
 
     def __init__(self, orientation: Optional[OrientationConfig] = None,
-                 control: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None,
-                 mount: Optional[MountConfig] = None, tilt: Optional[TiltConfig] = None,
-                 speed_policy: Optional[SpeedPolicyConfig] = None, slip: Optional[SlipConfig] = None) -> None:
+                 controller: Optional[ControllerConfig] = None, mount: Optional[MountConfig] = None) -> None:
         self.orientation = OrientationFilter(orientation)
-        self.controller = (None if control is None
-                           else StraightLineController(control, gnss, tilt, slip, speed_policy))
+        self.controller = None if controller is None else StraightLineController(controller)
         self.mount = ImuMount(mount)
         # A recording without any static transform (common in old bags): its IMU is taken as mounted like
         # base_frame, and each such frame counted; a robot (or a bag) with transforms but not this one drops it.

@@ -5,7 +5,7 @@ import random
 import pytest
 
 from dynamic_drive.campaign.kinematic import KinematicDisturbance, simulate
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 
 SLIP = KinematicDisturbance(lateral_slip=0.01)   # 1 cm/s sideways: a cross slope
@@ -45,7 +45,7 @@ def test_reverse_driving_is_corrected_too(mode):
 
 def test_pid_has_no_steady_state_yaw_error_under_constant_disturbance():
     bias = 0.02   # rad/s: one track clearly slipping
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode="pid", speed=0.5))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode="pid", speed=0.5)))
     ctrl.set_yaw_initial(0.0)
     yaw, t = 0.0, 0.0
     for _ in range(3000):   # 60 s at 50 Hz
@@ -58,7 +58,7 @@ def test_pid_has_no_steady_state_yaw_error_under_constant_disturbance():
 
 
 def test_thesis_mode_recovers_at_gain_times_speed():
-    cfg = ControlConfig(autostart=True, mode="thesis", speed=0.5, gain=0.2, tolerance=0.1)
+    cfg = ControllerConfig.from_values(autostart=True, mode="thesis", speed=0.5, gain=0.2, tolerance=0.1)
     ctrl = StraightLineController(cfg)
     ctrl.set_yaw_initial(0.0)
     angulars, phases = [], set()
@@ -79,7 +79,7 @@ def test_thesis_mode_recovers_at_gain_times_speed():
 def test_heading_near_the_pi_seam_behaves_like_any_other(mode):
     """Driving along yaw = pi: the yaw reading flips between +pi and -pi, the command must not."""
     dist = KinematicDisturbance(yaw_rate_bias=0.002)
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=0.5))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode=mode, speed=0.5)))
     rng = random.Random(4)
     x = y = 0.0
     yaw, t = math.pi, 0.0

@@ -4,75 +4,20 @@
 from dynamic_drive.campaign.runner import Runner
 
 
-def test_a_run_whose_robot_left_the_map_is_marked_failed():
+def test_the_simulators_closing_line_marks_its_end_and_every_line_reaches_the_log():
     import io
     import threading
 
     class FakeLaunch:
         stdout = io.BytesIO(b"[INFO] pybullet_sim: husky on inspection\n"
-                            b"[ERROR] [1.2]: pybullet_sim: the robot left the inspection map at (26.1, -27.0), "
-                            b"t = 49.3 s; stopping (a heightfield world ends at its edge)\n"
-                            b"[INFO] [1.3]: pybullet_sim: simulated 49.30 s in 3.00 s wall\n")
+                            b"[ERROR] [1.2]: pybullet_sim: the robot left the inspection map at (26.1, -27.0)\n")
 
-    log, ended, errors = io.StringIO(), threading.Event(), []
-    Runner._copy_log(FakeLaunch(), log, ended, errors)
-    assert ended.is_set() and "simulated 49.30" in log.getvalue()
-    assert errors == ["the robot left the inspection map at (26.1, -27.0), t = 49.3 s; stopping (a heightfield "
-                      "world ends at its edge)"]
-
-
-def test_ground_truth_is_read_from_a_runs_bag(tmp_path):
-    # A run without its trajectory file falls back to the bag rosbag recorded: the package's ROS 1 reader reads it.
-    import io
-    import math
-
-    import pytest
-    from geometry_msgs.msg import PoseStamped
-    from nav_msgs.msg import Odometry
-
-    from dynamic_drive.campaign.runner import read_ground_truth
-    from dynamic_drive.replay.ros1_bag import Bag1Writer
-
-    def raw(msg):
-        buffer = io.BytesIO()
-        msg.serialize(buffer)
-        return buffer.getvalue()
-
-    path = str(tmp_path / "run.bag")
-    writer = Bag1Writer(path)
-    truth = writer.add_connection("/odometry/ground_truth", Odometry._type, Odometry._full_text, Odometry._md5sum,
-                                  False)
-    start = writer.add_connection("/pybullet_sim/start_pose", PoseStamped._type, PoseStamped._full_text,
-                                  PoseStamped._md5sum, True)
-    pose = PoseStamped()
-    pose.pose.position.x, pose.pose.position.y = 1.0, 2.0
-    pose.pose.orientation.z, pose.pose.orientation.w = math.sin(0.25), math.cos(0.25)   # yaw 0.5
-    writer.write(start, 1, raw(pose))
-    for k in range(3):
-        odometry = Odometry()
-        odometry.header.stamp.secs = k + 1
-        odometry.pose.pose.position.x = 1.0 + k
-        odometry.pose.pose.orientation.w = 1.0
-        writer.write(truth, (k + 1) * 10 ** 9, raw(odometry))
-    writer.close()
-    samples, start_pose = read_ground_truth(path)
-    assert start_pose == pytest.approx((1.0, 2.0, 0.5))
-    assert samples == [(1.0, 1.0, 0.0, 0.0), (2.0, 2.0, 0.0, 0.0), (3.0, 3.0, 0.0, 0.0)]
-
-
-def test_control2s_last_stop_reason_is_read_from_a_runs_bag(tmp_path):
-    # A run that control2 ended at the distance its own odometry measured is not a run cut short by the cap.
-    from dynamic_drive.campaign.runner import read_stop_reason
-    from dynamic_drive.replay.event_bags import write_events
-    from dynamic_drive.replay.events import Event
-
-    path = str(tmp_path / "run.bag")
-    write_events(path, [Event(k + 1.0, "state", (0.5, 0.0, 0.0, 0.0, k), "DRIVING" if reason == "" else "STOPPED",
-                              reason=reason) for k, reason in enumerate(("", "", "distance_reached"))])
-    assert read_stop_reason(path) == "distance_reached"
-    empty = str(tmp_path / "empty.bag")
-    write_events(empty, [])
-    assert read_stop_reason(empty) == ""
+    log, ended = io.StringIO(), threading.Event()
+    Runner._copy_log(FakeLaunch(), log, ended)
+    assert not ended.is_set() and "left the inspection map" in log.getvalue()
+    FakeLaunch.stdout = io.BytesIO(b"[INFO] [1.3]: pybullet_sim: simulated 49.30 s in 3.00 s wall\n")
+    Runner._copy_log(FakeLaunch(), log, ended)
+    assert ended.is_set()
 
 
 def test_the_simulator_ends_a_run_where_control2_ends_its_drive_only_off_the_thesis_grid(tmp_path):

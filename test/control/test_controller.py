@@ -1,4 +1,5 @@
 """The control core (control.controller): safety stops, inputs, parameters, and property tests."""
+import dataclasses
 import math
 
 import pytest
@@ -6,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from dynamic_drive import params
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.control.drive import AB, HEADING, DriveRequest
 from dynamic_drive.params import ParameterError
@@ -16,7 +17,8 @@ TIME = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False)
 
 
 def active_controller(mode="thesis", **overrides):
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=0.5, sensor_timeout=0.2, **overrides))
+    ctrl = StraightLineController(ControllerConfig.from_values(autostart=True, mode=mode, speed=0.5, sensor_timeout=0.2,
+                                                               **overrides))
     ctrl.set_yaw_initial(0.0)
     ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
     ctrl.on_odom(0.0, 0.0, 0.0)
@@ -24,7 +26,7 @@ def active_controller(mode="thesis", **overrides):
 
 
 def test_zero_twist_without_data_and_when_data_is_stale_then_resumes():
-    ctrl = StraightLineController(ControlConfig(autostart=True, speed=0.5))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, speed=0.5)))
     assert ctrl.step(0.0).stop_reason == "no_yaw_initial"
     ctrl = active_controller()
     assert ctrl.step(0.1).linear == 0.5
@@ -93,11 +95,12 @@ def test_nan_inputs_are_ignored():
 
 def test_reconfigure_validates_and_rejects_non_live_changes():
     ctrl = active_controller()
-    ctrl.reconfigure({"gain": 0.4})
-    assert ctrl.config.gain == 0.4
+    ctrl.reconfigure({"gain": 0.4, "k_slip": 0.5, "speed": 0.3})
+    assert (ctrl.config.thesis.gain, ctrl.config.line.k_slip, ctrl.control.speed) == (0.4, 0.5, 0.3)
+    assert ctrl.config.value("gain") == 0.4
     with pytest.raises(ParameterError, match="gain"):
         ctrl.reconfigure({"gain": -1.0})
-    assert ctrl.config.gain == 0.4
+    assert ctrl.config.thesis.gain == 0.4
     with pytest.raises(ValueError, match="rate"):
         ctrl.reconfigure({"rate": 10.0})
 
@@ -114,19 +117,19 @@ def test_reconfigure_validates_and_rejects_non_live_changes():
 ])
 def test_bad_parameters_name_themselves_and_their_range(name, value, fragment):
     with pytest.raises(ParameterError) as error:
-        params.load(ControlConfig, {name: value})
+        params.load(ControllerConfig, {name: value})
     assert fragment in str(error.value) and name in str(error.value)
 
 
 def test_every_default_is_inside_its_own_range():
-    for spec in params.specs(ControlConfig):
+    for spec in params.specs(ControllerConfig):
         assert spec.check(spec.default) == spec.default, spec.name
-    assert params.load(ControlConfig, {}) == ControlConfig()
+    assert params.load(ControllerConfig, {}) == ControllerConfig()
 
 
 def test_numbers_given_as_strings_by_roslaunch_are_accepted():
     # <param value="1e-5"/> arrives as the string '1e-5' (YAML 1.1 needs a dot for a float).
-    assert params.load(ControlConfig, dict(gain="2e-1")).gain == 0.2
+    assert params.load(ControllerConfig, dict(gain="2e-1")).thesis.gain == 0.2
 
 
 MODES = st.sampled_from(["thesis", "pid", "line", "listing"])
@@ -141,7 +144,8 @@ MAX_ANGULAR = st.floats(min_value=0.01, max_value=10.0)
        st.lists(st.tuples(st.sampled_from(["euler", "odom", "yaw0", "step", "e_stop"]), ANY_FLOAT, ANY_FLOAT,
                           ANY_FLOAT, st.floats(min_value=-0.05, max_value=0.5)), min_size=1, max_size=60))
 def test_control_commands_are_finite_and_bounded(mode, speed, max_angular, inputs):
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=speed, max_angular=max_angular))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode=mode, speed=speed,
+                                                                         max_angular=max_angular)))
     now = 0.0
     for kind, a, b, c, dt in inputs:
         now += dt           # time mostly forward, sometimes back
@@ -163,7 +167,7 @@ def test_control_commands_are_finite_and_bounded(mode, speed, max_angular, input
 def listing(**overrides):
     settings = dict(mode="listing", speed=0.5, gain=0.2, tolerance=0.1, max_angular_accel=1000.0, autostart=True)
     settings.update(overrides)
-    ctrl = StraightLineController(ControlConfig(**settings))
+    ctrl = StraightLineController(ControllerConfig.from_values(**settings))
     ctrl.set_yaw_initial(0.0)   # where cos(yaw in degrees) is about 1, as on location 1
     return ctrl
 
@@ -226,7 +230,8 @@ def test_listing_takes_the_cosine_of_the_yaw_in_degrees():
 
 
 def idle_controller(**overrides):
-    ctrl = StraightLineController(ControlConfig(**dict(dict(mode="pid", speed=0.5, stop_hold=0.5), **overrides)))
+    ctrl = StraightLineController(ControllerConfig.from_values(**dict(dict(mode="pid", speed=0.5, stop_hold=0.5),
+                                                                      **overrides)))
     ctrl.on_euler(0.0, 0.0, 0.2, 0.0)
     ctrl.on_odom(1.0, 2.0, 0.0)
     return ctrl
@@ -294,7 +299,7 @@ def test_line_mode_holds_a_line_in_an_odom_frame_rotated_from_the_imus():
     """A stock EKF with imu0_differential starts odom yaw at 0: here odom is the world turned by 0.7 rad."""
     def drive(odom_heading_known):
         rotation = 0.7
-        ctrl = StraightLineController(ControlConfig(mode="line", speed=0.5))
+        ctrl = StraightLineController(ControllerConfig(control=ControlConfig(mode="line", speed=0.5)))
         x = y = 0.0
         yaw = 0.4                        # the IMU's (world) heading
         cos_r, sin_r = math.cos(rotation), math.sin(rotation)
@@ -384,8 +389,9 @@ def gnss_controller(lever=(0.0, 0.0, 0.755), control=None, **overrides):
     datum = LocalEnu(40.2069, -8.4254, 60.0)
     from dynamic_drive.control.gnss_pose import GnssPoseConfig
 
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode="line", speed=0.5, pose_source="gnss",
-                                                sensor_timeout=0.2, **(control or {})), GnssPoseConfig(**overrides))
+    config = ControllerConfig.from_values(autostart=True, mode="line", speed=0.5, pose_source="gnss",
+                                          sensor_timeout=0.2, **(control or {}))
+    ctrl = StraightLineController(dataclasses.replace(config, gnss=GnssPoseConfig(**overrides)))
     ctrl.set_yaw_initial(0.0)
 
     def fix(east, north, now, variance=1e-4):
@@ -485,7 +491,7 @@ def test_line_mode_on_gnss_takes_out_the_slip_angle_only_from_precise_tilt_corre
     without, _ = sliding_east(sigma, 0.0, tilt_correction)
     assert slip.valid and slip.slip_angle == pytest.approx(math.atan2(0.05, 0.5), abs=1e-6)
     assert out.lateral_offset == without.lateral_offset > 0.0 and without.angular < 0.0
-    k_heading = ControlConfig().k_heading
+    k_heading = ControllerConfig().line.k_heading
     assert out.angular - without.angular == pytest.approx(-k_heading * math.atan2(0.05, 0.5) if trusted else 0.0,
                                                           abs=1e-3)
 
@@ -510,7 +516,7 @@ def test_a_stale_position_dead_reckons_on_from_the_last_fresh_one_not_from_the_s
     # along after 20 s; odometry says 6. When odometry then stops, the drive goes on from 6 m.
     from dynamic_drive.control.drive import DriveRequest
 
-    ctrl = StraightLineController(ControlConfig(mode="pid", speed=0.5, sensor_timeout=0.2))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(mode="pid", speed=0.5, sensor_timeout=0.2)))
     ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
     ctrl.on_odom(0.0, 0.0, 0.0, 0.0)
     assert ctrl.start(DriveRequest(distance=10.0), 0.0) == ""

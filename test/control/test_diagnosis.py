@@ -1,6 +1,8 @@
 """control2's /diagnostics status from its core (control.diagnosis): the worst condition sets the level, and
 every condition at that level is named."""
-from dynamic_drive.control.config import ControlConfig
+import dataclasses
+
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.control.diagnosis import ERROR, OK, WARN, diagnose
 from dynamic_drive.control.drive import DriveRequest
@@ -13,7 +15,8 @@ STALLED = SlipEstimate(0.0, 0.0, 0.9, "gnss", True, 1.0, 0.05, 0.5)   # over the
 
 
 def driving(**config):
-    core = StraightLineController(ControlConfig(mode="pid", speed=0.5, **config), tilt=TiltConfig(max_roll=0.5))
+    core = StraightLineController(dataclasses.replace(ControllerConfig.from_values(mode="pid", speed=0.5, **config),
+                                                      tilt=TiltConfig(max_roll=0.5)))
     core.on_euler(0.0, 0.0, 0.0, 0.0)
     assert core.start(DriveRequest(distance=10.0), 0.0) == ""
     core.step(0.0)
@@ -21,7 +24,7 @@ def driving(**config):
 
 
 def test_idle_is_ok_and_says_what_it_knows():
-    core = StraightLineController(ControlConfig())
+    core = StraightLineController(ControllerConfig())
     status = diagnose(core, 1.0, "", "", NOT_OBSERVABLE)
     assert (status.level, status.message) == (OK, "idle")
     values = dict(status.values)
@@ -49,7 +52,8 @@ def test_sliding_and_tilted_are_warnings_named_together():
 
 
 def test_a_gnss_core_reports_its_fixes():
-    core = StraightLineController(ControlConfig(mode="line", pose_source="gnss"), GnssPoseConfig())
+    core = StraightLineController(ControllerConfig(control=ControlConfig(mode="line", pose_source="gnss"),
+                                                   gnss=GnssPoseConfig()))
     values = dict(diagnose(core, 1.0, "gnss_stale", "", NOT_OBSERVABLE).values)
     assert values["gnss fixes accepted"] == "0" and values["gnss fixes refused: no_fix"] == "0"
     assert values["stop reason"] == "gnss_stale" and values["gnss sigma (m)"] == "none"
@@ -60,7 +64,7 @@ def test_a_robot_the_ground_does_not_carry_is_a_warning_that_says_what_line_mode
     status = diagnose(driving(), 0.1, "", "", STALLED)
     assert status.level == WARN
     assert status.message == "not carried by the ground: +0.05 m/s along its heading on wheels turning at 0.50 m/s"
-    line = StraightLineController(ControlConfig(mode="line", speed=0.5))
+    line = StraightLineController(ControllerConfig(control=ControlConfig(mode="line", speed=0.5)))
     line.on_euler(0.0, 0.0, 0.0, 0.0)
     line.on_odom(0.0, 0.0, 0.0)
     assert line.start(DriveRequest(distance=10.0), 0.0) == ""

@@ -1,11 +1,10 @@
 """Each control law on its own: its command for one tick, and the state it owns (reset, halt)."""
-import dataclasses
 import math
 
 import pytest
 
 from dynamic_drive import params
-from dynamic_drive.control.config import CONTROL_MODES, ControlConfig
+from dynamic_drive.control.config import CONTROL_MODES, ControlConfig, ControllerConfig
 from dynamic_drive.control.laws import (
     LAWS,
     LINE_MAX_HEADING,
@@ -20,7 +19,7 @@ from dynamic_drive.control.laws import (
 from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipEstimate
 from dynamic_drive.control.states import DEVIATION, RECOVERING, STRAIGHT, TRACKING
 
-CFG = ControlConfig(speed=0.5)
+CFG = ControllerConfig.from_values(speed=0.5)
 
 
 def tick(now=1.0, dt=0.02, speed=0.5, roll=0.0, yaw=0.0, yaw_initial=0.0, lateral=0.0, carried=1.0,
@@ -53,14 +52,14 @@ def test_where_the_ground_velocity_is_not_known_the_correction_acts_in_full(esti
 
 
 def test_a_robot_its_wheels_do_not_carry_holds_its_heading_and_its_integral_whatever_its_offset():
-    cfg = ControlConfig(speed=0.5, k_roll=0.3)
+    cfg = ControllerConfig.from_values(speed=0.5, k_roll=0.3)
     law = LineLaw()
     law.command(tick(lateral=0.4), cfg)
     learnt = law.integral
     stalled = [law.command(tick(lateral=offset, yaw=0.05, roll=0.1, carried=0.0), cfg) for offset in (0.4, 2.0)]
     assert law.integral == learnt
     # the heading kept is the roll feed-forward's alone; the yaw error is still turned back
-    expected = cfg.k_heading * (cfg.k_roll * math.sin(0.1) - 0.05)
+    expected = cfg.line.k_heading * (cfg.line.k_roll * math.sin(0.1) - 0.05)
     assert stalled == [(0.5, pytest.approx(expected)), (0.5, pytest.approx(expected))]
     half = LineLaw().command(tick(lateral=0.4, carried=0.5), cfg)[1]
     full = LineLaw().command(tick(lateral=0.4), cfg)[1]
@@ -94,7 +93,7 @@ def test_line_integral_is_of_the_offset_and_reset_clears_it():
 
 
 def test_line_heading_is_clamped_far_off_the_line():
-    cfg = ControlConfig(speed=0.5, k_heading=1.0, ki_cross=0.0, k_roll=0.0)
+    cfg = ControllerConfig.from_values(speed=0.5, k_heading=1.0, ki_cross=0.0, k_roll=0.0)
     linear, angular = LineLaw().command(tick(lateral=1e6), cfg)
     assert (linear, angular) == (0.5, pytest.approx(-LINE_MAX_HEADING))
 
@@ -102,10 +101,10 @@ def test_line_heading_is_clamped_far_off_the_line():
 def test_thesis_law_turns_back_at_gain_times_speed_and_recovers_beyond_tolerance():
     law = ThesisLaw()
     _, angular = law.command(tick(yaw=0.3), CFG)
-    assert law.phase == DEVIATION and angular == pytest.approx(-CFG.gain * 0.5)
+    assert law.phase == DEVIATION and angular == pytest.approx(-CFG.thesis.gain * 0.5)
     law.command(tick(yaw=0.0), CFG)
     assert law.phase == STRAIGHT
-    law.command(tick(lateral=2.0 * CFG.tolerance), CFG)
+    law.command(tick(lateral=2.0 * CFG.thesis.tolerance), CFG)
     assert law.phase == RECOVERING
     law.reset()
     assert law.phase == STRAIGHT
@@ -127,11 +126,11 @@ def test_listing_halt_forgets_its_loops_but_not_its_phase():
 def test_line_modes_roll_feed_forward_is_one_heading_uphill_at_any_speed(drive_speed):
     # A slip angle, not a sideways speed to cancel: the same heading when the terrain policy slows the robot
     # (test/simulation/test_contacts.py measures the premise).
-    cfg = ControlConfig(speed=0.5, k_heading=1.0, max_angular=10.0)
+    cfg = ControllerConfig.from_values(speed=0.5, k_heading=1.0, max_angular=10.0)
     roll = 0.3
     for speed in (drive_speed, drive_speed / 4):
         angular = LineLaw().command(tick(dt=0.0, speed=speed, roll=roll), cfg)[1]
-        assert angular == pytest.approx(math.copysign(cfg.k_roll * math.sin(roll), drive_speed)), speed
+        assert angular == pytest.approx(math.copysign(cfg.line.k_roll * math.sin(roll), drive_speed)), speed
 
 
 @pytest.mark.parametrize("speed", [0.5, -0.5, 0.1])
@@ -140,14 +139,14 @@ def test_line_modes_slip_feed_forward_heads_the_ground_velocity_along_the_line(s
     # The yaw error the law turns to (k_heading 1, on the line, no integral): there the base's ground velocity,
     # its commanded speed along the base and |speed| tan(slip angle) to its left, has no component across the
     # line, in either direction of travel; the roll feed-forward is replaced, not added to.
-    cfg = ControlConfig(speed=0.5, k_heading=1.0, max_angular=10.0, k_slip=1.0)
+    cfg = ControllerConfig.from_values(speed=0.5, k_heading=1.0, max_angular=10.0, k_slip=1.0)
     target = LineLaw().command(tick(dt=0.0, speed=speed, roll=0.3, slip_angle=slip_angle), cfg)[1]
     sideways = abs(speed) * math.tan(slip_angle)
     assert speed * math.sin(target) + sideways * math.cos(target) == pytest.approx(0.0, abs=1e-12)
     assert LineLaw().command(tick(dt=0.0, speed=speed, roll=0.3, slip_angle=slip_angle, carried=0.5),
                              cfg)[1] == pytest.approx(target / 2.0)
     assert LineLaw().command(tick(dt=0.0, speed=speed, slip_angle=slip_angle),
-                             dataclasses.replace(cfg, k_slip=0.0))[1] == 0.0
+                             params.replace(cfg, k_slip=0.0))[1] == 0.0
 
 
 def test_clamp_limits_both_ways_and_takes_a_nan_to_the_limit():

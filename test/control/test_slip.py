@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.control.slip import SlipConfig, SlipEstimator
@@ -63,14 +63,15 @@ def test_stale_or_too_few_fixes_are_not_an_estimate():
 
 
 def test_without_gnss_the_core_says_slip_is_not_observable():
-    ctrl = StraightLineController(ControlConfig(autostart=True, pose_source="odom"))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, pose_source="odom")))
     estimate = ctrl.slip_estimate(1.0)
     assert (estimate.valid, estimate.source) == (False, "odometry")
 
 
 def test_the_core_estimates_slip_from_the_fixes_it_accepts():
-    ctrl = StraightLineController(ControlConfig(autostart=True, pose_source="gnss", sensor_timeout=0.3),
-                                  GnssPoseConfig(gnss_max_sigma=0.5, gnss_max_speed=3.0))
+    ctrl = StraightLineController(ControllerConfig(
+        control=ControlConfig(autostart=True, pose_source="gnss", sensor_timeout=0.3),
+        gnss=GnssPoseConfig(gnss_max_sigma=0.5, gnss_max_speed=3.0)))
     heading, mast = 0.5, (0.0, 0.0, 0.7)
     for k in range(21):
         t = 1.0 + k / RATE

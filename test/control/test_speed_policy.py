@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.speed_policy import MEASURES, SpeedPolicyConfig, TerrainSpeed
@@ -40,7 +40,7 @@ def test_a_start_not_below_its_full_is_refused_naming_it(measure):
     full = getattr(SpeedPolicyConfig(), measure + "_full")
     bad = SpeedPolicyConfig(speed_policy="terrain", **{measure + "_start": full})
     with pytest.raises(ParameterError, match="~{}_start".format(measure)):
-        StraightLineController(ControlConfig(speed=1.0), speed_policy=bad)
+        StraightLineController(ControllerConfig(control=ControlConfig(speed=1.0), speed_policy=bad))
 
 
 def test_the_tilt_defaults_reach_min_speed_inside_the_tip_over_guard_but_a_climb_never_slows():
@@ -112,15 +112,16 @@ def test_the_speed_changes_no_faster_than_speed_accel():
 
 def test_a_min_speed_above_the_drives_is_refused_naming_it():
     with pytest.raises(ParameterError, match="~min_speed"):
-        StraightLineController(ControlConfig(speed=0.1), speed_policy=TERRAIN)
-    ctrl = StraightLineController(ControlConfig(speed=0.5, mode="pid"), speed_policy=TERRAIN)
+        StraightLineController(ControllerConfig(control=ControlConfig(speed=0.1), speed_policy=TERRAIN))
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(speed=0.5, mode="pid"), speed_policy=TERRAIN))
     ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
     assert "~min_speed" in ctrl.start(DriveRequest(distance=1.0, speed=0.1), 0.0)
 
 
 @pytest.mark.parametrize("mode", ["thesis", "pid", "line", "listing"])
 def test_every_mode_drives_slower_up_a_slope_with_the_terrain_policy(mode):
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=1.0), speed_policy=TERRAIN)
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode=mode, speed=1.0),
+                                                   speed_policy=TERRAIN))
     ctrl.set_yaw_initial(0.0)
     t = 0.0
     for _ in range(5):

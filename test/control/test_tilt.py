@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.tilt import TiltConfig, TiltGuard
@@ -31,7 +31,8 @@ def test_a_hysteresis_as_large_as_a_limit_is_refused_by_name():
 
 
 def test_a_goal_stops_the_tick_after_the_tilt_crosses_and_needs_a_new_goal_once_back_inside():
-    ctrl = StraightLineController(ControlConfig(mode="pid", speed=0.5, stop_hold=0.1), tilt=LIMITS)
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(mode="pid", speed=0.5, stop_hold=0.1),
+                                                   tilt=LIMITS))
     ctrl.on_euler(0.0, 0.0, 0.0, 0.0)
     ctrl.on_odom(0.0, 0.0, 0.0)
     assert ctrl.start(DriveRequest(distance=100.0), 0.0) == ""
@@ -59,7 +60,8 @@ def test_a_goal_stops_the_tick_after_the_tilt_crosses_and_needs_a_new_goal_once_
 
 
 def test_autostart_holds_while_tilted_and_resumes_inside_the_hysteresis_like_e_stop():
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode="thesis", speed=0.5), tilt=LIMITS)
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode="thesis", speed=0.5),
+                                                   tilt=LIMITS))
     ctrl.set_yaw_initial(0.0)
     ctrl.on_euler(0.0, 0.6, 0.0, 0.0)             # tilted from the start: autostart does not drive
     assert ctrl.step(0.0).stop_reason == "tilt"
@@ -71,7 +73,8 @@ def test_autostart_holds_while_tilted_and_resumes_inside_the_hysteresis_like_e_s
 
 @pytest.mark.parametrize("mode", ["thesis", "pid", "line", "listing"])
 def test_every_mode_stops_when_tilted(mode):
-    ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=0.5), tilt=LIMITS)
+    ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode=mode, speed=0.5),
+                                                   tilt=LIMITS))
     ctrl.set_yaw_initial(0.0)
     ctrl.on_euler(-0.55, 0.0, 0.0, 0.0)
     ctrl.on_odom(0.0, 0.0, 0.0)

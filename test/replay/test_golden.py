@@ -18,7 +18,7 @@ from dynamic_drive.replay.offline import ReplayConfig
 from dynamic_drive.replay.robot_inputs import open_inputs
 
 BAGS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bags")
-CONTROLLED = [name for name, run in GOLDEN.items() if run.control() is not None]
+CONTROLLED = [name for name, run in GOLDEN.items() if run.controller() is not None]
 
 
 def bag(name):
@@ -37,8 +37,8 @@ def replay(name, config):
 
 
 def config_of(name, **changes):
-    control = GOLDEN[name].control()
-    return ReplayConfig(control=params.replace(control, **changes) if changes else control)
+    controller = GOLDEN[name].controller()
+    return ReplayConfig(controller=params.replace(controller, **changes) if changes else controller)
 
 
 def test_every_mode_has_a_golden_bag_and_every_branch_its_parameters():
@@ -72,14 +72,14 @@ def test_the_branches_happen_where_the_bags_say():
 @pytest.mark.parametrize("name, parameter", [(name, p) for name in CONTROLLED for p in BRANCHES[name][1]])
 @pytest.mark.parametrize("factor", [1.05, 0.95])
 def test_a_five_percent_change_of_a_branchs_parameter_fails_the_replay(name, parameter, factor):
-    value = getattr(GOLDEN[name].control(), parameter) * factor
+    value = GOLDEN[name].controller().value(parameter) * factor
     recorded, replayed, _ = replay(name, config_of(name, **{parameter: value}))
     differences = compare_outputs(recorded, replayed)
     assert differences.beyond(Tolerances()), "{} x{} went unnoticed".format(parameter, factor)
 
 
 def test_a_changed_deadband_is_reported():
-    recorded, replayed, _ = replay("flat_thesis", ReplayConfig(GOLDEN["flat_thesis"].control(),
+    recorded, replayed, _ = replay("flat_thesis", ReplayConfig(GOLDEN["flat_thesis"].controller(),
                                                                OrientationConfig(deadband=1e-3)))
     assert compare_outputs(recorded, replayed).max_error["euler"] > 1e-6
 

@@ -59,6 +59,7 @@ def test_a_run_ends_end_settle_after_it_is_end_distance_along_its_start_line():
     assert run.update(6.0, (3.0, 11.0)) == "10.0 m along the start line at t = 6.0 s"   # sideways does not count
     assert not run.over(7.9) and run.over(8.0)
     assert run.update(7.0, (1.0, 30.0)) is None and run.end_at == 8.0   # set once
+    assert run.ending == "end_distance"
 
 
 def test_a_run_ends_end_settle_after_the_drives_stamp_of_its_first_stop_for_a_listed_reason():
@@ -70,7 +71,7 @@ def test_a_run_ends_end_settle_after_the_drives_stamp_of_its_first_stop_for_a_li
     run.drive_state(11.0, "STOPPED", "distance_reached")   # only the first counts
     # Heard late (at 10.5 s): the end is still 2 s after the stop's stamp, whenever its message arrived.
     assert run.update(10.5) == "the drive ended (distance_reached) at t = 10.00 s; stopping at t = 12.00 s"
-    assert not run.over(11.99) and run.over(12.0)
+    assert not run.over(11.99) and run.over(12.0) and run.ending == "drive_ended"
     late = RunEnd(PacingConfig(end_on_stop="distance_reached", end_settle=2.0), (0.0, 0.0, 0.0), STATES)
     late.drive_state(10.0, "STOPPED", "distance_reached")
     late.update(15.0)                                      # heard after its settle: ends now, never in the past
@@ -82,6 +83,7 @@ def test_duration_ends_a_run_first_and_cuts_a_settle_short():
     assert run.update(19.0, (1.0, 0.0)) == "1.0 m along the start line at t = 19.0 s"
     assert not run.over(19.99)
     assert run.update(20.0, (1.0, 0.0)) == "duration 20.0 s reached" and run.over(20.0)
+    assert run.ending == "duration"   # the end that came first in sim time, not the one settled first
 
 
 def test_a_run_end_refuses_an_unknown_stop_reason_by_name():

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any, List, Optional
 
 from dynamic_drive import params
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControllerConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.teleop import DRIVERS, TELEOP
 
@@ -63,9 +63,9 @@ def simulate(
     dist = disturbance or KinematicDisturbance()
     rng = random.Random(seed)
     teleop = driver == TELEOP
-    control = None if teleop else params.load(ControlConfig, dict(overrides, speed=speed, mode=driver, rate=rate,
-                                                                  autostart=True))
-    pipeline = DrivePipeline(control=control)
+    controller = None if teleop else params.load(ControllerConfig, dict(overrides, speed=speed, mode=driver,
+                                                                        rate=rate, autostart=True))
+    pipeline = DrivePipeline(controller=controller)
     x = y = yaw = 0.0
     v = w = 0.0
     cmd_v, cmd_w = (speed, 0.0)

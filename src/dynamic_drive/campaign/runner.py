@@ -1,5 +1,6 @@
-"""Runs a campaign's runs: each as ``sim.launch`` under its own roslaunch, master, ROS_HOME and bag, then reads
-the bag's ground truth back into a :class:`~dynamic_drive.campaign.results.RunSummary`.
+"""Runs a campaign's runs: each as ``sim.launch`` under its own roslaunch, master, ROS_HOME and bag, supervised
+(started, its log kept, stopped when the simulator has ended it or its time is up, cleaned up), then judged by
+:func:`~dynamic_drive.campaign.judging.judge` into a :class:`~dynamic_drive.campaign.results.RunSummary`.
 """
 import contextlib
 import io
@@ -10,88 +11,16 @@ import subprocess
 import tempfile
 import threading
 import time
-from typing import Dict, Iterator, List, Optional, TextIO, Tuple
+from typing import Dict, List, Optional, TextIO
 
 from dynamic_drive.campaign.graph import free_port, local_graph_env, node_pids, running
 from dynamic_drive.campaign.grid import CAMPAIGN_RATES, POSE_SOURCES, RunSpec
-from dynamic_drive.campaign.results import (
-    RunSummary,
-    drive_span,
-    during,
-    largest_window_mean,
-    slip_error,
-    summarise,
-    time_to_distance,
-)
-from dynamic_drive.campaign.validation import thesis_reading
+from dynamic_drive.campaign.judging import judge
+from dynamic_drive.campaign.results import RunSummary
 from dynamic_drive.control.states import DISTANCE_REACHED
 from dynamic_drive.control.tilt import TiltConfig
-from dynamic_drive.geometry import Line, yaw_from_quaternion
-from dynamic_drive.replay.ros1_bag import Bag1Reader
 from dynamic_drive.simulation.robots import ROBOTS, tilt_limits
-from dynamic_drive.simulation.trajectory_file import read_trajectory
 from dynamic_drive.teleop import TELEOP
-
-SHORT_OF_DISTANCE = 0.5   # m: a run that ends this much short of its distance hit its cap: failed
-SHORT_RUN = "stopped "    # how such a run's error begins
-# A drive control2 ended at its odometry's distance is a drive of that distance when the robot is truly at least
-# this share short of it (odometry's own error on these slopes is a few per cent); further short, its wheels spun.
-ODOMETRY_SHORTFALL = 0.1
-
-
-def _bag_messages(path: str, wanted: Tuple[str, ...]) -> Iterator[Tuple[str, bytes]]:
-    """(topic, serialised message) of a bag's messages on the ``wanted`` topics, in the bag's order."""
-    with Bag1Reader(path) as reader:
-        topics = {c.id: c.topic for c in reader.connections if c.topic in wanted}
-        for connection, _, raw in reader.messages(list(topics)):
-            yield topics[connection], raw
-
-
-def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
-    """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag (rosbag record's)."""
-    from geometry_msgs.msg import PoseStamped
-    from nav_msgs.msg import Odometry
-
-    samples = []
-    start = None
-    for topic, raw in _bag_messages(path, ("/odometry/ground_truth", "/pybullet_sim/start_pose")):
-        if topic == "/pybullet_sim/start_pose":
-            pose = PoseStamped().deserialize(raw).pose
-            q = pose.orientation
-            start = (pose.position.x, pose.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
-        else:
-            odometry = Odometry().deserialize(raw)
-            p, q = odometry.pose.pose.position, odometry.pose.pose.orientation
-            samples.append((odometry.header.stamp.to_sec(), p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w)))
-    return samples, start
-
-
-def read_slip(path: str) -> Tuple[List[Tuple[float, float, bool]], List[Tuple[float, float]]]:
-    """control2's side-slip estimates (t, lateral m/s, valid) and the ground truth's sideways speed (t, m/s: its
-    twist is in base_link) of a run's bag."""
-    from nav_msgs.msg import Odometry
-
-    from dynamic_drive.msg import SlipEstimate
-
-    estimates, truth = [], []
-    for topic, raw in _bag_messages(path, ("/control2/slip", "/odometry/ground_truth")):
-        if topic == "/control2/slip":
-            slip = SlipEstimate().deserialize(raw)
-            estimates.append((slip.header.stamp.to_sec(), slip.lateral_velocity, slip.valid))
-        else:
-            odometry = Odometry().deserialize(raw)
-            truth.append((odometry.header.stamp.to_sec(), odometry.twist.twist.linear.y))
-    return estimates, truth
-
-
-def read_stop_reason(path: str) -> str:
-    """The stop reason of control2's last state in a run's bag ("" if it has none)."""
-    from dynamic_drive.msg import ControllerState
-
-    reason = ""
-    for _, raw in _bag_messages(path, ("/control2/state",)):
-        reason = ControllerState().deserialize(raw).stop_reason
-    return reason
 
 
 def own_guard_limits(robot: str) -> Dict[str, float]:
@@ -187,8 +116,7 @@ class Runner:
             shutil.rmtree(ros_home, ignore_errors=True)
             return summary
         sim_ended = threading.Event()
-        sim_errors: List[str] = []
-        reader = threading.Thread(target=self._copy_log, args=(proc, log, sim_ended, sim_errors), daemon=True)
+        reader = threading.Thread(target=self._copy_log, args=(proc, log, sim_ended), daemon=True)
         reader.start()
         with self.lock:
             self.processes[spec.name] = proc
@@ -207,44 +135,11 @@ class Runner:
             summary.wall_s = time.monotonic() - started
             if self.interrupted and not summary.error:
                 summary.error = "interrupted"
-            if sim_errors and not summary.error:
-                summary.error = sim_errors[0]
             self._finish_bag(bag)
             if not os.path.exists(bag):
                 summary.error = summary.error or "no bag written (see {})".format(log_path)
                 return summary
-            samples, start = (read_trajectory(trajectory) if os.path.exists(trajectory)
-                              else read_ground_truth(bag))
-            if start is None:
-                summary.error = summary.error or "bag has no start pose"
-                return summary
-            summarise(summary, samples, start)
-            summary.finish_s = time_to_distance(samples, start, spec.distance)
-            if spec.pose_source:
-                # Over the drive, from the first move to the finish: past it, the simulator's end_settle lets the
-                # robot roll on where no drive is (at location 4, tipping into the dip past the line's end).
-                span = drive_span(samples, start, spec.distance)
-                estimated, true = read_slip(bag)
-                estimates, truth = during(estimated, span), during(true, span)
-                summary.slip_valid_share, summary.slip_rms_error, summary.slip_max = slip_error(estimates, truth)
-                summary.true_slip_max = largest_window_mean(truth)
-            # Short of its distance is a failed run (the sim-time cap ended it), unless control2 ended its drive
-            # there itself: off the thesis's grid it stops at the distance its own odometry measured, which on
-            # slipping wheels is a little short of the true one, as on a robot.
-            if not summary.error and summary.distance_m < spec.distance - SHORT_OF_DISTANCE:
-                if spec.start is None and spec.driver != TELEOP and read_stop_reason(bag) == DISTANCE_REACHED:
-                    if summary.distance_m < (1.0 - ODOMETRY_SHORTFALL) * spec.distance:
-                        summary.error = ("control2 ended its drive at its odometry's {:.2f} m, {:.2f} m along: its "
-                                         "wheels spun".format(spec.distance, summary.distance_m))
-                else:
-                    summary.error = SHORT_RUN + "{:.2f} m along of its {:.2f} m (the run's sim-time cap)".format(
-                        summary.distance_m, spec.distance)
-            if spec.start is not None:   # a cell of the thesis's own grid: read it where the thesis's final is
-                reading = thesis_reading(spec.location, spec.speed, spec.driver, [(x, y) for _, x, y, _ in samples])
-                if reading is None:
-                    summary.error = summary.error or "never as far along as the thesis's final"
-                else:
-                    summary.thesis_reading = list(reading)
+            judge(spec, summary, bag, trajectory)
             return summary
         except Exception as error:   # one failed run must not stop the campaign
             summary.error = summary.error or "{}: {}".format(type(error).__name__, error)
@@ -276,15 +171,13 @@ class Runner:
             cleanup.join()
 
     @staticmethod
-    def _copy_log(proc: subprocess.Popen, log: TextIO, sim_ended: threading.Event, sim_errors: List[str]) -> None:
-        """roslaunch's output into the run's log; flags the simulator's exit (it is the run's required node)
-        and collects the errors that spoil the run (the robot left the map) into ``sim_errors``."""
+    def _copy_log(proc: subprocess.Popen, log: TextIO, sim_ended: threading.Event) -> None:
+        """roslaunch's output into the run's log; flags the simulator's exit (it is the run's required node), so
+        that the other nodes are stopped at once (how the run ended is the trajectory file's to say)."""
         try:
             assert proc.stdout is not None   # started with stdout=PIPE
             for line in io.TextIOWrapper(proc.stdout, errors="replace"):
                 log.write(line)
-                if "pybullet_sim: the robot left the" in line:
-                    sim_errors.append(line.split("pybullet_sim: ", 1)[1].strip())
                 if "pybullet_sim: simulated" in line or "REQUIRED process [pybullet_sim" in line:
                     sim_ended.set()   # its closing log line, or roslaunch's word that it died
         except ValueError:   # the log was closed: a node outlived roslaunch and still holds the pipe
@@ -352,8 +245,6 @@ class Runner:
             running = list(self.processes.values())
         for proc in running:
             self._stop(proc)
-
-
 
 
 def run_on_worker(spec: RunSpec, out_dir: str, rtf: float, keep_logs: bool, rates: Dict[str, float],

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Optional, Tuple
 
 from dynamic_drive import params
-from dynamic_drive.control.config import ControlConfig, reconfigured
+from dynamic_drive.control.config import ControlConfig, ControllerConfig, reconfigured
 from dynamic_drive.control.drive import (
     AB,
     DriveEnd,
@@ -25,14 +25,14 @@ from dynamic_drive.control.drive import (
     check_request,
     requested_speed,
 )
-from dynamic_drive.control.gnss_pose import FixInput, GnssPose, GnssPoseConfig
+from dynamic_drive.control.gnss_pose import FixInput, GnssPose
 from dynamic_drive.control.inputs import EULER_ANGLES, LatestInputs, TickClock
 from dynamic_drive.control.laws import LAWS, LawInputs, carried_share, sign
 from dynamic_drive.control.line_progress import LineProgress
 from dynamic_drive.control.position import PositionSource
 from dynamic_drive.control.shaping import CommandShaper
-from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate
-from dynamic_drive.control.speed_policy import SpeedPolicyConfig, TerrainSpeed
+from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipEstimate
+from dynamic_drive.control.speed_policy import TerrainSpeed
 from dynamic_drive.control.states import (
     DISTANCE_REACHED,
     DRIVING,
@@ -47,7 +47,7 @@ from dynamic_drive.control.states import (
     STOPPED,
     TILT,
 )
-from dynamic_drive.control.tilt import TiltConfig, TiltGuard
+from dynamic_drive.control.tilt import TiltGuard
 from dynamic_drive.geometry import angle_diff, is_finite
 
 
@@ -70,26 +70,29 @@ class ControlOutput:
 class StraightLineController:
     """Non-blocking straight-line controller: feed it data, call :meth:`step` once per timer tick."""
 
-    def __init__(self, config: Optional[ControlConfig] = None, gnss: Optional[GnssPoseConfig] = None,
-                 tilt: Optional[TiltConfig] = None, slip: Optional[SlipConfig] = None,
-                 speed_policy: Optional[SpeedPolicyConfig] = None) -> None:
-        self.config = config if config is not None else ControlConfig()
-        self.tilt = TiltGuard(tilt if tilt is not None else TiltConfig())
+    def __init__(self, config: Optional[ControllerConfig] = None) -> None:
+        """``config``: every group of the core's parameters (ParameterError when its speed and its speed policy
+        contradict each other)."""
+        self.config = config if config is not None else ControllerConfig()
+        self.tilt = TiltGuard(self.config.tilt)
         self.e_stop = False
         self.clock = TickClock()
         self.inputs = LatestInputs()
-        self.drive = DriveLifecycle(self.config.autostart)
-        self.law = LAWS[self.config.mode]()
-        self.pose = PositionSource(self.inputs, self.config.pose_source,
-                                   gnss if gnss is not None else GnssPoseConfig(),
-                                   slip if slip is not None else SlipConfig())
-        self.terrain_speed = TerrainSpeed(speed_policy if speed_policy is not None else SpeedPolicyConfig())
-        refusal = self.terrain_speed.check(self.config.speed)
+        self.drive = DriveLifecycle(self.control.autostart)
+        self.law = LAWS[self.control.mode]()
+        self.pose = PositionSource(self.inputs, self.control.pose_source, self.config.gnss, self.config.slip)
+        self.terrain_speed = TerrainSpeed(self.config.speed_policy)
+        refusal = self.terrain_speed.check(self.control.speed)
         if refusal:
             raise params.ParameterError(refusal)
         self.progress = LineProgress(self.pose)
         self.shaper = CommandShaper()
         self._restart()
+
+    @property
+    def control(self) -> ControlConfig:
+        """The drive's parameters (the config's control group)."""
+        return self.config.control
 
     @property
     def state(self) -> str:
@@ -113,7 +116,7 @@ class StraightLineController:
         if not is_finite(yaw_initial):
             self.inputs.rejected += 1
             return
-        if not self.config.autostart:
+        if not self.control.autostart:
             return
         if self.progress.heading is None or yaw_initial != self.progress.heading:
             self.progress.heading = yaw_initial
@@ -145,33 +148,33 @@ class StraightLineController:
 
     def slip_estimate(self, now: float) -> SlipEstimate:
         """The side slip at ``now`` (control.slip): from the GNSS fixes, or not observable without them."""
-        return self.pose.slip_estimate(now, self.config.sensor_timeout)
+        return self.pose.slip_estimate(now, self.control.sensor_timeout)
 
     def _position_fresh(self, now: float) -> bool:
-        return self.pose.fresh(now, self.config.sensor_timeout)
+        return self.pose.fresh(now, self.control.sensor_timeout)
 
     def stale_inputs(self, now: float) -> Tuple[str, ...]:
         """The inputs a drive needs (orientation, and in line mode the position: odometry or fixes) that are not
         fresh at ``now`` (missing, older than ~sensor_timeout; fixes: also covered by ~gnss_fallback's odometry)."""
-        needed = (EULER_ANGLES, self.pose.input_name) if self.config.mode == "line" else (EULER_ANGLES,)
+        needed = (EULER_ANGLES, self.pose.input_name) if self.control.mode == "line" else (EULER_ANGLES,)
         return tuple(name for name in needed
                      if not (self._position_fresh(now) if name == self.pose.input_name else self._fresh(name, now)))
 
     def _fresh(self, name: str, now: float) -> bool:
-        return self.inputs.fresh(name, now, self.config.sensor_timeout)
+        return self.inputs.fresh(name, now, self.control.sensor_timeout)
 
     # -- drives (without autostart) ----------------------------------------------------------------------
     def start(self, request: DriveRequest, now: float, unlimited: bool = False) -> str:
         """Begin driving ``request`` (a running drive is replaced); returns why not ("" when started).
         ``unlimited`` allows an infinite distance (check_request)."""
         inputs = self.inputs
-        reason = check_request(request, self.config, unlimited)
-        if not reason and self.config.autostart:
+        reason = check_request(request, self.control, unlimited)
+        if not reason and self.control.autostart:
             reason = "~autostart is on (it drives along yaw_initial); goals and ~enable need it off"
         if not reason and self.e_stop:
             reason = "e_stop is on"
         if not reason:
-            reason = self.terrain_speed.check(requested_speed(request, self.config))
+            reason = self.terrain_speed.check(requested_speed(request, self.control))
         if not reason and self.tilt.tilted:
             reason = "tilted beyond ~max_roll or ~max_pitch: " + self.tilt.describe()
         if not reason and (inputs.euler is None or not self._fresh(EULER_ANGLES, now)):
@@ -194,7 +197,7 @@ class StraightLineController:
 
     def stop(self, reason: str, now: float) -> None:
         """End the running drive (cancel, disable): zero Twists for ``stop_hold``, then silence."""
-        if self.drive.state == DRIVING and not self.config.autostart:
+        if self.drive.state == DRIVING and not self.control.autostart:
             _, distance, lateral = self._progress(now)
             self._end(reason, distance, lateral, now)
 
@@ -205,27 +208,27 @@ class StraightLineController:
         origin, direction = self.progress.origin, self.progress.line_direction()
         if self.drive.state != DRIVING or self.finished or origin is None or direction is None:
             return None
-        target = self.drive.target_distance(self.config)
-        return origin, direction, (target if math.isfinite(target) else 0.0) * sign(self.drive.speed(self.config))
+        target = self.drive.target_distance(self.control)
+        return origin, direction, (target if math.isfinite(target) else 0.0) * sign(self.drive.speed(self.control))
 
     def take_end(self) -> Optional[DriveEnd]:
         """The end of the last drive, once (the node reports it as the goal's result)."""
         return self.drive.take_end()
 
     def _end(self, reason: str, distance: float, lateral: float, now: float) -> None:
-        self.drive.end(reason, distance, lateral, now, self.config.stop_hold)
+        self.drive.end(reason, distance, lateral, now, self.control.stop_hold)
         self.shaper.halt()
 
     def _progress(self, now: float) -> Tuple[Optional[Tuple[float, float]], float, float]:
         """(the odom line frame, or None without a fresh position; distance along, m; lateral offset, m) of the
         drive now (the measured lateral offset only in line mode: :meth:`.LineProgress.progress`)."""
-        return self.progress.progress(self._position_fresh(now), self.config.mode == "line")
+        return self.progress.progress(self._position_fresh(now), self.control.mode == "line")
 
     def set_e_stop(self, stop: bool) -> None:
         """Latched: True stops the robot until False is received."""
         self.e_stop = bool(stop)
 
-    def reconfigure(self, changes: Mapping[str, Any]) -> ControlConfig:
+    def reconfigure(self, changes: Mapping[str, Any]) -> ControllerConfig:
         """Apply live changes (only LIVE_PARAMS). Raises ParameterError and keeps the old config on a bad value."""
         self.config = reconfigured(self.config, changes)
         return self.config
@@ -244,20 +247,20 @@ class StraightLineController:
                  now: float) -> ControlOutput:
         self.shaper.halt()
         self.law.halt()
-        return ControlOutput(0.0, 0.0, self.config.mode, STOPPED, reason, yaw_error, lateral, distance,
+        return ControlOutput(0.0, 0.0, self.control.mode, STOPPED, reason, yaw_error, lateral, distance,
                              slip=self.slip_estimate(now))
 
     # -- one tick ------------------------------------------------------------------------------------------
     def step(self, now: float) -> ControlOutput:
         """Compute the command for the tick at ``now`` (s). Never NaN; |angular| <= max_angular. Without
         ``autostart``: nothing to publish while idle, zero Twists for ``stop_hold`` after a drive's stop."""
-        if self.config.autostart:
+        if self.control.autostart:
             return self._drive(now)
         self.drive.tick(now)
         state = self.drive.state
         if state != DRIVING:
             end = self.drive.last_end
-            return ControlOutput(0.0, 0.0, self.config.mode, STOPPED if state == HOLDING else IDLE,
+            return ControlOutput(0.0, 0.0, self.control.mode, STOPPED if state == HOLDING else IDLE,
                                  end.stop_reason if end is not None else "", 0.0, 0.0, 0.0, publish=state == HOLDING,
                                  slip=self.slip_estimate(now))
         out = self._drive(now)
@@ -267,7 +270,7 @@ class StraightLineController:
 
     def _drive(self, now: float) -> ControlOutput:
         """One tick of a drive: the command, or a zero Twist with the reason to stop."""
-        cfg, euler = self.config, self.inputs.euler
+        cfg, euler = self.control, self.inputs.euler
         dt, went_back = self.clock.tick(now)
         if went_back:
             self.inputs.forget_arrivals()
@@ -288,11 +291,11 @@ class StraightLineController:
             return self._stopped(reason, yaw_error, lateral, distance, now)
         assert euler is not None and heading is not None   # _stop_reason checked both
         slip = self.slip_estimate(now)
-        speed = self.terrain_speed.speed(self.drive.speed(self.config), euler[0], euler[1],
+        speed = self.terrain_speed.speed(self.drive.speed(self.control), euler[0], euler[1],
                                          slip.lateral_velocity if slip.valid else 0.0, dt)
         tick = LawInputs(now, dt, speed, euler[0], euler[2], heading, yaw_error, lateral, carried_share(slip, speed),
-                         self.pose.steering_slip_angle(slip, cfg.slip_max_sigma))
-        linear, angular = self.shaper.shape(*self.law.command(tick, cfg), dt, cfg)
+                         self.pose.steering_slip_angle(slip, self.config.line.slip_max_sigma))
+        linear, angular = self.shaper.shape(*self.law.command(tick, self.config), dt, cfg)
         return ControlOutput(linear, angular, cfg.mode, self.law.phase, "", yaw_error, lateral, distance,
                              slip=slip)
 
@@ -302,7 +305,7 @@ class StraightLineController:
             return E_STOP
         if self.tilt.tilted:
             return TILT
-        target = self.drive.target_distance(self.config)
+        target = self.drive.target_distance(self.control)
         if self.finished or (target > 0.0 and distance >= target):
             self.finished = True
             return DISTANCE_REACHED
@@ -310,8 +313,8 @@ class StraightLineController:
             return NO_YAW_INITIAL
         if not self._fresh(EULER_ANGLES, now):
             return EULER_ANGLES_STALE
-        if self.config.mode == "line" and frame is None:
+        if self.control.mode == "line" and frame is None:
             return ODOM_STALE if self.gnss is None else GNSS_STALE
-        if self.drive.speed(self.config) == 0.0:
+        if self.drive.speed(self.control) == 0.0:
             return SPEED_ZERO
         return ""

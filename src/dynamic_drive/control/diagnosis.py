@@ -31,7 +31,7 @@ def diagnose(core: StraightLineController, now: float, stop_reason: str, goal: s
              slip: SlipEstimate) -> Diagnosis:
     """control2's status at ``now`` (s): ``stop_reason`` the last stop's ("" none), ``goal`` the running goal's
     id ("" none), ``slip`` the last published side-slip estimate."""
-    cfg, state, gnss, tilt = core.config, core.state, core.gnss, core.tilt
+    cfg, state, gnss, tilt = core.control, core.state, core.gnss, core.tilt
     stale = core.stale_inputs(now)
     driving = state == DRIVING
     findings = [(OK, "driving" if driving else "holding after a stop" if state == HOLDING else "idle")]

@@ -30,7 +30,7 @@ limits and saturates the angular command of every law the same way).
 import math
 from typing import Callable, Dict, NamedTuple, Protocol, Tuple
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControllerConfig, ThesisGains
 from dynamic_drive.control.slip import MIN_SPEED, SlipEstimate
 from dynamic_drive.control.speed_policy import clamp01
 from dynamic_drive.control.states import DEVIATION, REALIGNING, RECOVERING, STRAIGHT, TRACKING
@@ -110,7 +110,7 @@ class ControlLaw(Protocol):
     def halt(self) -> None:
         """This tick is a zero Twist (stale input, e-stop, ...)."""
 
-    def command(self, tick: LawInputs, cfg: ControlConfig) -> Command:
+    def command(self, tick: LawInputs, config: ControllerConfig) -> Command:
         """The command (before output shaping) for this tick."""
 
 
@@ -127,16 +127,17 @@ class ThesisLaw:
     def halt(self) -> None:
         """A zero-Twist tick (stale input, e-stop): the state machine carries on where it was."""
 
-    def command(self, tick: LawInputs, cfg: ControlConfig) -> Command:
-        gain, offset = cfg.gain, tick.lateral
+    def command(self, tick: LawInputs, config: ControllerConfig) -> Command:
+        gains = config.thesis
+        gain, offset = gains.gain, tick.lateral
         turn_rate = gain * abs(tick.speed)
-        if abs(offset) > cfg.tolerance:
+        if abs(offset) > gains.tolerance:
             self.phase = RECOVERING
         elif self.phase == RECOVERING:
             self.phase = REALIGNING
         if self.phase == RECOVERING:
             # Head towards the line; reversing, the same lateral motion needs the opposite heading.
-            heading = min(cfg.max_recovery_heading, math.sqrt(2.0 * gain * abs(offset)))
+            heading = min(gains.max_recovery_heading, math.sqrt(2.0 * gain * abs(offset)))
             target = -sign(offset) * sign(tick.speed) * heading
         else:
             target = 0.0
@@ -164,8 +165,9 @@ class PidLaw:
     def halt(self) -> None:
         """A zero-Twist tick: the integral is kept (the disturbance it learnt is still there)."""
 
-    def command(self, tick: LawInputs, cfg: ControlConfig) -> Command:
-        kp, ki, kd, dt, yaw_error = cfg.kp, cfg.ki, cfg.kd, tick.dt, tick.yaw_error
+    def command(self, tick: LawInputs, config: ControllerConfig) -> Command:
+        gains, limits = config.pid, config.control
+        kp, ki, kd, dt, yaw_error = gains.kp, gains.ki, gains.kd, tick.dt, tick.yaw_error
         if dt > 0.0 and not math.isnan(self.previous_yaw_error):
             raw_rate = angle_diff(yaw_error, self.previous_yaw_error) / dt
             self.yaw_rate_filtered += dt / (dt + PID_RATE_FILTER) * (raw_rate - self.yaw_rate_filtered)
@@ -173,11 +175,11 @@ class PidLaw:
         proportional = -(kp * yaw_error + kd * self.yaw_rate_filtered)
         if dt > 0.0 and ki > 0.0:
             candidate = self.integral + yaw_error * dt
-            unsaturated = abs(proportional - ki * candidate) < cfg.max_angular
+            unsaturated = abs(proportional - ki * candidate) < limits.max_angular
             # Conditional integration: do not wind up while the output is saturated in the same direction.
             if unsaturated or abs(candidate) < abs(self.integral):
                 self.integral = candidate
-            self.integral = clamp(self.integral, cfg.integral_limit / ki)
+            self.integral = clamp(self.integral, limits.integral_limit / ki)
         return tick.speed, proportional - ki * self.integral
 
 
@@ -195,20 +197,21 @@ class LineLaw:
     def halt(self) -> None:
         """A zero-Twist tick: the integral is kept."""
 
-    def command(self, tick: LawInputs, cfg: ControlConfig) -> Command:
-        carried = tick.carried
-        if tick.dt > 0.0 and cfg.ki_cross > 0.0:
-            self.integral = clamp(self.integral + carried * tick.lateral * tick.dt, cfg.integral_limit / cfg.ki_cross)
+    def command(self, tick: LawInputs, config: ControllerConfig) -> Command:
+        carried, gains = tick.carried, config.line
+        if tick.dt > 0.0 and gains.ki_cross > 0.0:
+            self.integral = clamp(self.integral + carried * tick.lateral * tick.dt,
+                                  config.control.integral_limit / gains.ki_cross)
         if math.isnan(tick.slip_angle):
             # Positive roll lifts the left side: the robot slides to the right (-y), so point left (uphill).
-            feed_forward = cfg.k_roll * math.sin(tick.roll)
+            feed_forward = gains.k_roll * math.sin(tick.roll)
         else:
             # Heading -slip_angle off the line (either direction of travel), the ground velocity is along it.
-            feed_forward = -cfg.k_slip * carried * tick.slip_angle
-        heading = (carried * (-math.atan2(cfg.k_cross * tick.lateral, cfg.k_soft + abs(tick.speed))
-                              - cfg.ki_cross * self.integral) + feed_forward)
+            feed_forward = -gains.k_slip * carried * tick.slip_angle
+        heading = (carried * (-math.atan2(gains.k_cross * tick.lateral, gains.k_soft + abs(tick.speed))
+                              - gains.ki_cross * self.integral) + feed_forward)
         heading = clamp(heading, LINE_MAX_HEADING)
-        return tick.speed, cfg.k_heading * (sign(tick.speed) * heading - tick.yaw_error)
+        return tick.speed, gains.k_heading * (sign(tick.speed) * heading - tick.yaw_error)
 
 
 class ListingLaw:
@@ -240,7 +243,7 @@ class ListingLaw:
         self.recover = 0.0                         # dist_recover
         self.deviation_time = 0.0                  # time_deviation, s
 
-    def command(self, tick: LawInputs, cfg: ControlConfig) -> Command:
+    def command(self, tick: LawInputs, config: ControllerConfig) -> Command:
         yaw, yaw_initial, speed, now = tick.yaw, tick.yaw_initial, tick.speed, tick.now
         linear, angular = self.command_kept
         if not self.recovering:
@@ -252,10 +255,10 @@ class ListingLaw:
                 self.deviation_time = now
                 self.deviation = math.cos(yaw * (180.0 / math.pi)) * linear * now
                 self.phase = DEVIATION
-            self.recovering = self._unbalanced(cfg)
+            self.recovering = self._unbalanced(config.thesis)
         if self.recovering:
             self.phase = RECOVERING
-            turn = cfg.gain * linear if speed > 0.0 else -cfg.gain * linear
+            turn = config.thesis.gain * linear if speed > 0.0 else -config.thesis.gain * linear
             elapsed = now - self.deviation_time
             if yaw < yaw_initial:
                 self.recover = math.cos(-yaw * (180.0 / math.pi)) * linear * elapsed
@@ -269,13 +272,13 @@ class ListingLaw:
                 self.recovering = False
                 self.phase = STRAIGHT
             if self.recovering:
-                self.recovering = self._unbalanced(cfg)
+                self.recovering = self._unbalanced(config.thesis)
         self.command_kept = (linear, angular)
         return linear, angular
 
-    def _unbalanced(self, cfg: ControlConfig) -> bool:
+    def _unbalanced(self, gains: ThesisGains) -> bool:
         """The condition of Annex B's recovery loop: | |dist_deviation| - |dist_recover| | > tolerance (m)."""
-        return abs(abs(self.deviation) - abs(self.recover)) > cfg.tolerance
+        return abs(abs(self.deviation) - abs(self.recover)) > gains.tolerance
 
 
 LAWS: Dict[str, Callable[[], ControlLaw]] = {"thesis": ThesisLaw, "pid": PidLaw, "line": LineLaw, "listing": ListingLaw}

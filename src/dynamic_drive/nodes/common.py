@@ -1,21 +1,15 @@
 """rospy helpers shared by the nodes (not a node itself): validated private parameters, clean start-up failures,
-publishers, a last zero Twist that no tick follows, and the lockstep handshake's rospy half
-(:mod:`dynamic_drive.lockstep`)."""
-import math
+publishers, a last zero Twist that no tick follows, throttled warnings, /tf_static's mounts."""
 import sys
 import threading
-import time
 import warnings
 from dataclasses import dataclass
-from typing import Any, Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple, Type
+from typing import Any, Callable, List, NamedTuple, Optional, Tuple, Type
 
 import rospy
-from geometry_msgs.msg import TwistStamped
-from rosgraph_msgs.msg import Clock
 from tf2_msgs.msg import TFMessage
 
 from dynamic_drive import params
-from dynamic_drive.lockstep import COMMAND_TOPIC, TickCounter
 from dynamic_drive.params import Config, ParameterError, param
 
 WARN_PERIOD = 5.0   # s between repeated (throttled) warnings of one kind, in every node
@@ -119,73 +113,3 @@ def make_publisher(topic: str, msg_class: type, queue_size: Optional[int], synch
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message=".*explicit keyword argument 'queue_size'")
         return rospy.Publisher(topic, msg_class, queue_size=None, **kwargs)
-
-
-class LockstepInputs:
-    """A lockstep node's view of its stamped inputs: the newest header stamp of each (s), and a wait, at a
-    tick, until each one it has heard of carries that tick's instant (dynamic_drive.lockstep)."""
-
-    def __init__(self, timeout: float) -> None:
-        self.timeout = timeout
-        self.misses = 0
-        self._latest: Dict[str, float] = {}
-        self._changed = threading.Condition()
-
-    def heard(self, name: str, stamp: float) -> None:
-        with self._changed:
-            self._latest[name] = max(stamp, self._latest.get(name, stamp))
-            self._changed.notify_all()
-
-    def wait(self, now: float, names: Sequence[str], unheard_too: bool = False) -> bool:
-        """Wait (at most ``timeout`` wall s) until every one of ``names`` heard so far (``unheard_too``: every
-        one) is stamped >= ``now``; False (counted) when it timed out."""
-        deadline = time.monotonic() + self.timeout
-        with self._changed:
-            while True:
-                behind = [n for n in names if (unheard_too or n in self._latest)
-                          and self._latest.get(n, -math.inf) < now - TickCounter.SLACK]
-                remaining = deadline - time.monotonic()
-                if not behind:
-                    return True
-                if remaining <= 0.0 or rospy.is_shutdown():
-                    self.misses += 1
-                    rospy.logwarn_throttle(WARN_PERIOD, "%s: lockstep: no %s stamped %.3f s after %.1f s wall "
-                                           "(%d times)", rospy.get_name(), ", ".join(behind), now, self.timeout,
-                                           self.misses)
-                    return False
-                self._changed.wait(remaining)
-
-
-def lockstep_hello() -> rospy.Publisher:
-    """``cmd_vel_stamped``, with a zero command stamped t = 0 published latched: the lockstep simulator holds its
-    clock at 0 until it hears this, whenever it connects."""
-    publisher = rospy.Publisher(COMMAND_TOPIC, TwistStamped, queue_size=10, latch=True)
-    publish_stamped_command(publisher, 0.0, 0.0, rospy.Time(0))
-    return publisher
-
-
-class ClockTicks:
-    """A node's ticks in lockstep: ``callback`` at each period k / ``rate`` (k = 1, 2, ...) of sim time, called
-    from /clock the moment the clock reaches it. rospy.Timer counts its first period from the first non-zero
-    clock it sees, and a late period from when it woke (rospy.sleep), so its ticks would drift away from the
-    simulator's; these fall on the simulator's boundaries in every run (dynamic_drive.lockstep)."""
-
-    def __init__(self, rate: float, callback: Callable[[], None]) -> None:
-        self.ticks = TickCounter(rate)
-        self.callback = callback
-        self.subscriber = rospy.Subscriber("/clock", Clock, self._on_clock, queue_size=10, tcp_nodelay=True)
-
-    def _on_clock(self, msg: Clock) -> None:
-        if self.ticks.due(msg.clock.to_nsec()):
-            self.callback()
-
-    def shutdown(self) -> None:
-        self.subscriber.unregister()
-
-
-def publish_stamped_command(publisher: rospy.Publisher, linear: float, angular: float, stamp: rospy.Time) -> None:
-    """The command of a tick, stamped with the tick's time, for a lockstep simulator."""
-    command = TwistStamped()
-    command.header.stamp = stamp
-    command.twist.linear.x, command.twist.angular.z = linear, angular
-    publisher.publish(command)

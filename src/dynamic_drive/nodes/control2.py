@@ -11,11 +11,9 @@ line being driven, deleted when the drive ends) and ``~path`` (nav_msgs/Path: th
 10 per metre at most). Health on /diagnostics; live changes through dynamic_reconfigure. All the logic is
 in :mod:`dynamic_drive.control`.
 """
-import dataclasses
 import math
 import threading
-import time
-from typing import List, Optional
+from typing import Optional, Union
 
 import roslib.launcher
 import rospy
@@ -28,7 +26,7 @@ if hasattr(roslib.launcher, "_bootstrapped") and "dynamic_reconfigure" not in ro
 import actionlib
 import diagnostic_updater
 from dynamic_reconfigure.server import Server as ReconfigureServer  # after the lines above
-from geometry_msgs.msg import Point, PointStamped, PoseStamped, Twist
+from geometry_msgs.msg import Point, PoseStamped, Twist
 from nav_msgs.msg import Odometry, Path
 from sensor_msgs.msg import NavSatFix
 from std_msgs.msg import Bool, Float64
@@ -37,7 +35,7 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
 from dynamic_drive.cfg import Control2Config
-from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
+from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig, ControllerConfig, LineGains, PidGains, ThesisGains
 from dynamic_drive.control.controller import ControlOutput, StraightLineController
 from dynamic_drive.control.diagnosis import diagnose
 from dynamic_drive.control.drive import DriveRequest
@@ -49,7 +47,7 @@ from dynamic_drive.control.states import CANCELLED, DISABLED, IDLE, PREEMPTED
 from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.frames import MountConfig, StaticFrames
 from dynamic_drive.geometry import yaw_from_quaternion
-from dynamic_drive.lockstep import FIX_COUNT_TOPIC, FixSchedule, LockstepConfig
+from dynamic_drive.lockstep import LockstepConfig
 from dynamic_drive.markers import PathDecimator, line_points
 from dynamic_drive.msg import (
     ControllerState,
@@ -61,23 +59,21 @@ from dynamic_drive.msg import (
 from dynamic_drive.msg import SlipEstimate as SlipEstimateMsg
 from dynamic_drive.nodes.common import (
     WARN_PERIOD,
-    ClockTicks,
     LastWord,
-    LockstepInputs,
     PublishConfig,
     Throttle,
     fail_startup,
     load_config,
-    lockstep_hello,
     make_publisher,
-    publish_stamped_command,
     static_mounts,
 )
+from dynamic_drive.nodes.timing import ImmediateFixes, LockstepFixes, timing_for
 from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
 GNSS_CONFIGS = (GnssPoseConfig, MountConfig, SlipConfig)
-CONFIGS = (ControlConfig,) + GNSS_CONFIGS + (TiltConfig, SpeedPolicyConfig, PublishConfig, LockstepConfig)
+CONFIGS = ((ControlConfig, ThesisGains, PidGains, LineGains) + GNSS_CONFIGS
+           + (TiltConfig, SpeedPolicyConfig, PublishConfig, LockstepConfig))
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
 
@@ -146,41 +142,6 @@ class LineDrawing:
             self.path_published = now
 
 
-class LockstepFixes:
-    """Lockstep with GNSS: each tick takes the fixes the simulator had sent by it (the count it publishes on
-    FIX_COUNT_TOPIC, stamped with the tick), so that every run takes the same fixes at the same tick (a fix's own
-    topic races the tick's inputs). Shares the node's lock."""
-
-    def __init__(self, lock: threading.Lock, timeout: float) -> None:
-        self.schedule: FixSchedule[FixInput] = FixSchedule()
-        self.arrived = threading.Condition(lock)
-        self.timeout = timeout   # wall s
-        rospy.Subscriber(FIX_COUNT_TOPIC, PointStamped, self._on_fix_count, queue_size=100, tcp_nodelay=True)
-
-    def received(self, fix: FixInput) -> None:
-        """A fix has arrived (under the lock)."""
-        self.schedule.received(fix)
-        self.arrived.notify_all()
-
-    def _on_fix_count(self, msg: PointStamped) -> None:
-        with self.arrived:
-            self.schedule.sent(msg.header.stamp.to_nsec(), int(msg.point.x))
-            self.arrived.notify_all()
-
-    def due(self, now: float) -> List[FixInput]:
-        """(Under the lock) the fixes the simulator had sent by the tick at ``now`` (s), once all have arrived (at
-        most ``timeout`` wall s), their arrival set to the tick."""
-        tick_ns = rospy.Time.from_sec(now).to_nsec()
-        deadline = time.monotonic() + self.timeout
-        while not self.schedule.ready(tick_ns) and not rospy.is_shutdown():
-            remaining = deadline - time.monotonic()
-            if remaining <= 0.0:
-                rospy.logwarn_throttle(WARN_PERIOD, "control2: lockstep: the fixes of %.3f s did not all arrive", now)
-                break
-            self.arrived.wait(remaining)
-        return [dataclasses.replace(fix, arrival=now) for fix in self.schedule.take(tick_ns)]
-
-
 class DriveOutputs:
     """What control2 publishes each tick of a drive: ``cmd_vel``, ``~state`` and ``~slip`` (in ``base_frame``)."""
 
@@ -225,9 +186,7 @@ class Control2Node:
 
     def __init__(self) -> None:
         try:
-            self.core = StraightLineController(load_config(ControlConfig), load_config(GnssPoseConfig),
-                                               load_config(TiltConfig), load_config(SlipConfig),
-                                               load_config(SpeedPolicyConfig))
+            self.core = StraightLineController(load_config(ControllerConfig))
         except ValueError as error:   # limits that contradict each other (each alone was checked on loading)
             fail_startup(str(error))
         self.lock = threading.Lock()
@@ -236,26 +195,24 @@ class Control2Node:
         self.stop_warning, self.rejected_warning = Throttle(), Throttle()   # the timer's repeated warnings
         self.rejected_warned = 0   # how many rejected inputs the last warning counted
         self.goal = None   # the goal handle being driven, if a goal (not ~enable or ~autostart) asked
-        cfg = self.core.config
+        cfg = self.core.control
         self.base_frame = load_config(MountConfig).base_frame.lstrip("/")
         self.outputs = DriveOutputs(load_config(PublishConfig).synchronous_publish, self.base_frame)
         self.last_slip = NOT_OBSERVABLE
-        lockstep = load_config(LockstepConfig)
         # With ~lockstep, each tick waits for its inputs of that instant and says what it commanded, stamped
         # (dynamic_drive.lockstep): the simulator steps on when it has it.
-        self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
+        self.timing = timing_for(load_config(LockstepConfig))
         self.drawing = LineDrawing()
         rospy.Subscriber("yaw_initial", Float64, self._on_yaw_initial, queue_size=1)
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber("e_stop", Bool, self._on_e_stop, queue_size=1)
         self.frames = StaticFrames()
-        self.lockstep_fixes = None
+        self.fixes: Union[ImmediateFixes, LockstepFixes] = ImmediateFixes()   # none without GNSS
         if cfg.pose_source == "gnss":
+            self.fixes = self.timing.fixes(self.lock)
             rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=100, tcp_nodelay=True)
             rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
-            if self.lockstep is not None:
-                self.lockstep_fixes = LockstepFixes(self.lock, self.lockstep.timeout)
         self.reconfigure = ReconfigureServer(Control2Config, self._on_reconfigure)
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID("control2")
@@ -265,11 +222,8 @@ class Control2Node:
                                              auto_start=False)
         self.action.start()
         rospy.on_shutdown(self._on_shutdown)
-        # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying. In
-        # lockstep the ticks come from /clock itself, on the simulator's boundaries (nodes.common.ClockTicks).
-        self.stamped_pub = lockstep_hello() if self.lockstep is not None else None
-        self.timer = (ClockTicks(cfg.rate, lambda: self._on_timer(None)) if self.lockstep is not None
-                      else rospy.Timer(rospy.Duration(1.0 / cfg.rate), self._on_timer, reset=True))
+        # reset=True: when /clock jumps back (bag loop, sim reset) the timers restart instead of dying.
+        self.timer = self.timing.start_ticks(cfg.rate, self._on_tick)
         self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _event: self.updater.force_update(), reset=True)
         rospy.loginfo("control2: mode %s, speed %.3f m/s, rate %.0f Hz, %s", cfg.mode, cfg.speed, cfg.rate,
                       "driving from the start (autostart), distance {}".format(cfg.distance or "unlimited")
@@ -280,27 +234,20 @@ class Control2Node:
         with self.lock:
             self.core.set_yaw_initial(msg.data)
 
-    def _arrival(self, stamp: rospy.Time) -> float:
-        """When an input is taken to arrive (s): now on the node's clock; in lockstep its stamp, which does not
-        depend on which thread ran first."""
-        return rospy.get_time() if self.lockstep is None else stamp.to_sec()
-
     def _on_euler(self, msg: EulerAngles) -> None:
-        now = self._arrival(msg.header.stamp)
+        now = self.timing.arrival(msg.header.stamp)
         with self.lock:
             self.core.on_euler(msg.roll, msg.pitch, msg.yaw, now, msg.yaw_measured)
-        if self.lockstep is not None:
-            self.lockstep.heard(EULER_ANGLES, now)
+        self.timing.heard(EULER_ANGLES, now)
 
     def _on_odom(self, msg: Odometry) -> None:
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        now = self._arrival(msg.header.stamp)
+        now = self.timing.arrival(msg.header.stamp)
         yaw = yaw_from_quaternion(q.x, q.y, q.z, q.w) if (q.x, q.y, q.z, q.w) != (0.0, 0.0, 0.0, 0.0) else None
         with self.lock:
             self.core.on_odom(p.x, p.y, now, yaw)
         self.drawing.on_odom(msg.header.frame_id, p.x, p.y, p.z)
-        if self.lockstep is not None:
-            self.lockstep.heard(ODOM, now)
+        self.timing.heard(ODOM, now)
 
     def _on_tf_static(self, msg: TFMessage) -> None:
         with self.lock:
@@ -314,11 +261,9 @@ class Control2Node:
                        msg.latitude, msg.longitude, msg.altitude, covariance[0], covariance[4],
                        msg.position_covariance_type)
         with self.lock:
-            if self.lockstep_fixes is not None:
-                self.lockstep_fixes.received(fix)
-                return
-            reason = self._take_fix(fix)
-        self._warn_refused(reason)
+            refused = [self._take_fix(taken) for taken in self.fixes.received(fix)]
+        for reason in refused:
+            self._warn_refused(reason)
 
     def _take_fix(self, fix: FixInput) -> str:
         """Hand a fix to the core with its antenna's mount (under the lock); why it was refused."""
@@ -347,7 +292,7 @@ class Control2Node:
                 rospy.logerr("control2: rejected reconfigure: %s", error)
                 applied = self.core.config
         for name in LIVE_PARAMS:
-            config[name] = getattr(applied, name)
+            config[name] = applied.value(name)
         return config
 
     # -- asked to drive ------------------------------------------------------------------------------------
@@ -374,7 +319,7 @@ class Control2Node:
 
     def _on_enable(self, request: SetBoolRequest) -> SetBoolResponse:
         with self.lock:
-            cfg = self.core.config
+            cfg = self.core.control
             if request.data:
                 reason = self.core.start(DriveRequest(cfg.distance or math.inf), rospy.get_time(), unlimited=True)
                 if reason:
@@ -399,13 +344,11 @@ class Control2Node:
             goal_handle.set_canceled(DriveStraightResult(stop_reason=PREEMPTED), why)
 
     # -- each tick -----------------------------------------------------------------------------------------
-    def _on_timer(self, _event: Optional[rospy.timer.TimerEvent]) -> None:
+    def _on_tick(self) -> None:
         now = rospy.get_time()
-        if self.lockstep is not None:
-            self.lockstep.wait(now, (EULER_ANGLES, ODOM))
+        self.timing.wait(now, (EULER_ANGLES, ODOM))
         with self.lock:
-            due = self.lockstep_fixes.due(now) if self.lockstep_fixes is not None else []
-            refused = [self._take_fix(fix) for fix in due]
+            refused = [self._take_fix(fix) for fix in self.fixes.due(now)]
             out = self.core.step(now)
             slip = self.last_slip = out.slip
             rejected = self.core.inputs.rejected
@@ -442,9 +385,7 @@ class Control2Node:
     def _publish_tick(self, out: ControlOutput, slip: SlipEstimate, now: float) -> None:
         if out.publish:
             self.outputs.publish(out, slip)
-        if self.stamped_pub is not None:   # every tick, idle or not: the lockstep simulator waits for it
-            publish_stamped_command(self.stamped_pub, out.linear if out.publish else 0.0,
-                                    out.angular if out.publish else 0.0, rospy.Time.from_sec(now))
+        self.timing.said(out.linear if out.publish else 0.0, out.angular if out.publish else 0.0, now)
 
     def _diagnose(self, stat: diagnostic_updater.DiagnosticStatusWrapper) -> diagnostic_updater.DiagnosticStatusWrapper:
         now = rospy.get_time()
@@ -459,7 +400,7 @@ class Control2Node:
     def _on_shutdown(self) -> None:
         self.timer.shutdown()
         with self.lock:
-            moving = self.core.state != IDLE or self.core.config.autostart
+            moving = self.core.state != IDLE or self.core.control.autostart
         # The last word to the motors is "stop"; an idle node says nothing (and no tick after it either).
         self.last_word.say(lambda: self.outputs.cmd.publish(Twist()) if moving else None)
 

@@ -9,12 +9,10 @@ commands a lockstep simulator executes, ``cmd_vel_stamped``); publishes ``euler_
 """
 import threading
 from dataclasses import dataclass
-from typing import Optional
 
 import diagnostic_msgs.msg
 import diagnostic_updater
 import rospy
-from geometry_msgs.msg import Twist, TwistStamped
 from sensor_msgs.msg import Imu
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger, TriggerResponse
@@ -25,13 +23,13 @@ from dynamic_drive.lockstep import LockstepConfig
 from dynamic_drive.msg import EulerAngles
 from dynamic_drive.nodes.common import (
     WARN_PERIOD,
-    LockstepInputs,
     PublishConfig,
     Throttle,
     load_config,
     make_publisher,
     static_mounts,
 )
+from dynamic_drive.nodes.timing import timing_for
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
 from dynamic_drive.pipeline import DrivePipeline
@@ -82,16 +80,11 @@ class EulerAnglesNode:
         self.updater.add(self.rate_diag)
         self.updater.add("orientation", self._diagnose)
         rospy.Service("~reset", Trigger, self._on_reset)
-        lockstep = load_config(LockstepConfig)
         # In lockstep the stand-still hold must see, for the IMU message of each tick, the command of the tick
         # before, whatever order the two connections' threads run in: the commands come stamped, times are the
         # stamps, and each IMU message waits for the previous tick's command (dynamic_drive.lockstep).
-        self.lockstep = LockstepInputs(lockstep.lockstep_timeout) if lockstep.lockstep else None
-        self.previous_imu_stamp: Optional[float] = None
-        if self.lockstep is not None:
-            rospy.Subscriber("cmd_vel_stamped", TwistStamped, self._on_stamped_cmd, queue_size=100, tcp_nodelay=True)
-        else:
-            rospy.Subscriber(watched_command_topic(), Twist, self._on_cmd_vel, queue_size=10)
+        self.timing = timing_for(load_config(LockstepConfig))
+        self.timing.watch_commands(watched_command_topic(), self._on_command)
         # Static transforms only (a sensor's mount): /tf's stream is not needed, and not worth its traffic.
         rospy.Subscriber("/tf_static", TFMessage, self._on_tf_static, queue_size=10)
         rospy.Subscriber("imu/data", Imu, self._on_imu, queue_size=imu_input.queue_size, tcp_nodelay=True)
@@ -106,27 +99,10 @@ class EulerAnglesNode:
         rospy.loginfo("euler_angles: yaw_initial will be re-captured from the next valid IMU message")
         return TriggerResponse(success=True, message="yaw_initial re-captured from the next valid IMU message")
 
-    def _on_cmd_vel(self, msg: Twist) -> None:
-        if not self.core.on_cmd_vel(msg.linear.x, msg.angular.z, rospy.get_time()):
+    def _on_command(self, linear: float, angular: float, when: float) -> None:
+        if not self.core.on_cmd_vel(linear, angular, when):
             rospy.logwarn_throttle(WARN_PERIOD, "euler_angles: ignored cmd_vel with NaN/inf (%d so far)",
                                    self.core.cmd_rejected)
-
-    def _on_stamped_cmd(self, msg: TwistStamped) -> None:
-        stamp = msg.header.stamp.to_sec()
-        self.core.on_cmd_vel(msg.twist.linear.x, msg.twist.angular.z, stamp)
-        assert self.lockstep is not None
-        self.lockstep.heard("command", stamp)
-
-    def _imu_time(self, msg: Imu) -> float:
-        """When the IMU message is taken to arrive (s): now on the node's clock; in lockstep its stamp, once the
-        command of the tick before it has been heard."""
-        if self.lockstep is None:
-            return rospy.get_time()
-        stamp = msg.header.stamp.to_sec()
-        previous, self.previous_imu_stamp = self.previous_imu_stamp, stamp
-        if previous is not None and stamp > previous:
-            self.lockstep.wait(previous, ("command",), unheard_too=True)
-        return stamp
 
     def _on_tf_static(self, msg: TFMessage) -> None:
         with self.frames_lock:
@@ -139,7 +115,7 @@ class EulerAnglesNode:
         if not frame and not self.warned_empty_frame:
             rospy.logwarn("euler_angles: IMU messages without a frame_id: taken to be in %s", self.base_frame)
             self.warned_empty_frame = True
-        now = self._imu_time(msg)
+        now = self.timing.after_previous_command(msg.header.stamp)
         with self.frames_lock:
             result = self.pipeline.on_imu_message(frame, q.x, q.y, q.z, q.w, msg.orientation_covariance[0], now)
         if result is None:

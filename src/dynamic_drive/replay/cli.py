@@ -126,7 +126,7 @@ def run(args: argparse.Namespace, out_dir: str, log: IO[str]) -> int:
     """The replay into ``out_dir`` (a fresh folder). Returns the exit status."""
     config = ReplayConfig()
     if args.mode:
-        config = dataclasses.replace(config, control=params.replace(config.control, mode=args.mode))
+        config = dataclasses.replace(config, controller=params.replace(config.controller, mode=args.mode))
     config = config.with_params(args.param)
     tolerances = params.assign([Tolerances()], args.tolerance)[0]
     other = load_outputs(args.compare) if args.compare else None

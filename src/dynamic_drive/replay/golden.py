@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional, Tuple
 
 from dynamic_drive import params
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControllerConfig
 from dynamic_drive.pipeline import DrivePipeline
 from dynamic_drive.replay.event_bags import write_events
 from dynamic_drive.replay.events import Event, hostile_events
@@ -33,12 +33,12 @@ class GoldenRun:
     e_stop: Optional[Tuple[float, float]] = None    # s: e_stop true from the first to the second
     imu_gap: Optional[Tuple[float, float]] = None   # s: the IMU publishes nothing in between (a stalled driver)
 
-    def control(self) -> Optional[ControlConfig]:
+    def controller(self) -> Optional[ControllerConfig]:
         """control2's configuration of the run (None for Teleop), as the replay tests rebuild it."""
         if self.driver == TELEOP:
             return None
-        return params.load(ControlConfig, dict(self.control_params, mode=self.driver, speed=self.speed,
-                                               autostart=True, rate=RATE))
+        return params.load(ControllerConfig, dict(self.control_params, mode=self.driver, speed=self.speed,
+                                                  autostart=True, rate=RATE))
 
 
 # s of clock at the golden runs' first step: rosbag's C++ reader (rosbag play) refuses messages at time 0. Small,
@@ -99,9 +99,9 @@ def lockstep_run(run: GoldenRun, imu_rate: float = RATE) -> List[Event]:
 
     sim = Simulation(SimConfig(world=run.world, location=run.location, seed=run.seed,
                                disturbance=TrackDisturbance(yaw_rate_bias=run.yaw_rate_bias)))
-    control = run.control()
-    control_rate = RATE if control is None else control.rate
-    pipeline = DrivePipeline(control=control)
+    controller = run.controller()
+    control_rate = RATE if controller is None else controller.control.rate
+    pipeline = DrivePipeline(controller=controller)
     pipeline.add_mount("base_link", "imu_link", (0.0, 0.0, 0.0, 1.0))
     # The simulator's IMU frame and its mount, as it publishes them on /tf_static (identity: the IMU is level).
     events: List[Event] = [Event(CLOCK_START, "tf_static", (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0), "base_link",
@@ -112,7 +112,7 @@ def lockstep_run(run: GoldenRun, imu_rate: float = RATE) -> List[Event]:
         raise ValueError("the IMU's and control2's rates must divide the physics rate {} Hz".format(
             sim.physics_rate))
     total = int(round(run.seconds * sim.physics_rate))
-    command = (run.speed, 0.0) if control is None else (0.0, 0.0)
+    command = (run.speed, 0.0) if controller is None else (0.0, 0.0)
     e_stop = False
     try:
         for step in range(total + 1):
@@ -140,7 +140,7 @@ def lockstep_run(run: GoldenRun, imu_rate: float = RATE) -> List[Event]:
                         events.append(Event(t, "euler", (result.roll, result.pitch, result.yaw, result.yaw_measured),
                                             frame="base_link"))
             if step % steps_per_tick == 0:
-                if control is not None:
+                if controller is not None:
                     out = pipeline.tick(t)
                     command = (out.linear, out.angular)
                     events.append(Event(t, "state", (out.linear, out.angular, out.yaw_error, out.lateral_offset,

@@ -11,18 +11,14 @@ IMU is taken as mounted like base_frame). control2 drives as with ``~autostart``
 first valid IMU message. The loop is open: the recorded robot moved as it did, not as control2 commanded, so
 thesis mode's lateral estimate (dead-reckoned from its own commands) says what control2 believed.
 """
-import dataclasses
 import math
 from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 
 from dynamic_drive import params
-from dynamic_drive.control.config import ControlConfig
-from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
-from dynamic_drive.control.slip import SlipConfig
-from dynamic_drive.control.speed_policy import SpeedPolicyConfig
-from dynamic_drive.control.tilt import TiltConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
+from dynamic_drive.control.gnss_pose import FixInput
 from dynamic_drive.frames import MountConfig
 from dynamic_drive.geometry import is_finite, yaw_from_quaternion
 from dynamic_drive.orientation import NON_FINITE, OrientationConfig
@@ -41,28 +37,26 @@ class ReplayConfig:
     """The nodes' configuration for a replay: control2's (autostart on: nothing would move otherwise),
     euler_angles' and its mount."""
 
-    control: ControlConfig = field(default_factory=lambda: ControlConfig(autostart=True))
+    controller: ControllerConfig = field(
+        default_factory=lambda: ControllerConfig(control=ControlConfig(autostart=True)))
     orientation: OrientationConfig = field(default_factory=OrientationConfig)
     mount: MountConfig = field(default_factory=MountConfig)
-    gnss: GnssPoseConfig = field(default_factory=GnssPoseConfig)
-    tilt: TiltConfig = field(default_factory=TiltConfig)
-    speed_policy: SpeedPolicyConfig = field(default_factory=SpeedPolicyConfig)
-    slip: SlipConfig = field(default_factory=SlipConfig)
+
+    @property
+    def control(self) -> ControlConfig:
+        """control2's drive parameters (its mode, pose source, ...)."""
+        return self.controller.control
 
     def with_params(self, assignments: Iterable[str]) -> "ReplayConfig":
         """This config with ``NAME=VALUE`` texts applied (ParameterError naming a bad one)."""
-        control, orientation, mount, gnss, tilt, speed_policy, slip = params.assign(
-            [self.control, self.orientation, self.mount, self.gnss, self.tilt, self.speed_policy, self.slip],
-            list(assignments))
-        return ReplayConfig(control, orientation, mount, gnss, tilt, speed_policy, slip)  # type: ignore[arg-type]
+        controller, orientation, mount = params.assign([self.controller, self.orientation, self.mount],
+                                                       list(assignments))
+        return ReplayConfig(controller, orientation, mount)  # type: ignore[arg-type]
 
     def as_dict(self) -> Dict[str, Dict[str, Any]]:
         """{node: {parameter: value}} as the summary reports them."""
-        euler = dict(dataclasses.asdict(self.orientation), **dataclasses.asdict(self.mount))
-        control = dict(dataclasses.asdict(self.control), **dataclasses.asdict(self.gnss),
-                       **dataclasses.asdict(self.tilt), **dataclasses.asdict(self.speed_policy),
-                       **dataclasses.asdict(self.slip))
-        return {"euler_angles": euler, "control2": control}
+        euler = dict(params.flat_values(self.orientation), **params.flat_values(self.mount))
+        return {"euler_angles": euler, "control2": params.flat_values(self.controller)}
 
 
 @dataclass
@@ -86,8 +80,7 @@ class BagReplay:
                                                Tuple[float, float, float]]] = ()) -> None:
         self.config = config
         self.emit = emit
-        self.pipeline = DrivePipeline(config.orientation, config.control, config.gnss, config.mount, config.tilt,
-                                      config.speed_policy, config.slip)
+        self.pipeline = DrivePipeline(config.orientation, config.controller, config.mount)
         self.mount = self.pipeline.mount
         frames = list(static_frames)
         for parent, child, rotation, translation in frames:

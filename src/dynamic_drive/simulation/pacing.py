@@ -24,6 +24,7 @@ from typing import Dict, FrozenSet, List, NamedTuple, Optional, Sequence, Tuple
 
 from dynamic_drive.geometry import along_line
 from dynamic_drive.params import param
+from dynamic_drive.simulation.trajectory_file import DRIVE_ENDED, DURATION, END_DISTANCE
 
 
 @dataclass(frozen=True)
@@ -126,6 +127,7 @@ class RunEnd:
         self.stopped = states.stopped
         self.stop_reasons = end_on_stop_reasons(pacing.end_on_stop, states.stop_reasons)
         self.end_at: Optional[float] = None   # sim s; set once, by whichever end comes first
+        self.ending: Optional[str] = None   # which end that was: trajectory_file's DURATION, END_DISTANCE, DRIVE_ENDED
         self.drive_ended: Optional[Tuple[float, str]] = None   # the first such stop: (its stamp, sim s; reason)
 
     def drive_state(self, stamp: float, phase: str, stop_reason: str) -> None:
@@ -139,18 +141,18 @@ class RunEnd:
         the log when this step settles the end, else None."""
         duration = self.pacing.duration
         if duration and now >= duration and (self.end_at is None or self.end_at > now):
-            self.end_at = now
+            self.end_at, self.ending = now, DURATION
             return "duration {:.1f} s reached".format(duration)
         if self.end_at is not None:
             return None
         if position is not None and self.pacing.end_distance:
             along = abs(along_line(position[0], position[1], self.start))
             if along >= self.pacing.end_distance:
-                self.end_at = now + self.pacing.end_settle
+                self.end_at, self.ending = now + self.pacing.end_settle, END_DISTANCE
                 return "{:.1f} m along the start line at t = {:.1f} s".format(along, now)
         ended = self.drive_ended   # read once: the subscriber's thread sets it
         if ended is not None:
-            self.end_at = max(ended[0] + self.pacing.end_settle, now)
+            self.end_at, self.ending = max(ended[0] + self.pacing.end_settle, now), DRIVE_ENDED
             return "the drive ended ({}) at t = {:.2f} s; stopping at t = {:.2f} s".format(ended[1], ended[0],
                                                                                         self.end_at)
         return None
