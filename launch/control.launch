@@ -9,7 +9,7 @@
   <arg name="pose_source" default="odom" doc="odom | gnss: where line mode's position comes from (docs/pose_sources.md)"/>
   <arg name="gnss_tilt_correction" default="true" doc="pose_source gnss: the antenna's lever arm taken out with roll and pitch too"/>
   <arg name="gnss_max_sigma" default="0.5" doc="pose_source gnss: fixes with a larger horizontal sigma (m) are refused"/>
-  <arg name="speed_policy" default="constant" doc="constant | terrain: the speed scaled down with the slope, roll, slip and roughness (docs/reliability.md)"/>
+  <arg name="speed_policy" default="constant" doc="constant | terrain: the speed scaled down with the slope, roll, slip and roughness (docs/speed_policy.md)"/>
   <arg name="max_roll" default="0.57" doc="the tip-over guard's roll limit, rad (control2's default: the Husky's)"/>
   <arg name="max_pitch" default="0.62" doc="the tip-over guard's pitch limit, rad (control2's default: the Husky's)"/>
   <arg name="e_stop_topic" default="e_stop"/>

@@ -23,7 +23,7 @@
   <arg name="seed" default="0"/>
   <arg name="pose_source" default="odom" doc="control2's position: odom (odometry/filtered, the Husky's EKF), gnss (navsat/fix from the gnss receiver, odometry/filtered between fixes) or ground_truth (odometry/ground_truth: no robot has it; for comparison only)"/>
   <arg name="gnss_tilt_correction" default="true" doc="control2 with pose_source gnss: the mast's lean taken out with roll and pitch"/>
-  <arg name="speed_policy" default="constant" doc="control2's speed: constant (the thesis's) or terrain (docs/reliability.md)"/>
+  <arg name="speed_policy" default="constant" doc="control2's speed: constant (the thesis's) or terrain (docs/speed_policy.md)"/>
   <arg name="max_roll" default="0.57" doc="control2's tip-over guard, rad (its default: the Husky's; the campaign gives the tracked robot its own)"/>
   <arg name="max_pitch" default="0.62" doc="control2's tip-over guard, rad (its default: the Husky's)"/>
   <arg name="gnss_max_sigma" default="0.5" doc="control2 with pose_source gnss: fixes with a larger horizontal sigma (m) are refused (sps's is 1.27 m)"/>
@@ -32,7 +32,7 @@
   <arg name="odom_rate" default="50.0" doc="odometry and tf messages per sim second"/>
   <arg name="imu_rate" default="50.0" doc="imu/data messages per sim second"/>
   <arg name="physics_rate" default="0" doc="physics steps per sim second; 0 = the world's own (its Gazebo world's step)"/>
-  <arg name="physics_engine" default="bullet" doc="bullet (pybullet) | ode (the Open Dynamics Engine, contacts as Gazebo's; docs/simulator.md)"/>
+  <arg name="physics_engine" default="bullet" doc="bullet (pybullet) | ode (the Open Dynamics Engine, contacts as Gazebo's; docs/physics.md)"/>
   <arg name="control_rate" default="50.0" doc="control2's timer rate, Hz"/>
   <arg name="lockstep_teleop_rate" default="$(arg control_rate)" doc="the Teleop's rate in lockstep (it ticks with the simulator)"/>
   <arg name="sensor_timeout" default="0.5" doc="control2's stale-input stop, sim s (control.launch: 0.2; flat out
@@ -43,18 +43,18 @@
   <arg name="start_timeout" default="10.0" doc="wall s to hold t = 0 until the nodes (and the recorder) are connected"/>
   <arg name="record" default="" doc="bag path to record the run to (empty = none)"/>
   <arg name="trajectory_file" default="" doc="CSV the simulator writes the ground truth to at the end (empty = none)"/>
-  <arg name="yaw_rate_bias" default="0.0" doc="rad/s of track difference added to the robot's own (docs/simulator.md)"/>
+  <arg name="yaw_rate_bias" default="0.0" doc="rad/s of track difference added to the robot's own (docs/worlds.md)"/>
   <arg name="traction_asymmetry" default="0.0"/>
   <arg name="traction_noise" default="0.0" doc="1 s correlated traction asymmetry, 1 sigma (Monte Carlo's: ours, Gazebo has none)"/>
   <!-- Flat out, the simulator is the bottleneck, and each message it sends wakes a node, which Linux puts on
        the simulator's own core and lets preempt it. SCHED_BATCH nodes never preempt on wakeup (they wait for
-       the other core or the next tick): docs/simulator.md. -->
+       the other core or the next tick): docs/pacing.md. -->
   <arg name="batch_nodes" default="$(eval float(arg('real_time_factor')) == 0)"
        doc="run every node but the simulator SCHED_BATCH (default: when real_time_factor is 0)"/>
   <arg name="node_launch_prefix" default="$(eval 'chrt --batch 0' if arg('batch_nodes') else '')"
        doc="prefix of every node but the simulator (default: chrt --batch 0 if batch_nodes)"/>
   <arg name="sim_cpus" default="" doc="CPU list (taskset -c) for the simulator alone, e.g. 0; start roslaunch on
-       the other CPUs (taskset -c 1 roslaunch ...) so that no other process of the graph runs there (docs/simulator.md)"/>
+       the other CPUs (taskset -c 1 roslaunch ...) so that no other process of the graph runs there (docs/pacing.md)"/>
 
   <param name="/use_sim_time" value="true"/>
 

@@ -1,5 +1,5 @@
-"""docs/architecture.md: its module map is every module of src/dynamic_drive/ as it is now
-(tools/module_map.py), and every module, class and file the page names exists."""
+"""docs/modules.md is every module of src/dynamic_drive/ as it is now (tools/module_map.py), every module, class
+and file docs/architecture.md names exists, and the package's layers hold."""
 import os
 import re
 import sys
@@ -8,15 +8,17 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import module_map  # noqa: E402  (tools/module_map.py)
 
+ARCHITECTURE = os.path.join(ROOT, "docs", "architecture.md")
 
-def page():
-    with open(module_map.PAGE) as handle:
+
+def page(path=module_map.PAGE):
+    with open(path) as handle:
         return handle.read()
 
 
 def test_the_module_map_lists_every_module_with_its_docstrings_first_sentence():
     assert module_map.page_map(page()) == module_map.table(), \
-        "docs/architecture.md's module map is stale: python tools/module_map.py --write"
+        "docs/modules.md is stale: python tools/module_map.py --write"
 
 
 def test_the_map_has_a_row_for_each_module_file():
@@ -36,8 +38,7 @@ def test_the_first_sentence_stops_at_a_full_stop_before_a_capital_not_inside_num
 
 def test_every_code_name_on_the_page_outside_the_map_exists():
     """`module.Class.method`, `Class` and `module` names in the prose are there in src/dynamic_drive/."""
-    text = page()
-    prose = text[:text.index(module_map.BEGIN)]
+    prose = page(ARCHITECTURE)
     everything = []
     for folder, _, found in os.walk(module_map.SOURCE):
         for name in found:

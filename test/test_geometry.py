@@ -4,7 +4,7 @@ import math
 import pytest
 from angles import normalize_angle
 
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.controller import StraightLineController
 from dynamic_drive.geometry import along_line, angle_diff, lateral_offset
 
@@ -28,7 +28,7 @@ def test_wrap_and_shortest_difference():
 def test_huge_finite_angles_do_not_overflow():
     """Found by hypothesis: yaw = 1.8e308 against yaw_initial = -1.8e308 overflowed the difference to inf."""
     for mode in ("thesis", "pid", "line"):
-        ctrl = StraightLineController(ControlConfig(autostart=True, mode=mode, speed=0.5))
+        ctrl = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode=mode, speed=0.5)))
         ctrl.set_yaw_initial(-1.7976931348623157e308)
         ctrl.on_euler(0.0, 0.0, 1.7976931348623157e308, 0.0)
         ctrl.on_odom(0.0, 0.0, 0.0)

@@ -27,9 +27,9 @@ def test_generated_messages_and_reconfigure_import():
 def test_reconfigure_ranges_match_the_validated_specs():
     from dynamic_drive import params
     from dynamic_drive.cfg import Control2Config
-    from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig
+    from dynamic_drive.control.config import LIVE_PARAMS, ControllerConfig
 
-    specs = {spec.name: spec for spec in params.specs(ControlConfig)}
+    specs = {spec.name: spec for spec in params.specs(ControllerConfig)}
     described = {p["name"]: p for p in Control2Config.config_description["parameters"]}
     assert set(described) == set(LIVE_PARAMS)
     for name, param in described.items():

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""docs/architecture.md's module map: every module of src/dynamic_drive/ with the first sentence of its
+"""docs/modules.md, the module map: every module of src/dynamic_drive/ with the first sentence of its
 docstring, package by package.
 
     python tools/module_map.py            # print the map
-    python tools/module_map.py --write    # rewrite it in docs/architecture.md
+    python tools/module_map.py --write    # rewrite docs/modules.md
 
 test/test_architecture.py fails while the page's map differs from this output (a module added, removed or
 renamed, or its docstring's first sentence changed), so the page never describes a module that is gone.
@@ -16,7 +16,7 @@ from typing import List, Tuple
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOURCE = os.path.join(ROOT, "src", "dynamic_drive")
-PAGE = os.path.join(ROOT, "docs", "architecture.md")
+PAGE = os.path.join(ROOT, "docs", "modules.md")
 BEGIN = "<!-- module map: python tools/module_map.py --write -->"
 END = "<!-- end of module map -->"
 # A sentence ends at a full stop before a capital letter or the end (not inside "eqs. 4.4" or "2.0").

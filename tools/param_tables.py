@@ -21,7 +21,7 @@ TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
                "docs/replay.md": ("replay_bag_tolerances",),
                "docs/pose_sources.md": ("control2_gnss",),
-               "docs/reliability.md": ("control2_tilt", "control2_terrain")}
+               "docs/reliability.md": ("control2_tilt",), "docs/speed_policy.md": ("control2_terrain",)}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
                    ("dynamic_drive.lockstep", "LockstepConfig"))
@@ -30,7 +30,7 @@ CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynami
                  ("dynamic_drive.control.slip", "SlipConfig"))
 # control2's tip-over guard: in docs/reliability.md.
 CONTROL2_TILT = (("dynamic_drive.control.tilt", "TiltConfig"),)
-# control2's speed policy: in docs/reliability.md too.
+# control2's speed policy: in docs/speed_policy.md.
 CONTROL2_TERRAIN = (("dynamic_drive.control.speed_policy", "SpeedPolicyConfig"),)
 # control2's parameters of one mode (their meaning begins "thesis mode:", "pid and line modes:", ...): in
 # docs/modes.md, beside the laws they tune; the README's control2 table keeps what every mode uses.

@@ -27,7 +27,7 @@ FIX_COUNT_TOPIC = "lockstep/fixes"  # the simulator's count of fixes sent, at ea
 class LockstepConfig:
     """The lockstep handshake, on the simulator and on the node that drives it (control2 or Teleop)."""
 
-    lockstep: bool = param(False, "in lockstep with the simulator (docs/simulator.md)")
+    lockstep: bool = param(False, "in lockstep with the simulator (docs/pacing.md)")
     lockstep_timeout: float = param(5.0, "lockstep: wall s to wait for the other side",
                                     0.0, 600.0, min_exclusive=True)
 

@@ -60,10 +60,10 @@ def test_the_docs_policy_table_is_the_committed_policy_campaigns():
     from dynamic_drive.campaign.results import load_summary
 
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    committed = os.path.join(root, "docs", "policy_campaign")
+    committed = os.path.join(root, "docs", "results", "policy_campaign")
     table = policy_markdown(policy_runs(load_summary(committed)))
     assert "| location4 | terrain |" in table   # its CSV keeps what the table needs
     with open(os.path.join(committed, "speed_policies.md")) as handle:
         assert table in handle.read()
-    with open(os.path.join(root, "docs", "reliability.md")) as handle:
-        assert table.rstrip("\n") in handle.read(), "docs/reliability.md's policy table is not docs/policy_campaign's"
+    with open(os.path.join(committed, "README.md")) as handle:
+        assert table.rstrip("\n") in handle.read(), "docs/results/policy_campaign/README.md's table is not its runs'"

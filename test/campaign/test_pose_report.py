@@ -35,9 +35,9 @@ def test_the_docs_pose_table_is_the_committed_pose_campaigns():
     from dynamic_drive.campaign.results import load_summary
 
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    committed = os.path.join(root, "docs", "pose_campaign")
+    committed = os.path.join(root, "docs", "results", "pose_campaign")
     table = pose_markdown(pose_runs(load_summary(committed)))
     with open(os.path.join(committed, "pose_sources.md")) as handle:
         assert table in handle.read()
-    with open(os.path.join(root, "docs", "pose_sources.md")) as handle:
-        assert table in handle.read(), "docs/pose_sources.md's results are not docs/pose_campaign's"
+    with open(os.path.join(committed, "README.md")) as handle:
+        assert table in handle.read(), "docs/results/pose_campaign/README.md's table is not its runs'"

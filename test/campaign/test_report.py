@@ -44,47 +44,48 @@ def test_deviation_table_gives_mean_range_and_count_of_repeats():
 
 def test_the_docs_deviation_table_is_the_one_of_the_committed_campaign():
     docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
-    table = deviation_markdown(load_summary(os.path.join(docs, "campaign")))
-    with open(os.path.join(docs, "campaign.md")) as handle:
-        assert table in handle.read(), "docs/campaign.md's table is not docs/campaign/summary.csv's"
+    table = deviation_markdown(load_summary(os.path.join(docs, "results", "campaign")))
+    with open(os.path.join(docs, "results", "campaign", "README.md")) as handle:
+        assert table in handle.read(), "docs/results/campaign/README.md's table is not its summary.csv's"
 
 
 def test_the_docs_validation_tables_are_the_ones_of_the_committed_thesis_campaign():
     from dynamic_drive.campaign.validation import validation_markdown
 
     docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
-    tables = validation_markdown(load_summary(os.path.join(docs, "thesis_campaign")))
-    with open(os.path.join(docs, "validation.md")) as handle:
-        assert tables in handle.read(), "docs/validation.md's tables are not docs/thesis_campaign/summary.csv's"
+    tables = validation_markdown(load_summary(os.path.join(docs, "results", "thesis_campaign")))
+    with open(os.path.join(docs, "results", "thesis_campaign", "README.md")) as handle:
+        assert tables in handle.read(), "docs/results/thesis_campaign/README.md's tables are not its summary.csv's"
 
 
 def test_the_docs_engine_comparison_is_the_one_of_the_committed_engine_campaigns():
     from dynamic_drive.campaign.validation import _agreement_markdown, agreements, validation_rows
 
     docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
-    with open(os.path.join(docs, "validation.md")) as handle:
+    with open(os.path.join(docs, "results", "engine_campaign", "README.md")) as handle:
         text = handle.read()
     # Bullet's slope cells are the thesis campaign's own (the default engine); ODE's a run of those cells of its own
-    for engine, folder in (("bullet", os.path.join(docs, "thesis_campaign")),
-                           ("ode", os.path.join(docs, "engine_campaign", "ode"))):
+    for engine, folder in (("bullet", os.path.join(docs, "results", "thesis_campaign")),
+                           ("ode", os.path.join(docs, "results", "engine_campaign", "ode"))):
         with open(os.path.join(folder, "campaign.json")) as handle:
             assert json.load(handle)["physics_engine"] == engine
         runs = load_summary(folder)
         table = "\n".join(_agreement_markdown(agreements(validation_rows(runs))))
-        assert table in text, "docs/validation.md's {} table is not {}'s".format(engine, folder)
+        assert table in text, "docs/results/engine_campaign/README.md's {} table is not {}'s".format(engine, folder)
 
 
 def test_the_docs_monte_carlo_intervals_are_the_committed_runs():
     from dynamic_drive.campaign.validation import _intervals_markdown
 
     docs = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "docs")
-    with open(os.path.join(docs, "validation.md")) as handle:
-        text = handle.read()
     for engine, name in (("ode", "montecarlo_teleop"), ("bullet", "montecarlo_teleop_bullet")):
-        with open(os.path.join(docs, name, "campaign.json")) as handle:
+        folder = os.path.join(docs, "results", name)
+        with open(os.path.join(folder, "campaign.json")) as handle:
             assert json.load(handle)["physics_engine"] == engine
-        table = "\n".join(_intervals_markdown(load_summary(os.path.join(docs, name)))).strip()
-        assert table and table in text, "docs/validation.md's intervals are not docs/{}'s".format(name)
+        with open(os.path.join(folder, "README.md")) as handle:
+            text = handle.read()
+        table = "\n".join(_intervals_markdown(load_summary(folder))).strip()
+        assert table and table in text, "docs/results/{}/README.md's intervals are not its runs'".format(name)
 
 
 def test_the_readme_agreement_counts_are_the_committed_campaigns():
@@ -95,14 +96,15 @@ def test_the_readme_agreement_counts_are_the_committed_campaigns():
     from dynamic_drive.campaign.validation import CODE, TELEOP_COLUMN, _intervals_markdown, agreements, validation_rows
 
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    docs = os.path.join(root, "docs")
+    results = os.path.join(root, "docs", "results")
 
     def counts(folder, column):
-        rows = [a for a in agreements(validation_rows(load_summary(os.path.join(docs, folder)))) if a.column == column]
+        runs = load_summary(os.path.join(results, folder))
+        rows = [a for a in agreements(validation_rows(runs)) if a.column == column]
         return sum(a.agrees for a in rows), len(rows)
 
     def inside(folder):
-        line = next(t for t in _intervals_markdown(load_summary(os.path.join(docs, folder))) if "inside at" in t)
+        line = next(t for t in _intervals_markdown(load_summary(os.path.join(results, folder))) if "inside at" in t)
         return tuple(int(n) for n in re.search(r"inside at (\d+) of (\d+)", line).groups())
 
     with open(os.path.join(root, "README.md")) as handle:

@@ -534,3 +534,8 @@ def test_a_stale_position_dead_reckons_on_from_the_last_fresh_one_not_from_the_s
     # 6 m where the odometry last was, while it is still fresh (0.2 s), then 0.5 m/s for the 0.2 s since
     assert out.distance == pytest.approx(6.0 + 0.5 * 0.2, abs=0.02)
 
+
+
+def test_a_drive_config_alone_is_refused_with_what_to_pass_instead():
+    with pytest.raises(TypeError, match=r"ControllerConfig\(control=\.\.\.\)"):
+        StraightLineController(ControlConfig(mode="pid"))

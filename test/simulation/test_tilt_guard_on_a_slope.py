@@ -8,7 +8,7 @@ import pytest
 
 from dynamic_drive import params
 from dynamic_drive.campaign.calibration import quiet_config
-from dynamic_drive.control.config import ControlConfig
+from dynamic_drive.control.config import ControlConfig, ControllerConfig
 from dynamic_drive.control.drive import DriveRequest
 from dynamic_drive.control.tilt import TiltConfig
 from dynamic_drive.orientation import euler_from_quaternion
@@ -37,8 +37,8 @@ class Drive:
 
     def __init__(self, sim: Simulation) -> None:
         self.sim = sim
-        self.pipeline = DrivePipeline(control=params.load(ControlConfig, {"mode": "pid", "speed": 0.5}),
-                                      tilt=LIMITS)
+        self.pipeline = DrivePipeline(controller=ControllerConfig(
+            control=params.load(ControlConfig, {"mode": "pid", "speed": 0.5}), tilt=LIMITS))
         self.steps = int(round(PERIOD * sim.physics_rate))
         self.command = (0.0, 0.0)
         self.pitch = 0.0   # rad, of the last orientation the core was given

@@ -1,7 +1,7 @@
 """Calibration and checks of the simulator against what it stands for, without ROS: the skid-steer's achieved
 yaw rate on flat ground, the Turtlebot's Teleop drift and the one fitted value (its track bias, fitted to
 Table 6's Teleop cells only), and the Teleop cells of locations 2-4 at the worlds' physics rate and at twice
-it (docs/simulator.md)."""
+it (docs/worlds.md, docs/results/contacts)."""
 import argparse
 import dataclasses
 import math
@@ -382,7 +382,7 @@ def mean_shift(once: List[float], twice: List[float]) -> Tuple[float, float]:
 
 def main(argv: Optional[List[str]] = None) -> None:
     """``python -m dynamic_drive.campaign.calibration``: commanded vs achieved yaw rate on flat ground, and the
-    Turtlebot's Teleop drift after 50 m (docs/simulator.md); ``--fit-turtlebot3`` fits the Turtlebot's track
+    Turtlebot's Teleop drift after 50 m (docs/worlds.md); ``--fit-turtlebot3`` fits the Turtlebot's track
     bias; ``--convergence``: the Teleop cells of locations 2-4 at the worlds' physics rate and at twice it;
     ``--sensitivity``: one Teleop cell (``--location``'s) under other solver iterations and physics rates;
     ``--start-sensitivity``: a Teleop cell of each of locations 2-4 from starts moved by a millimetre or a tenth

@@ -9,6 +9,7 @@ import argparse
 import concurrent.futures
 import json
 import os
+import platform
 import signal
 import subprocess
 import sys
@@ -74,7 +75,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                         help="send the runs as tasks to this Dask distributed scheduler (e.g. tcp://host:8786); "
                              "bags and logs stay on the workers")
     parser.add_argument("--physics-engine", default="bullet", choices=ENGINES,
-                        help="the simulator's physics engine (default bullet; ode: Gazebo's, docs/simulator.md)")
+                        help="the simulator's physics engine (default bullet; ode: Gazebo's, docs/physics.md)")
     parser.add_argument("--free-running", action="store_true",
                         help="the simulator flat out without the lockstep handshake (faster; the same seed no longer "
                              "gives the same run, so every repeat of a cell runs)")
@@ -136,7 +137,9 @@ def main(argv: Optional[List[str]] = None) -> int:
                    "commit": commit, "physics_engine": args.physics_engine,
                    "physics": _campaign_physics(specs, args.physics_engine), "runs": len(runs),
                    "failed": sum(1 for r in runs if r.error),
-                   "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S")}, handle, indent=1)
+                   "wall_s": wall, "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+                   "command": " ".join(["experiments"] + (sys.argv[1:] if argv is None else list(argv))),
+                   "host": _host()}, handle, indent=1)
     print(write_report(out_dir, runs))
     if args.seeds > 1:
         montecarlo.write(runs, out_dir)
@@ -159,6 +162,12 @@ def _commit() -> str:
     if head.returncode != 0:
         return ""
     return head.stdout.strip() + ("+changes" if dirty.stdout.strip() else "")
+
+
+def _host() -> str:
+    """The machine a campaign ran on, as its provenance names it: name, CPUs, operating system, Python."""
+    return "{}, {} CPUs, {} {}, Python {}".format(platform.node(), os.cpu_count(), platform.system(),
+                                                   platform.release(), platform.python_version())
 
 
 def _campaign_physics(specs: List[RunSpec], engine: str) -> Dict[str, Dict[str, float]]:

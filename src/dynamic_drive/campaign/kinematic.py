@@ -2,7 +2,7 @@
 
 Unicycle in the plane (REP-103, m, rad, s) following cmd_vel through a first-order lag, with the
 disturbances that make an uncontrolled skid-steer robot drift: a constant yaw-rate bias (one track slipping;
-about 8.8e-4 rad/s reproduces the thesis's Teleop drift in Table 6: docs/simulator.md) and a lateral slip velocity
+about 8.8e-4 rad/s reproduces the thesis's Teleop drift in Table 6: docs/worlds.md) and a lateral slip velocity
 (sliding sideways on a cross slope: invisible to a heading controller). The IMU yaw carries seeded gaussian
 noise. The cores are wired by :class:`dynamic_drive.pipeline.DrivePipeline`, as the nodes are.
 

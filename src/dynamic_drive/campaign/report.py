@@ -29,7 +29,7 @@ def _fmt(value: Optional[float], digits: int = 3) -> str:
 
 def deviation_markdown(runs: Sequence[RunSummary]) -> str:
     """Final lateral deviation (m) by robot, location, speed and mode: the mean, and the range and count where
-    repeated (the summary table of docs/campaign.md)."""
+    repeated (the summary table of docs/results/campaign/README.md)."""
     ok = [r for r in runs if not r.error and not r.sweep]
     lines = ["| robot | location | speed m/s | " + " | ".join(COLUMNS) + " |", "|---" * (3 + len(COLUMNS)) + "|"]
     def order(key: Tuple[str, str, float]) -> Tuple[bool, str, str, float]:

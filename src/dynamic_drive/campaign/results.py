@@ -173,7 +173,7 @@ def write_summary(runs: Sequence[RunSummary], out_dir: str) -> None:
 
 def load_summary(out_dir: str) -> List[RunSummary]:
     """The runs of a campaign (as written by :func:`write_summary`): from ``summary.json``, or where only
-    ``summary.csv`` is kept (docs/campaign: without the trajectories), from that."""
+    ``summary.csv`` is kept (docs/results/campaign: without the trajectories), from that."""
     path = os.path.join(out_dir, "summary.json")
     if os.path.exists(path):
         with open(path) as handle:

@@ -73,6 +73,10 @@ class StraightLineController:
     def __init__(self, config: Optional[ControllerConfig] = None) -> None:
         """``config``: every group of the core's parameters (ParameterError when its speed and its speed policy
         contradict each other)."""
+        if config is not None and not isinstance(config, ControllerConfig):
+            raise TypeError("StraightLineController takes a control.config.ControllerConfig (every group of its "
+                            "parameters), not a {}: ControllerConfig(control=...) or ControllerConfig.from_values"
+                            "(...)".format(type(config).__name__))
         self.config = config if config is not None else ControllerConfig()
         self.tilt = TiltGuard(self.config.tilt)
         self.e_stop = False

@@ -29,7 +29,7 @@ well inside the tip-over guard's limits (control.tilt) and reach min_speed short
 comes at a crawl. A climb is not, by default (its band begins at the Husky's ``~max_pitch``, where the guard
 stops it): stopping on a climb pitches the robot forwards, away from tipping backwards, and a skid-steer crawling
 up a steep climb loses its grip to any turn, its inner wheels turning slower than the ground goes by and
-braking (docs/reliability.md). A machine that climbs on its power, not on its grip, sets a band below its limit.
+braking (docs/speed_policy.md). A machine that climbs on its power, not on its grip, sets a band below its limit.
 Slowing on a slope it holds costs line mode accuracy too: its heading towards the line closes the offset at
 speed x sin(heading), while the slope pushes at its own rate for longer.
 """
@@ -52,7 +52,7 @@ class SpeedPolicyConfig:
     """control2's ``~speed_policy`` and the terrain law's parameters."""
 
     speed_policy: str = param("constant", "constant: the drive's speed throughout (the thesis's); terrain: scaled "
-                                          "down with pitch, roll, slip and roughness (docs/reliability.md)",
+                                          "down with pitch, roll, slip and roughness (docs/speed_policy.md)",
                               choices=SPEED_POLICIES)
     min_speed: float = param(0.2, "terrain policy: the slowest it drives, m/s (not above the drive's speed); ours: "
                                   "a fifth of the Husky's 1.0 m/s cap, at which it still climbs location 3's "

@@ -23,7 +23,7 @@ class TrackDisturbance:
     """What pushes an uncontrolled robot off its line (seeded by the simulation's seed).
 
     ``yaw_rate_bias``: a speed-independent difference between the tracks (motor controller offset), added to
-    the robot's own ``track_bias`` (the Turtlebot's is fitted to Table 6, docs/simulator.md); for experiments.
+    the robot's own ``track_bias`` (the Turtlebot's is fitted to Table 6, docs/worlds.md); for experiments.
     ``traction_asymmetry``: a worn or muddy track, a drift proportional to distance.
     """
 

@@ -32,7 +32,7 @@ from typing import Dict, List, Optional, Tuple
 from dynamic_drive.simulation.sensors import HUSKY_IMU, SILENT_IMU, ImuNoise
 
 # rad/s: the Turtlebot's yaw-rate bias, fitted to the thesis's Teleop drift on location 1 (Table 6) by
-# `python -m dynamic_drive.campaign.calibration --fit-turtlebot3` (docs/simulator.md); no other cell was used.
+# `python -m dynamic_drive.campaign.calibration --fit-turtlebot3` (docs/worlds.md); no other cell was used.
 TURTLEBOT3_TRACK_BIAS = 8.449e-4
 # The tracked robot's rubber-on-ground friction: the least that holds the LV400 Pro on Table 1's 56 degrees.
 TRACK_MU = math.tan(math.radians(56.0))
@@ -97,7 +97,7 @@ class RobotSpec:
     wheel_min_depth: float = 0.0
     cmd_timeout: float = 0.25                  # s without cmd_vel after which the drive stops (inf: never)
     # rad/s of yaw rate from a speed-independent difference between the tracks; fitted, where a robot drifts
-    # in the thesis without anything in its description to say why (docs/simulator.md)
+    # in the thesis without anything in its description to say why (docs/worlds.md)
     track_bias: float = 0.0
     # navsat_link (the GNSS antenna) in base_link, m; the origin where the description mounts none.
     antenna_xyz: Tuple[float, float, float] = (0.0, 0.0, 0.0)

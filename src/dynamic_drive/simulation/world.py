@@ -46,7 +46,7 @@ class SimConfig:
     gui: bool = param(False, "open the pybullet window (physics_engine bullet)")
     physics_engine: str = param("bullet", "bullet: pybullet's contacts and solver; ode: the Open Dynamics Engine, "
                                           "contacts and solver as Gazebo's ODE physics makes them "
-                                          "(docs/simulator.md)", choices=ENGINES)
+                                          "(docs/physics.md)", choices=ENGINES)
     physics_rate: float = param(0.0, "physics steps per sim second, Hz; 0 = the world's own (its Gazebo world's "
                                      "step: inspection 500, agriculture and empty 1000)", 0.0, 5000.0)
     seed: int = param(0, "seed of every noise and disturbance", 0, 2 ** 31 - 1)
@@ -57,7 +57,7 @@ class SimConfig:
     friction: float = param(0.0, "the wheels' friction coefficient (mu1 = mu2); 0 = the robot's own, from its "
                                  "description (Husky 1.0, Turtlebot 0.1)", 0.0, 3.0)
     # The worlds' Gazebo ran ODE quick's SOR at 50 iterations. Bullet's sequential impulses run 200, the count
-    # every committed campaign ran at (docs/physics.md, "Convergence and start sensitivity", measures others).
+    # every committed campaign ran at (docs/results/contacts, "Convergence and start sensitivity", measures others).
     solver_iterations: int = param(200, "Bullet's constraint solver iterations per step (ODE takes the world's)",
                                    1, 1000)
     # Bullet's own 0.02 gave each wheel speculative contacts with 3-4 neighbouring terrain triangles for the 2-4

@@ -19,7 +19,7 @@ def sensor_publishers() -> Dict[str, rospy.Publisher]:
     """A synchronous publisher (queue_size=None) for each of PUBLISHED_TOPICS.
 
     rospy's queued publish ends in time.sleep(0), a thread switch per message that took much of the stepping
-    loop's time (docs/simulator.md). Writing directly also keeps the order of /clock and sensor messages, and
+    loop's time (docs/pacing.md). Writing directly also keeps the order of /clock and sensor messages, and
     a subscriber that falls far behind slows the simulation down instead of losing messages."""
     return {topic: make_publisher(topic, msg_class, None, synchronous=True)
             for topic, msg_class in PUBLISHED_TOPICS.items()}
