@@ -44,7 +44,7 @@ from dynamic_drive.params import param
 from dynamic_drive.simulation.gnss import GNSS_CHOICES
 from dynamic_drive.simulation.ode_api import OdeUnavailableError
 from dynamic_drive.simulation.pacing import DriveStates, InputPacer, PacingConfig, RunEnd
-from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOM, TICK, StepSchedule, clock_ns
+from dynamic_drive.simulation.schedule import CLOCK, FIX, IMU, ODOMETRY, TICK, StepSchedule, clock_ns
 from dynamic_drive.simulation.terrain import available_worlds
 from dynamic_drive.simulation.trajectory_file import LEFT_TERRAIN, SHUT_DOWN
 from dynamic_drive.simulation.world import SimConfig, Simulation
@@ -176,7 +176,7 @@ class PybulletSimNode:
     def run(self) -> None:
         """Step until shutdown (or the run's end), publishing at each sensor's rate on the sim clock."""
         pacing, out, sim, stepping = self.pacing, self.outputs, self.sim, self.stepping
-        schedule = StepSchedule({CLOCK: pacing.clock_rate, IMU: out.imu_rate, ODOM: out.odom_rate,
+        schedule = StepSchedule({CLOCK: pacing.clock_rate, IMU: out.imu_rate, ODOMETRY: out.odom_rate,
                                  FIX: self.gnss.rate if self.gnss is not None else 0.0, TICK: stepping.tick_rate})
         rtf = pacing.real_time_factor
         self.clock_pub.publish(Clock(clock=ros_time(0.0)))
@@ -190,7 +190,7 @@ class PybulletSimNode:
             stepping.before_sensors(now, due)
             if IMU in due:
                 self.imu.publish(now)
-            if ODOM in due:
+            if ODOMETRY in due:
                 self.odometry.publish(now)
             if self.gnss is not None:
                 if FIX in due:

@@ -16,10 +16,11 @@ from typing import Any, Dict, Iterator, List, NamedTuple, Optional, Sequence, Tu
 
 from rosbags.highlevel import AnyReader
 
+from dynamic_drive.control.inputs import ODOM
 from dynamic_drive.replay import wire
 from dynamic_drive.replay.ros1_bag import MAGIC, Bag1Error, Bag1Reader
 
-IMU, ODOM, CMD, E_STOP, GNSS = "imu", "odom", "cmd", "e_stop", "gnss"
+IMU, CMD, E_STOP, GNSS = "imu", "cmd", "e_stop", "gnss"   # and ODOM: control2's odometry input
 INPUTS = (IMU, ODOM, CMD, E_STOP, GNSS)
 # The message types of each input; the first is the one a ROS 1 robot records.
 TYPES: Dict[str, Tuple[str, ...]] = {

@@ -8,8 +8,8 @@ from typing import Dict, FrozenSet
 
 from dynamic_drive.lockstep import TickCounter
 
-CLOCK, IMU, ODOM, FIX, TICK = "clock", "imu", "odom", "fix", "tick"   # /clock, imu/data, odometry, a GNSS fix,
-STREAMS = (CLOCK, IMU, ODOM, FIX, TICK)                              # the driving node's lockstep tick
+CLOCK, IMU, ODOMETRY, FIX, TICK = "clock", "imu", "odometry", "fix", "tick"   # /clock, imu/data, odometry, a GNSS fix,
+STREAMS = (CLOCK, IMU, ODOMETRY, FIX, TICK)                          # the driving node's lockstep tick
 NONE_DUE: FrozenSet[str] = frozenset()
 NO_STREAM_EVER = 2 ** 62   # ns: past any simulation
 
