@@ -3,7 +3,7 @@ import dataclasses
 
 import pytest
 
-from dynamic_drive.campaign.grid import grid
+from dynamic_drive.campaign.grid import POSE_LOCATIONS, grid
 from dynamic_drive.campaign.thesis import THESIS_START
 
 
@@ -57,7 +57,10 @@ def test_the_pose_campaign_runs_line_mode_with_every_pose_source_on_the_slopes()
     assert len({r.name for r in runs}) == len(runs)   # each its own bag
     # Every other campaign's control2 runs use the robot's own odometry; Teleop has no pose source.
     quick = grid("quick", "", 0)
-    assert {r.pose_source for r in quick if r.driver != "teleop"} == {"odom"}
+    assert {r.pose_source for r in quick if r.driver not in ("teleop", "line")} == {"odom"}
+    # make demo shows line mode on RTK with tilt correction too, on each slope, beside its odometry run
+    lines = {(r.location, r.pose_source) for r in quick if r.driver == "line"}
+    assert lines == {("location1", "odom")} | {(loc, p) for loc in POSE_LOCATIONS for p in ("odom", "gnss-rtk")}
     assert {r.pose_source for r in quick if r.driver == "teleop"} == {""}
 
 
