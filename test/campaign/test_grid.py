@@ -58,9 +58,11 @@ def test_the_pose_campaign_runs_line_mode_with_every_pose_source_on_the_slopes()
     # Every other campaign's control2 runs use the robot's own odometry; Teleop has no pose source.
     quick = grid("quick", "", 0)
     assert {r.pose_source for r in quick if r.driver not in ("teleop", "line")} == {"odom"}
-    # make demo shows line mode on RTK with tilt correction too, on each slope, beside its odometry run
+    # make demo shows line mode on RTK with tilt correction too, on the inspection slopes, beside its odometry run
     lines = {(r.location, r.pose_source) for r in quick if r.driver == "line"}
-    assert lines == {("location1", "odom")} | {(loc, p) for loc in POSE_LOCATIONS for p in ("odom", "gnss-rtk")}
+    assert lines == ({(loc, "odom") for loc in ("location1",) + POSE_LOCATIONS}
+                     | {("location3", "gnss-rtk"), ("location4", "gnss-rtk")})
+    assert len(grid("quick", "", 0, lockstep=True)) == 22   # --only location1 is still the lockstep test's five
     assert {r.pose_source for r in quick if r.driver == "teleop"} == {""}
 
 

@@ -34,7 +34,8 @@ POSE_SOURCES: Dict[str, Dict[str, str]] = {
 DEFAULT_POSE_SOURCE = "odom"
 POSE_LOCATIONS = ("location2", "location3", "location4")   # --poses and --speed-policies: the slopes
 POLICY_POSE_SOURCE = "gnss-rtk"   # --speed-policies: line mode on RTK with tilt correction, as issue 28 asks
-QUICK_POSE_SOURCE = "gnss-rtk"    # --quick's second line run on each slope: line mode's best pose source
+QUICK_POSE_SOURCE = "gnss-rtk"    # --quick's second line run on the inspection slopes: line mode's best pose source
+QUICK_RTK_LOCATIONS = ("location3", "location4")
 DEFAULT_SPEED_POLICY, TERRAIN_POLICY = SPEED_POLICIES
 SWEEP_GAINS = (0.1, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7)        # thesis Fig 5.4
 SWEEP_DEADBANDS = tuple(10.0 ** -exponent for exponent in range(2, 10))   # thesis Fig 5.5: 1e-2 .. 1e-9
@@ -141,8 +142,9 @@ def grid(kind: str, robot: str, seed: int, lockstep: bool = True) -> List[RunSpe
     if kind == "quick":
         for location, speed in QUICK_SPEEDS.items():
             add(location, (speed,), 1, DRIVERS)
-        # and line mode with the pose a line-holding robot has on the slopes: RTK GNSS with tilt correction
-        for location in POSE_LOCATIONS:
+        # and line mode with the pose a line-holding robot has on the inspection slopes: RTK GNSS with tilt
+        # correction
+        for location in QUICK_RTK_LOCATIONS:
             add(location, (QUICK_SPEEDS[location],), 1, ("line",), pose_source=QUICK_POSE_SOURCE)
     if kind in ("full", "all"):
         for location, (_, _, speeds, repeats) in THESIS_LOCATIONS.items():
