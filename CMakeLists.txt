@@ -51,6 +51,7 @@ catkin_install_python(PROGRAMS
   scripts/experiments
   scripts/record_golden
   scripts/replay_bag
+  scripts/plan_coverage
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

@@ -44,6 +44,8 @@
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-yaml</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-matplotlib</exec_depend>
   <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-tqdm</exec_depend>
+  <!-- the coverage planner: shapely 1.7 (Ubuntu 20.04), 1.8 (Debian 12) and 2.x (PyPI) are all supported -->
+  <exec_depend condition="$ROS_PYTHON_VERSION == 3">python3-shapely</exec_depend>
   <!-- the simulator's ODE physics (~physics_engine ode) loads libode.so.8: libode8 on Debian 12 and Ubuntu 20.04,
        libode8t64 on Debian 13; libode-dev depends on whichever the release has -->
   <exec_depend>libode-dev</exec_depend>

@@ -4,6 +4,6 @@ from setuptools import setup
 
 setup(**generate_distutils_setup(
     packages=["dynamic_drive", "dynamic_drive.campaign", "dynamic_drive.control", "dynamic_drive.nodes",
-              "dynamic_drive.nodes.sim", "dynamic_drive.replay", "dynamic_drive.simulation"],
+              "dynamic_drive.nodes.sim", "dynamic_drive.replay", "dynamic_drive.simulation", "dynamic_drive.coverage"],
     package_dir={"": "src"},
 ))

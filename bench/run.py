@@ -293,7 +293,7 @@ def python_loop_s() -> float:
 
 
 def bench_core() -> Dict[str, float]:
-    from dynamic_drive.control.config import ControlConfig
+    from dynamic_drive.control.config import ControlConfig, ControllerConfig
     from dynamic_drive.control.controller import StraightLineController
     from dynamic_drive.orientation import OrientationFilter
 
@@ -305,7 +305,7 @@ def bench_core() -> Dict[str, float]:
         clock[0] += 0.001
         core.on_imu(q[0], q[1], q[2], q[3], 0.0, clock[0])
 
-    controller = StraightLineController(ControlConfig(autostart=True, mode="line"))
+    controller = StraightLineController(ControllerConfig(control=ControlConfig(autostart=True, mode="line")))
     controller.set_yaw_initial(0.0)
 
     def tick() -> None:

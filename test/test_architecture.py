@@ -66,7 +66,7 @@ def test_every_code_name_on_the_page_outside_the_map_exists():
 # The package's layers, lowest first: a module imports only from its own layer or below, never above.
 LAYERS = (
     {"geometry", "params", "geodesy", "frames", "orientation", "lockstep", "files", "markers"},
-    {"control", "simulation", "teleop"},
+    {"control", "simulation", "teleop", "coverage"},
     {"pipeline"},
     {"replay", "campaign"},
     {"nodes"},
