@@ -23,10 +23,13 @@ add_message_files(FILES
   EulerAngles.msg
   SlipEstimate.msg
 )
+add_service_files(FILES
+  PlanCoverage.srv
+)
 add_action_files(DIRECTORY action FILES
   DriveStraight.action
 )
-generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
+generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs std_msgs)
 
 generate_dynamic_reconfigure_options(cfg/Control2.cfg)
 
@@ -52,6 +55,7 @@ catkin_install_python(PROGRAMS
   scripts/record_golden
   scripts/replay_bag
   scripts/plan_coverage
+  scripts/coverage
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

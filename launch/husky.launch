@@ -26,6 +26,8 @@
   <arg name="cmd_vel_watch_topic" default="/husky_velocity_controller/cmd_vel" doc="twist_mux's output"/>
   <arg name="e_stop_topic" default="/e_stop" doc="twist_mux's lock"/>
   <arg name="rviz" default="false" doc="true: rviz with the robot (husky_description's robot_description), the line and the path"/>
+  <arg name="coverage" default="false" doc="start the coverage node (~plan: a field's coverage plan, docs/coverage.md)"/>
+  <arg name="datum" default="" doc="LAT,LON,ALT of odom's origin, for fields in WGS84 (the coverage node's ~datum)"/>
 
   <include file="$(find dynamic_drive)/launch/control.launch">
     <arg name="mode" value="$(arg mode)"/>
@@ -46,4 +48,7 @@
     <arg name="e_stop_topic" value="$(arg e_stop_topic)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
+  <node if="$(arg coverage)" pkg="dynamic_drive" type="coverage" name="coverage" output="screen">
+    <param name="datum" value="$(arg datum)"/>
+  </node>
 </launch>

@@ -9,6 +9,7 @@
   <arg name="robot" default="husky" doc="husky | turtlebot3 | tracked"/>
   <arg name="gui" default="false" doc="the pybullet window"/>
   <arg name="rviz" default="false" doc="rviz: the robot model, TF, the terrain, control2's line and path, the IMU's frame"/>
+  <arg name="coverage" default="false" doc="start the coverage node (~plan: a field's coverage plan, docs/coverage.md)"/>
   <arg name="real_time_factor" default="1.0" doc="1 = real time, 0 = as fast as possible"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing: euler_angles + control2 (Code); teleop: a constant cmd_vel"/>
@@ -144,6 +145,11 @@
       <param name="lockstep" value="$(arg lockstep)"/>
     </node>
   </group>
+
+  <!-- Coverage plans on request, in odom, WGS84 fields placed by the simulator's datum, on level ground. -->
+  <node if="$(arg coverage)" pkg="dynamic_drive" type="coverage" name="coverage" output="screen">
+    <param name="datum" value="40.2069,-8.4254,60.0"/>
+  </node>
 
   <!-- rviz: the robot's model (the simulator's own URDF) through robot_state_publisher; the simulator owns
        world -> odom -> base_link and the sensors' mounts. -->

@@ -19,7 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import param_tables  # noqa: E402  (tools/param_tables.py)
 
-NODES = ("euler_angles", "control2", "constant_cmd_vel", "pybullet_sim")
+NODES = ("euler_angles", "control2", "constant_cmd_vel", "pybullet_sim", "coverage")
 # Where a node's parameter table is kept: the README for the nodes a robot runs, docs/ for the simulator's.
 TABLE_FILES = {node: path for path, nodes in param_tables.TABLE_FILES.items() for node in nodes}
 # Launch-file defaults that differ from the node's own, on purpose; each must still be inside the range.

@@ -22,7 +22,7 @@ TABLE_FILES = {"README.md": ("euler_angles", "control2"),
                "docs/replay.md": ("replay_bag_tolerances",),
                "docs/pose_sources.md": ("control2_gnss",),
                "docs/reliability.md": ("control2_tilt",), "docs/speed_policy.md": ("control2_terrain",),
-               "docs/coverage.md": ("coverage_planner",)}
+               "docs/coverage.md": ("coverage",)}
 # Parameters the robot's nodes take only under the simulator: in one table of their own, not the nodes'.
 SIMULATION_ONLY = (("dynamic_drive.nodes.common", "PublishConfig"),
                    ("dynamic_drive.lockstep", "LockstepConfig"))
@@ -40,7 +40,6 @@ MODE_PREFIX = re.compile(r"^(thesis|pid|line|listing)( and (thesis|pid|line|list
 OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
                 "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS, "control2_tilt": CONTROL2_TILT,
                 "control2_terrain": CONTROL2_TERRAIN,
-                "coverage_planner": (("dynamic_drive.coverage.config", "CoverageConfig"),),
                 "control2_modes": ()}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
