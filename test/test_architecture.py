@@ -157,3 +157,11 @@ def test_the_package_has_no_import_cycle():
     for module in sorted(graph):
         if module not in state:
             visit(module, [module])
+
+
+def test_no_two_test_files_share_a_name():
+    """pytest imports test files by their base name (the folders are not packages): a second test_cli.py would
+    shadow the first one's helpers for whoever imports them."""
+    names = [name for folder, _, found in os.walk(os.path.join(ROOT, "test")) for name in found
+             if name.startswith("test_") and name.endswith(".py")]
+    assert len(names) == len(set(names)), sorted(n for n in set(names) if names.count(n) > 1)

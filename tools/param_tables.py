@@ -17,7 +17,7 @@ from dynamic_drive.files import atomic_write
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # Where each node's table is kept, in the order the tables stand in that file.
 TABLE_FILES = {"README.md": ("euler_angles", "control2"),
-               "docs/modes.md": ("control2_modes",),
+               "docs/modes.md": ("control2_modes", "control2_pivot"),
                "docs/simulator.md": ("simulation_only", "pybullet_sim", "constant_cmd_vel"),
                "docs/replay.md": ("replay_bag_tolerances",),
                "docs/pose_sources.md": ("control2_gnss",),
@@ -31,6 +31,8 @@ CONTROL2_GNSS = (("dynamic_drive.control.gnss_pose", "GnssPoseConfig"), ("dynami
                  ("dynamic_drive.control.slip", "SlipConfig"))
 # control2's tip-over guard: in docs/reliability.md.
 CONTROL2_TILT = (("dynamic_drive.control.tilt", "TiltConfig"),)
+# control2's turn in place (a PIVOT drive): in docs/modes.md, after the modes' gains.
+CONTROL2_PIVOT = (("dynamic_drive.control.config", "PivotConfig"),)
 # control2's speed policy: in docs/speed_policy.md.
 CONTROL2_TERRAIN = (("dynamic_drive.control.speed_policy", "SpeedPolicyConfig"),)
 # control2's parameters of one mode (their meaning begins "thesis mode:", "pid and line modes:", ...): in
@@ -39,7 +41,7 @@ MODE_PREFIX = re.compile(r"^(thesis|pid|line|listing)( and (thesis|pid|line|list
 # Tables of what is not a node: name -> (module, config class) pairs.
 OTHER_TABLES = {"replay_bag_tolerances": (("dynamic_drive.replay.compare", "Tolerances"),),
                 "simulation_only": SIMULATION_ONLY, "control2_gnss": CONTROL2_GNSS, "control2_tilt": CONTROL2_TILT,
-                "control2_terrain": CONTROL2_TERRAIN,
+                "control2_terrain": CONTROL2_TERRAIN, "control2_pivot": CONTROL2_PIVOT,
                 "control2_modes": ()}
 TABLE = re.compile(r"\| parameter \| default \| allowed \| meaning \|\n\|---\|---\|---\|---\|\n(?:\|.*\|\n?)+")
 
@@ -55,7 +57,8 @@ def table(node_type: str) -> str:
         configs = [_config(module, name) for module, name in OTHER_TABLES[node_type]]
     else:
         simulation_only = {_config(module, name) for module, name in SIMULATION_ONLY}
-        elsewhere = ({_config(module, name) for module, name in CONTROL2_GNSS + CONTROL2_TILT + CONTROL2_TERRAIN}
+        elsewhere = ({_config(module, name) for module, name in CONTROL2_GNSS + CONTROL2_TILT + CONTROL2_TERRAIN
+                      + CONTROL2_PIVOT}
                      if node_type == "control2" else set())
         configs = [c for c in importlib.import_module("dynamic_drive.nodes." + node_type).CONFIGS
                    if (c not in simulation_only or node_type == "pybullet_sim") and c not in elsewhere]

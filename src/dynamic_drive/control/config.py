@@ -84,6 +84,16 @@ class LineGains:
 
 
 @dataclass(frozen=True)
+class PivotConfig:
+    """Turning in place to a heading (a PIVOT drive, DriveStraight's line 3), in any mode."""
+
+    pivot_rate: float = param(0.5, "pivot: the turn's rate, rad/s (ours: half the default ~max_angular), slowed "
+                                   "within a quarter radian of the heading", 0.0, 10.0, min_exclusive=True)
+    pivot_tolerance: float = param(0.02, "pivot: |yaw - heading| (rad) at which the turn has reached its heading",
+                                   0.0, 1.0, min_exclusive=True)
+
+
+@dataclass(frozen=True)
 class ControllerConfig:
     """Everything control2's core is configured by, one group per concern; every parameter keeps its own name."""
 
@@ -91,6 +101,7 @@ class ControllerConfig:
     thesis: ThesisGains = group(ThesisGains)
     pid: PidGains = group(PidGains)
     line: LineGains = group(LineGains)
+    pivot: PivotConfig = group(PivotConfig)
     gnss: GnssPoseConfig = group(GnssPoseConfig)
     slip: SlipConfig = group(SlipConfig)
     tilt: TiltConfig = group(TiltConfig)

@@ -19,6 +19,7 @@ from dynamic_drive import params
 from dynamic_drive.control.config import ControlConfig, ControllerConfig, reconfigured
 from dynamic_drive.control.drive import (
     AB,
+    PIVOT,
     DriveEnd,
     DriveLifecycle,
     DriveRequest,
@@ -39,16 +40,20 @@ from dynamic_drive.control.states import (
     E_STOP,
     EULER_ANGLES_STALE,
     GNSS_STALE,
+    HEADING_REACHED,
     HOLDING,
     IDLE,
     NO_YAW_INITIAL,
     ODOM_STALE,
+    PIVOTING,
     SPEED_ZERO,
     STOPPED,
     TILT,
 )
 from dynamic_drive.control.tilt import TiltGuard
 from dynamic_drive.geometry import angle_diff, is_finite
+
+PIVOT_SLOWDOWN = 0.25   # rad: within this of its heading a pivot slows in proportion, so that it stops on it
 
 
 @dataclass
@@ -183,6 +188,11 @@ class StraightLineController:
             reason = "tilted beyond ~max_roll or ~max_pitch: " + self.tilt.describe()
         if not reason and (inputs.euler is None or not self._fresh(EULER_ANGLES, now)):
             reason = "no fresh orientation from euler_angles"
+        if request.line == PIVOT:
+            if not reason:
+                self._restart()
+                self.drive.begin(request)
+            return reason
         position = self.pose.position()
         odom_fresh = position is not None and self._position_fresh(now)
         if not reason and request.line == AB and not odom_fresh:
@@ -267,7 +277,8 @@ class StraightLineController:
             return ControlOutput(0.0, 0.0, self.control.mode, STOPPED if state == HOLDING else IDLE,
                                  end.stop_reason if end is not None else "", 0.0, 0.0, 0.0, publish=state == HOLDING,
                                  slip=self.slip_estimate(now))
-        out = self._drive(now)
+        request = self.drive.request
+        out = self._pivot(now) if request is not None and request.line == PIVOT else self._drive(now)
         if out.phase == STOPPED:
             self._end(out.stop_reason, out.distance, out.lateral_offset, now)
         return out
@@ -302,6 +313,33 @@ class StraightLineController:
         linear, angular = self.shaper.shape(*self.law.command(tick, self.config), dt, cfg)
         return ControlOutput(linear, angular, cfg.mode, self.law.phase, "", yaw_error, lateral, distance,
                              slip=slip)
+
+    def _pivot(self, now: float) -> ControlOutput:
+        """One tick of a turn in place to the request's heading: at ~pivot_rate, slowed within PIVOT_SLOWDOWN of
+        it, until within ~pivot_tolerance (heading_reached); the same stops as a drive's but those of a line."""
+        cfg, euler, pivot = self.control, self.inputs.euler, self.config.pivot
+        dt, went_back = self.clock.tick(now)
+        if went_back:
+            self.inputs.forget_arrivals()
+        request = self.drive.request
+        assert request is not None
+        yaw_error = angle_diff(euler[2], request.heading) if euler is not None else 0.0
+        if self.e_stop:
+            reason = E_STOP
+        elif self.tilt.tilted:
+            reason = TILT
+        elif euler is None or not self._fresh(EULER_ANGLES, now):
+            reason = EULER_ANGLES_STALE
+        elif abs(yaw_error) <= pivot.pivot_tolerance:
+            reason = HEADING_REACHED
+        else:
+            reason = ""
+        if reason:
+            return self._stopped(reason, yaw_error, 0.0, 0.0, now)
+        rate = pivot.pivot_rate * min(1.0, abs(yaw_error) / PIVOT_SLOWDOWN)
+        linear, angular = self.shaper.shape(0.0, -sign(yaw_error) * rate, dt, cfg)
+        return ControlOutput(linear, angular, cfg.mode, PIVOTING, "", yaw_error, 0.0, 0.0,
+                             slip=self.slip_estimate(now))
 
     def _stop_reason(self, frame: Optional[Tuple[float, float]], distance: float, now: float) -> str:
         """Why this tick is a zero Twist ("" if it is not), in order of precedence."""

@@ -6,14 +6,14 @@ from dataclasses import dataclass
 from typing import Optional, Tuple
 
 from dynamic_drive.control.config import ControlConfig
-from dynamic_drive.control.states import DISTANCE_REACHED, DRIVING, HOLDING, IDLE
+from dynamic_drive.control.states import DISTANCE_REACHED, DRIVING, HEADING_REACHED, HOLDING, IDLE
 from dynamic_drive.geometry import is_finite
 
 # How a drive's line is given (DriveStraight.action's `line`): along the heading the robot has now, from where
 # it is; along a given heading (rad, the IMU's yaw reference), from where it is; the line from a to b (odom
-# frame), line mode only.
-HEADING_NOW, HEADING, AB = 0, 1, 2
-LINE_KINDS = (HEADING_NOW, HEADING, AB)
+# frame), line mode only; or no line: turn in place to a given heading (any mode: a coverage turn's corner).
+HEADING_NOW, HEADING, AB, PIVOT = 0, 1, 2, 3
+LINE_KINDS = (HEADING_NOW, HEADING, AB, PIVOT)
 MAX_GOAL_SPEED = 5.0   # m/s, the largest |speed| a goal may ask (ControlConfig.speed's bound)
 
 
@@ -40,7 +40,7 @@ class DriveEnd:
 
     @property
     def succeeded(self) -> bool:
-        return self.stop_reason == DISTANCE_REACHED
+        return self.stop_reason in (DISTANCE_REACHED, HEADING_REACHED)
 
 
 def requested_speed(request: DriveRequest, cfg: ControlConfig) -> float:
@@ -56,6 +56,8 @@ def check_request(request: DriveRequest, cfg: ControlConfig, unlimited: bool = F
         numbers.append(request.distance)
     if not is_finite(*numbers):
         return "a goal value is NaN or infinite"
+    if request.line == PIVOT:
+        return ""   # neither a distance nor a speed: the turn's rate is ~pivot_rate
     if request.distance <= 0.0:
         return "distance must be > 0 m"
     if abs(request.speed) > MAX_GOAL_SPEED:
@@ -63,7 +65,7 @@ def check_request(request: DriveRequest, cfg: ControlConfig, unlimited: bool = F
     if requested_speed(request, cfg) == 0.0:
         return "speed 0 and ~speed 0: nothing would move"
     if request.line not in LINE_KINDS:
-        return "line {} is not HEADING_NOW (0), HEADING (1) or AB (2)".format(request.line)
+        return "line {} is not HEADING_NOW (0), HEADING (1), AB (2) or PIVOT (3)".format(request.line)
     if request.line == AB:
         if cfg.mode != "line":
             return "an AB line needs line mode (mode is {})".format(cfg.mode)

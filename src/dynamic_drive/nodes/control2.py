@@ -35,10 +35,18 @@ from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker
 
 from dynamic_drive.cfg import Control2Config
-from dynamic_drive.control.config import LIVE_PARAMS, ControlConfig, ControllerConfig, LineGains, PidGains, ThesisGains
+from dynamic_drive.control.config import (
+    LIVE_PARAMS,
+    ControlConfig,
+    ControllerConfig,
+    LineGains,
+    PidGains,
+    PivotConfig,
+    ThesisGains,
+)
 from dynamic_drive.control.controller import ControlOutput, StraightLineController
 from dynamic_drive.control.diagnosis import diagnose
-from dynamic_drive.control.drive import DriveRequest
+from dynamic_drive.control.drive import PIVOT, DriveRequest
 from dynamic_drive.control.gnss_pose import FixInput, GnssPoseConfig
 from dynamic_drive.control.inputs import EULER_ANGLES, ODOM
 from dynamic_drive.control.slip import NOT_OBSERVABLE, SlipConfig, SlipEstimate
@@ -72,7 +80,7 @@ from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)
 GNSS_CONFIGS = (GnssPoseConfig, MountConfig, SlipConfig)
-CONFIGS = ((ControlConfig, ThesisGains, PidGains, LineGains) + GNSS_CONFIGS
+CONFIGS = ((ControlConfig, ThesisGains, PidGains, LineGains, PivotConfig) + GNSS_CONFIGS
            + (TiltConfig, SpeedPolicyConfig, PublishConfig, LockstepConfig))
 LINE_COLOUR = (1.0, 0.0, 1.0, 1.0)   # ~line's RGBA: magenta, found by the rviz screenshot test
 
@@ -309,7 +317,10 @@ class Control2Node:
             previous = self._take_over(goal_handle)
         self._preempt(previous, "preempted by a new goal")
         goal_handle.set_accepted()
-        rospy.loginfo("control2: driving %.2f m (goal)", goal.distance)
+        if goal.line == PIVOT:
+            rospy.loginfo("control2: turning in place to %.3f rad (goal)", goal.heading)
+        else:
+            rospy.loginfo("control2: driving %.2f m (goal)", goal.distance)
 
     def _on_cancel(self, goal_handle: actionlib.ServerGoalHandle) -> None:
         with self.lock:
