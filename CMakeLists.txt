@@ -27,6 +27,7 @@ add_service_files(FILES
   PlanCoverage.srv
 )
 add_action_files(DIRECTORY action FILES
+  CoverArea.action
   DriveStraight.action
 )
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs nav_msgs std_msgs)

@@ -50,5 +50,7 @@
   </include>
   <node if="$(arg coverage)" pkg="dynamic_drive" type="coverage" name="coverage" output="screen">
     <param name="datum" value="$(arg datum)"/>
+    <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="drive" to="control2/drive"/>
   </node>
 </launch>

@@ -9,7 +9,8 @@
   <arg name="robot" default="husky" doc="husky | turtlebot3 | tracked"/>
   <arg name="gui" default="false" doc="the pybullet window"/>
   <arg name="rviz" default="false" doc="rviz: the robot model, TF, the terrain, control2's line and path, the IMU's frame"/>
-  <arg name="coverage" default="false" doc="start the coverage node (~plan: a field's coverage plan, docs/coverage.md)"/>
+  <arg name="coverage" default="false" doc="start the coverage node (~plan, ~cover: docs/coverage.md); control2 then waits for goals"/>
+  <arg name="autostart" default="$(eval not arg('coverage'))" doc="control2 drives from the start (the thesis's runs); false: it waits for goals (~drive, the coverage node's)"/>
   <arg name="real_time_factor" default="1.0" doc="1 = real time, 0 = as fast as possible"/>
   <arg name="speed" default="0.5" doc="m/s; negative drives in reverse"/>
   <arg name="mode" default="thesis" doc="thesis | pid | line | listing: euler_angles + control2 (Code); teleop: a constant cmd_vel"/>
@@ -109,7 +110,7 @@
     <arg name="gain" value="$(arg gain)"/>
     <arg name="deadband" value="$(arg deadband)"/>
     <arg name="distance" value="$(arg distance)"/>
-    <arg name="autostart" value="true"/>
+    <arg name="autostart" value="$(arg autostart)"/>
     <arg name="expected_imu_rate" value="$(arg imu_rate)"/>
     <arg name="odom_topic" value="$(eval 'odometry/ground_truth' if arg('pose_source') == 'ground_truth' else 'odometry/filtered')"/>
     <arg name="fix_topic" value="navsat/fix"/>
@@ -149,6 +150,8 @@
   <!-- Coverage plans on request, in odom, WGS84 fields placed by the simulator's datum, on level ground. -->
   <node if="$(arg coverage)" pkg="dynamic_drive" type="coverage" name="coverage" output="screen">
     <param name="datum" value="40.2069,-8.4254,60.0"/>
+    <remap from="odom" to="$(eval 'odometry/ground_truth' if arg('pose_source') == 'ground_truth' else 'odometry/filtered')"/>
+    <remap from="drive" to="control2/drive"/>
   </node>
 
   <!-- rviz: the robot's model (the simulator's own URDF) through robot_state_publisher; the simulator owns

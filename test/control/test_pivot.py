@@ -66,3 +66,16 @@ def test_a_pivot_without_fresh_orientation_stops():
     assert core.start(DriveRequest(0.0, line=PIVOT, heading=1.0), 0.0) == ""
     out = core.step(1.0)   # euler_angles silent for 1 s, beyond ~sensor_timeout
     assert out.stop_reason == "euler_angles_stale"
+
+
+def test_a_goal_after_standing_still_starts_from_the_measured_yaw_not_the_held_one():
+    """euler_angles holds its published yaw at yaw_initial while the robot stands (between a mission's goals):
+    a pivot and the next line start from the IMU's own yaw."""
+    core = StraightLineController(params.replace(ControllerConfig(), mode="pid"))
+    core.on_euler(0.0, 0.0, 0.0, 0.0, 1.0)   # held at yaw_initial 0, truly headed 1.0 rad
+    assert core.start(DriveRequest(0.0, line=PIVOT, heading=1.0), 0.0) == ""
+    core.on_euler(0.0, 0.0, 0.0, DT, 1.0)
+    assert core.step(DT).stop_reason == HEADING_REACHED   # already there
+    core.on_euler(0.0, 0.0, 0.0, 2.0, 1.0)
+    assert core.start(DriveRequest(5.0), 2.0) == ""          # along the heading it has now
+    assert core.progress.heading == pytest.approx(1.0)

@@ -84,6 +84,10 @@ class StraightLineController:
                             "(...)".format(type(config).__name__))
         self.config = config if config is not None else ControllerConfig()
         self.tilt = TiltGuard(self.config.tilt)
+        # rad: the IMU's own yaw, which a goal starts from and a pivot turns by; euler_angles' published yaw is
+        # held at yaw_initial while the robot stands, as it does between two goals (the laws steer by that one
+        # while driving, when it is not held)
+        self.measured_yaw: Optional[float] = None
         self.e_stop = False
         self.clock = TickClock()
         self.inputs = LatestInputs()
@@ -142,6 +146,7 @@ class StraightLineController:
             self.terrain_speed.on_attitude(roll, pitch, now)
             heading = yaw_measured if yaw_measured is not None and math.isfinite(yaw_measured) else yaw
             self.pose.on_attitude(roll, pitch, heading, now)
+            self.measured_yaw = heading
 
     def on_odom(self, x: float, y: float, now: float, yaw: Optional[float] = None) -> None:
         """Position (m) and, if known, heading (rad) in the odom frame. A drive's line is kept in the odom frame
@@ -205,7 +210,8 @@ class StraightLineController:
         # is taken to be.
         odom_yaw = inputs.odom_yaw if (odom_fresh and self.gnss is None) else None
         self._restart()
-        self.progress.begin(request, inputs.euler[2], odom_yaw, position if odom_fresh else None)
+        imu_yaw = self.measured_yaw if self.measured_yaw is not None else inputs.euler[2]
+        self.progress.begin(request, imu_yaw, odom_yaw, position if odom_fresh else None)
         self.drive.begin(request)
         return ""
 
@@ -323,7 +329,8 @@ class StraightLineController:
             self.inputs.forget_arrivals()
         request = self.drive.request
         assert request is not None
-        yaw_error = angle_diff(euler[2], request.heading) if euler is not None else 0.0
+        yaw = self.measured_yaw if self.measured_yaw is not None else (euler[2] if euler is not None else None)
+        yaw_error = angle_diff(yaw, request.heading) if yaw is not None else 0.0
         if self.e_stop:
             reason = E_STOP
         elif self.tilt.tilted:

@@ -309,7 +309,7 @@ class Control2Node:
         request = DriveRequest(goal.distance, goal.speed, goal.line, goal.heading, (goal.a.x, goal.a.y),
                                (goal.b.x, goal.b.y))
         with self.lock:
-            reason = self.core.start(request, rospy.get_time())
+            reason = self.core.start(request, self.timing.request_time())
             if reason:
                 goal_handle.set_rejected(DriveStraightResult(stop_reason=reason), reason)
                 rospy.logwarn("control2: goal rejected: %s", reason)
@@ -326,19 +326,20 @@ class Control2Node:
         with self.lock:
             if self.goal is None or goal_handle.get_goal_id().id != self.goal.get_goal_id().id:
                 return
-            self.core.stop(CANCELLED, rospy.get_time())
+            self.core.stop(CANCELLED, self.timing.request_time())
 
     def _on_enable(self, request: SetBoolRequest) -> SetBoolResponse:
         with self.lock:
             cfg = self.core.control
             if request.data:
-                reason = self.core.start(DriveRequest(cfg.distance or math.inf), rospy.get_time(), unlimited=True)
+                reason = self.core.start(DriveRequest(cfg.distance or math.inf), self.timing.request_time(),
+                                         unlimited=True)
                 if reason:
                     return SetBoolResponse(success=False, message=reason)
                 previous = self._take_over(None)
             else:
                 previous = None
-                self.core.stop(DISABLED, rospy.get_time())
+                self.core.stop(DISABLED, self.timing.request_time())
         self._preempt(previous, "preempted by ~enable")
         return SetBoolResponse(success=True, message="driving" if request.data else "stopped")
 

@@ -1,25 +1,39 @@
-"""``coverage`` node: plans a field's coverage on request, for a person to look at in rviz and for a mission to
-drive (the driving is not built yet). All the planning is in :mod:`dynamic_drive.coverage`.
+"""``coverage`` node: plans a field's coverage on request, and drives it through control2 when asked. All the
+planning is in :mod:`dynamic_drive.coverage`.
 
 Service ``~plan`` (dynamic_drive/PlanCoverage: a field as GeoJSON or WKT, its frame, parameter overrides; the
-plan as nav_msgs/Path and GeoJSON, what it costs, or why there is none). Publishes, latched, the last plan:
-``~path`` (nav_msgs/Path, ``~frame``) and ``~markers`` (visualization_msgs/MarkerArray: the field, the ground
-too steep to cover, swaths, turns, headland passes, transits, each in its own namespace). Nothing moves.
+plan as nav_msgs/Path and GeoJSON, what it costs, or why there is none). Action ``~cover``
+(dynamic_drive/CoverArea: the same request and a segment to resume from; feedback: the segment, the covered
+share, the time left; result: why it stopped, where, what it covered): each move of
+:func:`~dynamic_drive.coverage.mission.moves` is a goal of control2's ``drive`` action (AB lines in line mode,
+PIVOT turns), so that control2 stays the one node that publishes the drive's Twist; cancel cancels control2's
+goal. Subscribes ``odom`` (nav_msgs/Odometry, ``~frame``: the track and the robot's heading) and
+``euler_angles`` (the IMU's yaw, control2's heading reference). Publishes, latched, the last plan: ``~path``
+(nav_msgs/Path) and ``~markers`` (visualization_msgs/MarkerArray: the field, the ground too steep to cover,
+swaths, turns, headland passes, transits, each in its own namespace). Nothing moves but by ``~cover``.
 """
 import json
+import math
 import threading
+import time
 from dataclasses import dataclass
-from typing import List, Optional, Sequence, Tuple
+from typing import Any, List, Optional, Sequence, Tuple, Union
 
+import actionlib
 import rospy
+from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Point, PoseStamped
-from nav_msgs.msg import Path
+from nav_msgs.msg import Odometry, Path
 from visualization_msgs.msg import Marker, MarkerArray
 
 from dynamic_drive import params
+from dynamic_drive.control.config import PivotConfig
+from dynamic_drive.control.drive import AB, PIVOT
 from dynamic_drive.coverage.config import CoverageConfig
 from dynamic_drive.coverage.field import WGS84, FieldError, read_field
 from dynamic_drive.coverage.geojson import plan_geojson
+from dynamic_drive.coverage.measure import measure
+from dynamic_drive.coverage.mission import LINE_MOVE, Move, moves, time_left
 from dynamic_drive.coverage.planner import (
     HEADLAND,
     SWATH,
@@ -32,6 +46,16 @@ from dynamic_drive.coverage.planner import (
 )
 from dynamic_drive.coverage.terrain import HeightGrid, TerrainError
 from dynamic_drive.geodesy import GeodesyError, LocalEnu
+from dynamic_drive.geometry import angle_diff, yaw_from_quaternion
+from dynamic_drive.msg import (
+    CoverAreaAction,
+    CoverAreaFeedback,
+    CoverAreaGoal,
+    CoverAreaResult,
+    DriveStraightAction,
+    DriveStraightGoal,
+    EulerAngles,
+)
 from dynamic_drive.nodes.common import fail_startup, load_config
 from dynamic_drive.params import ParameterError, param
 from dynamic_drive.srv import PlanCoverage, PlanCoverageRequest, PlanCoverageResponse
@@ -46,6 +70,8 @@ class CoverageNodeConfig:
                            "source's datum), for fields in WGS84; empty: WGS84 fields are refused (no_datum)")
     terrain: str = param("", "height grid file (.npz: xs, ys, heights) of the ground under the fields; empty: "
                              "level ground")
+    control2_timeout: float = param(10.0, "~cover: s to wait for control2's drive action at the start, and for "
+                                          "odometry and euler_angles", 0.0, 600.0, min_exclusive=True)
 
 
 CONFIGS = (CoverageNodeConfig, CoverageConfig)   # every ~parameter of the node, in table order
@@ -122,25 +148,37 @@ class CoverageNode:
         self.path_pub = rospy.Publisher("~path", Path, queue_size=1, latch=True)
         self.markers_pub = rospy.Publisher("~markers", MarkerArray, queue_size=1, latch=True)
         rospy.Service("~plan", PlanCoverage, self._on_plan)
+        self.mission = Mission(self.node_config.control2_timeout)
+        self.cover = actionlib.SimpleActionServer("~cover", CoverAreaAction, self._on_cover, auto_start=False)
+        self.cover.start()
         rospy.loginfo("coverage: fields in %s%s, %s ground; ~plan ready", self.node_config.frame,
                       " or WGS84" if self.datum is not None else "",
                       "level" if not self.node_config.terrain else self.node_config.terrain)
 
-    def _on_plan(self, request: PlanCoverageRequest) -> PlanCoverageResponse:
+    def _plan(self, request: Union[PlanCoverageRequest, CoverAreaGoal]
+              ) -> Tuple[Optional[Plan], Any, CoverageConfig, str, str]:
+        """(plan, field, planner config, "", "") for a request, or (None, None, config, reason, message)."""
         frame = self.node_config.frame
         try:
             config = params.assign([self.planner_config], list(request.params))[0]
         except ParameterError as error:
-            return self._refused("bad_param", str(error))
+            return None, None, self.planner_config, "bad_param", str(error)
         if request.frame not in ("", frame, WGS84):
-            return self._refused("bad_param", "frame {!r}: allowed: \"\", {!r} or \"wgs84\"".format(request.frame,
-                                                                                                    frame))
+            return None, None, config, "bad_param", "frame {!r}: allowed: \"\", {!r} or \"wgs84\"".format(
+                request.frame, frame)
         try:
             field = read_field(request.field, self.datum, WGS84 if request.frame == WGS84 else "")
             with self.lock:
                 plan = plan_coverage(field, config, self.grid)
         except (FieldError, PlanError) as error:
-            return self._refused(error.reason, str(error))
+            return None, None, config, error.reason, str(error)
+        return plan, field, config, "", ""
+
+    def _on_plan(self, request: PlanCoverageRequest) -> PlanCoverageResponse:
+        frame = self.node_config.frame
+        plan, field, config, reason, message = self._plan(request)
+        if plan is None:
+            return self._refused(reason, message)
         covered = covered_polygon(plan.segments, config.tool_width).intersection(plan.coverable)
         response = PlanCoverageResponse(success=True, message="planned")
         response.path = plan_path(plan, frame)
@@ -154,10 +192,169 @@ class CoverageNode:
                       plan.swath_length, plan.duration)
         return response
 
+    def _on_cover(self, goal: CoverAreaGoal) -> None:
+        plan, field, config, _, message = self._plan(goal)
+        if plan is None:
+            rospy.logwarn("coverage: ~cover refused: %s", message)
+            self.cover.set_aborted(CoverAreaResult(stop_reason="no_plan", message=message), message)
+            return
+        if goal.resume_from > len(plan.segments):
+            message = "resume_from {} is beyond the plan's {} segments".format(goal.resume_from, len(plan.segments))
+            self.cover.set_aborted(CoverAreaResult(stop_reason="no_plan", message=message), message)
+            return
+        self.path_pub.publish(plan_path(plan, self.node_config.frame))
+        self.markers_pub.publish(plan_markers(plan, field, self.node_config.frame))
+        result = self.mission.run(plan, config.tool_width, goal.resume_from, self.cover)
+        result.geojson = json.dumps(plan_geojson(plan, field))
+        rospy.loginfo("coverage: mission ended (%s) in segment %d of %d, %.1f %% covered", result.stop_reason,
+                      result.stopped_in, result.segments, 100.0 * result.covered_share)
+        if result.stop_reason == COVERED:
+            self.cover.set_succeeded(result)
+        elif result.stop_reason in (CANCELLED, PREEMPTED):
+            self.cover.set_preempted(result)
+        else:
+            self.cover.set_aborted(result, result.message)
+
     @staticmethod
     def _refused(reason: str, message: str) -> PlanCoverageResponse:
         rospy.logwarn("coverage: no plan: %s", message)
         return PlanCoverageResponse(success=False, reason=reason, message=message)
+
+
+COVERED, CANCELLED, PREEMPTED = "covered", "cancelled", "preempted"
+FEEDBACK_PERIOD = 1.0   # s of the node's clock between a mission's feedback messages
+
+
+class Mission:
+    """Drives a plan's moves through control2's ``drive`` action, keeping odometry's track while the tool cuts."""
+
+    def __init__(self, timeout: float) -> None:
+        self.timeout = timeout
+        self.lock = threading.Lock()
+        self.pose: Optional[Tuple[float, float, float]] = None   # odom x, y (m), yaw (rad)
+        self.imu_yaw: Optional[float] = None
+        self.tracks: List[List[Tuple[float, float]]] = []
+        self.cutting = False
+        self.driven = 0.0
+        self.client = actionlib.SimpleActionClient("drive", DriveStraightAction)
+        self.pivot_rate = rospy.get_param("control2/pivot_rate", PivotConfig().pivot_rate)
+        rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10)
+        rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=10)
+
+    def _on_odom(self, msg: Odometry) -> None:
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        values = (p.x, p.y, q.x, q.y, q.z, q.w)
+        if msg.header.stamp.is_zero() or not all(math.isfinite(v) for v in values) or not any(values[2:]):
+            return
+        with self.lock:
+            if self.pose is not None:
+                self.driven += math.hypot(p.x - self.pose[0], p.y - self.pose[1])
+            self.pose = (p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+            if self.cutting and self.tracks:
+                self.tracks[-1].append((p.x, p.y))
+
+    def _on_euler(self, msg: EulerAngles) -> None:
+        # The measured yaw, not the published one: euler_angles holds that at yaw_initial while the robot stands
+        # still, as it does between two of a mission's goals.
+        if math.isfinite(msg.yaw_measured) and not msg.header.stamp.is_zero():
+            with self.lock:
+                self.imu_yaw = msg.yaw_measured
+
+    def _wait_for_inputs(self) -> str:
+        """Wait (wall s) until odometry and euler_angles arrive on a running clock (a simulator holds its clock
+        at 0 until its graph is connected: control2 would refuse a goal then)."""
+        deadline = time.monotonic() + self.timeout
+        with self.lock:
+            self.pose = self.imu_yaw = None
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            with self.lock:
+                if self.pose is not None and self.imu_yaw is not None and rospy.get_time() > 0.0:
+                    return ""
+            time.sleep(0.05)
+        return "no_odometry"
+
+    def run(self, plan: Plan, tool_width: float, first: int, server: actionlib.SimpleActionServer) -> CoverAreaResult:
+        """Drive ``plan`` from segment ``first``; what it covered, however it ended."""
+        started = rospy.get_time()
+        with self.lock:
+            self.tracks, self.cutting, self.driven = [], False, 0.0
+        result = CoverAreaResult(segments=len(plan.segments), stopped_in=first)
+        reason = self._wait_for_inputs()
+        if not reason and not self.client.wait_for_server(rospy.Duration(self.timeout)):
+            reason = "control2_unavailable"
+        todo: List[Move] = []
+        if not reason:
+            with self.lock:
+                assert self.pose is not None
+                todo = moves(plan, self.pose[:2], self.pose[2], first)
+        last_feedback = -math.inf
+        for index, move in enumerate(todo):
+            if reason:
+                break
+            result.stopped_in = move.segment
+            reason = self._drive(move, server)
+            now = rospy.get_time()
+            if now - last_feedback >= FEEDBACK_PERIOD or index == len(todo) - 1:
+                last_feedback = now
+                with self.lock:
+                    heading = self.pose[2] if self.pose is not None else 0.0
+                    tracks = [list(t) for t in self.tracks]
+                server.publish_feedback(CoverAreaFeedback(
+                    segment=move.segment, segments=len(plan.segments), kind=plan.segments[move.segment].kind,
+                    covered_share=measure(plan.coverable, tracks, tool_width).share,
+                    time_left=time_left(todo[index + 1:], self.pivot_rate, heading)))
+        with self.lock:
+            self.cutting = False
+            tracks, driven = [list(t) for t in self.tracks], self.driven
+        covered = measure(plan.coverable, tracks, tool_width)
+        result.stop_reason = reason or COVERED
+        result.stopped_in = len(plan.segments) if not reason else result.stopped_in
+        result.message = "covered" if not reason else "stopped in segment {}: {}".format(result.stopped_in, reason)
+        result.covered_share, result.overlap = covered.share, covered.overlap
+        result.missed_area = sum(p.area for p in covered.missed)
+        result.time, result.distance = rospy.get_time() - started, driven
+        return result
+
+    def _drive(self, move: Move, server: actionlib.SimpleActionServer) -> str:
+        """One move as a control2 goal, to its end; why the mission stops ("" to go on)."""
+        with self.lock:
+            assert self.pose is not None and self.imu_yaw is not None
+            x, y, odom_yaw = self.pose
+            reference = angle_diff(self.imu_yaw, odom_yaw)   # control2's headings are the IMU's
+        goal = DriveStraightGoal()
+        if move.kind == LINE_MOVE:
+            direction = math.atan2(move.b[1] - move.a[1], move.b[0] - move.a[0])
+            along = (move.b[0] - x) * math.cos(direction) + (move.b[1] - y) * math.sin(direction)
+            if along < 0.05:
+                return ""   # already there
+            goal.line, goal.distance, goal.speed = AB, along, move.speed
+            goal.a.x, goal.a.y = move.a
+            goal.b.x, goal.b.y = move.b
+            with self.lock:
+                self.cutting = move.cutting
+                if move.cutting:
+                    self.tracks.append([(x, y)])
+        else:
+            goal.line, goal.heading = PIVOT, angle_diff(move.heading + reference, 0.0)
+        self.client.send_goal(goal)
+        try:
+            while not self.client.wait_for_result(rospy.Duration(0.1)):
+                if rospy.is_shutdown():
+                    self.client.cancel_goal()
+                    return CANCELLED
+                if server.is_preempt_requested():
+                    self.client.cancel_goal()
+                    self.client.wait_for_result(rospy.Duration(2.0))
+                    return PREEMPTED if server.is_new_goal_available() else CANCELLED
+        finally:
+            with self.lock:
+                self.cutting = False
+        state, result = self.client.get_state(), self.client.get_result()
+        if state == GoalStatus.SUCCEEDED:
+            return ""
+        return (result.stop_reason if result is not None and result.stop_reason else
+                "control2 goal {}".format(GoalStatus.to_string(state) if hasattr(GoalStatus, "to_string")
+                                          else state))
 
 
 def main() -> None:

@@ -35,6 +35,11 @@ class LockstepInputs:
             self._latest[name] = max(stamp, self._latest.get(name, stamp))
             self._changed.notify_all()
 
+    def newest(self) -> float:
+        """The newest stamp heard of any input (s; -inf before any)."""
+        with self._changed:
+            return max(self._latest.values(), default=-math.inf)
+
     def wait(self, now: float, names: Sequence[str], unheard_too: bool = False) -> bool:
         """Wait (at most ``timeout`` wall s) until every one of ``names`` heard so far (``unheard_too``: every
         one) is stamped >= ``now``; False (counted) when it timed out."""
@@ -146,6 +151,10 @@ class FreeRunning:
         """When an input stamped ``stamp`` is taken to arrive (s): now, on the node's clock."""
         return rospy.get_time()
 
+    def request_time(self) -> float:
+        """When a request (a goal, a service call) arrives, s: now, on the node's clock."""
+        return rospy.get_time()
+
     def heard(self, name: str, stamp: float) -> None:
         """An input of ``name`` stamped ``stamp`` (s) was heard (nothing to wait for free running)."""
 
@@ -186,6 +195,11 @@ class Lockstep:
     def arrival(self, stamp: rospy.Time) -> float:
         """Its stamp, which does not depend on which thread ran first."""
         return stamp.to_sec()
+
+    def request_time(self) -> float:
+        """Now, or the newest input's stamp if later: the simulator sends an instant's sensors before its
+        /clock, so between the two a request would find its inputs "from the future", and not fresh."""
+        return max(rospy.get_time(), self.inputs.newest())
 
     def heard(self, name: str, stamp: float) -> None:
         self.inputs.heard(name, stamp)
