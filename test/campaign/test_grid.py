@@ -62,7 +62,8 @@ def test_the_pose_campaign_runs_line_mode_with_every_pose_source_on_the_slopes()
     lines = {(r.location, r.pose_source) for r in quick if r.driver == "line"}
     assert lines == ({(loc, "odom") for loc in ("location1",) + POSE_LOCATIONS}
                      | {("location3", "gnss-rtk"), ("location4", "gnss-rtk")})
-    assert len(grid("quick", "", 0, lockstep=True)) == 22   # --only location1 is still the lockstep test's five
+    assert len(grid("quick", "", 0, lockstep=True)) == 20   # as many as before; --only location1 still five
+    assert {r.location for r in quick if r.driver == "listing"} == {"location1", "location2"}
     assert {r.pose_source for r in quick if r.driver == "teleop"} == {""}
 
 

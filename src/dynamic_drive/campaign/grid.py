@@ -140,12 +140,14 @@ def grid(kind: str, robot: str, seed: int, lockstep: bool = True) -> List[RunSpe
                         runs.append(run)
 
     if kind == "quick":
+        # On the inspection slopes, line mode also with the pose a line-holding robot has there (RTK GNSS with
+        # tilt correction) in place of the listing, which the thesis's own grid (--thesis) runs on every cell:
+        # as many runs as every mode everywhere, so that make demo takes no longer for it.
         for location, speed in QUICK_SPEEDS.items():
-            add(location, (speed,), 1, DRIVERS)
-        # and line mode with the pose a line-holding robot has on the inspection slopes: RTK GNSS with tilt
-        # correction
-        for location in QUICK_RTK_LOCATIONS:
-            add(location, (QUICK_SPEEDS[location],), 1, ("line",), pose_source=QUICK_POSE_SOURCE)
+            on_rtk = location in QUICK_RTK_LOCATIONS
+            add(location, (speed,), 1, tuple(d for d in DRIVERS if not (on_rtk and d == "listing")))
+            if on_rtk:
+                add(location, (speed,), 1, ("line",), pose_source=QUICK_POSE_SOURCE)
     if kind in ("full", "all"):
         for location, (_, _, speeds, repeats) in THESIS_LOCATIONS.items():
             add(location, speeds, repeats, ("thesis", TELEOP))

@@ -24,6 +24,7 @@ import rospy
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Point, PoseStamped
 from nav_msgs.msg import Odometry, Path
+from sensor_msgs.msg import NavSatFix
 from visualization_msgs.msg import Marker, MarkerArray
 
 from dynamic_drive import params
@@ -31,6 +32,7 @@ from dynamic_drive.control.config import PivotConfig
 from dynamic_drive.control.drive import AB, PIVOT
 from dynamic_drive.coverage.config import CoverageConfig
 from dynamic_drive.coverage.field import WGS84, FieldError, read_field
+from dynamic_drive.coverage.fix_gate import FIX_LEVELS, FixGate
 from dynamic_drive.coverage.geojson import plan_geojson
 from dynamic_drive.coverage.measure import measure
 from dynamic_drive.coverage.mission import LINE_MOVE, Move, moves, time_left
@@ -70,6 +72,11 @@ class CoverageNodeConfig:
                            "source's datum), for fields in WGS84; empty: WGS84 fields are refused (no_datum)")
     terrain: str = param("", "height grid file (.npz: xs, ys, heights) of the ground under the fields; empty: "
                              "level ground")
+    min_fix: str = param("auto", "~cover: drive only while the last GNSS fix (on fix) is at least this good: "
+                                 "none, fix, sbas, gbas (an RTK solution); auto: gbas when control2's "
+                                 "~pose_source is gnss, else none", choices=("auto",) + tuple(FIX_LEVELS))
+    fix_timeout: float = param(1.0, "~cover with min_fix: a fix older than this (s) is no fix", 0.0, 60.0,
+                               min_exclusive=True)
     control2_timeout: float = param(10.0, "~cover: s to wait for control2's drive action at the start, and for "
                                           "odometry and euler_angles", 0.0, 600.0, min_exclusive=True)
 
@@ -148,7 +155,10 @@ class CoverageNode:
         self.path_pub = rospy.Publisher("~path", Path, queue_size=1, latch=True)
         self.markers_pub = rospy.Publisher("~markers", MarkerArray, queue_size=1, latch=True)
         rospy.Service("~plan", PlanCoverage, self._on_plan)
-        self.mission = Mission(self.node_config.control2_timeout)
+        min_fix = self.node_config.min_fix
+        if min_fix == "auto":
+            min_fix = "gbas" if rospy.get_param("control2/pose_source", "odom") == "gnss" else "none"
+        self.mission = Mission(self.node_config.control2_timeout, FixGate(min_fix, self.node_config.fix_timeout))
         self.cover = actionlib.SimpleActionServer("~cover", CoverAreaAction, self._on_cover, auto_start=False)
         self.cover.start()
         rospy.loginfo("coverage: fields in %s%s, %s ground; ~plan ready", self.node_config.frame,
@@ -222,14 +232,15 @@ class CoverageNode:
 
 
 COVERED, CANCELLED, PREEMPTED = "covered", "cancelled", "preempted"
+PAUSED = "paused"   # not a stop: the move is taken up again once the fixes are back
 FEEDBACK_PERIOD = 1.0   # s of the node's clock between a mission's feedback messages
 
 
 class Mission:
     """Drives a plan's moves through control2's ``drive`` action, keeping odometry's track while the tool cuts."""
 
-    def __init__(self, timeout: float) -> None:
-        self.timeout = timeout
+    def __init__(self, timeout: float, fixes: FixGate) -> None:
+        self.timeout, self.fixes = timeout, fixes
         self.lock = threading.Lock()
         self.pose: Optional[Tuple[float, float, float]] = None   # odom x, y (m), yaw (rad)
         self.imu_yaw: Optional[float] = None
@@ -240,6 +251,29 @@ class Mission:
         self.pivot_rate = rospy.get_param("control2/pivot_rate", PivotConfig().pivot_rate)
         rospy.Subscriber("odom", Odometry, self._on_odom, queue_size=10)
         rospy.Subscriber("euler_angles", EulerAngles, self._on_euler, queue_size=10)
+        if fixes.required is not None:
+            rospy.Subscriber("fix", NavSatFix, self._on_fix, queue_size=10)
+
+    def _on_fix(self, msg: NavSatFix) -> None:
+        with self.lock:
+            self.fixes.on_fix(msg.status.status, rospy.get_time())
+
+    def _fix_ok(self) -> bool:
+        with self.lock:
+            return self.fixes.ok(rospy.get_time())
+
+    def _wait_for_fix(self, server: actionlib.SimpleActionServer) -> str:
+        """Paused until the fixes allow driving again ("" then), or the mission is cancelled."""
+        while not self._fix_ok():
+            with self.lock:
+                why = self.fixes.describe(rospy.get_time())
+            rospy.logwarn_throttle(5.0, "coverage: mission paused: %s", why)
+            if rospy.is_shutdown():
+                return CANCELLED
+            if server.is_preempt_requested():
+                return PREEMPTED if server.is_new_goal_available() else CANCELLED
+            time.sleep(0.1)
+        return ""
 
     def _on_odom(self, msg: Odometry) -> None:
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -316,7 +350,18 @@ class Mission:
         return result
 
     def _drive(self, move: Move, server: actionlib.SimpleActionServer) -> str:
-        """One move as a control2 goal, to its end; why the mission stops ("" to go on)."""
+        """One move as control2 goals, to its end, paused (and the move taken up again from where the robot is)
+        while the GNSS fixes are not good enough; why the mission stops ("" to go on)."""
+        while True:
+            reason = self._wait_for_fix(server)
+            if reason:
+                return reason
+            reason = self._drive_once(move, server)
+            if reason != PAUSED:
+                return reason
+
+    def _drive_once(self, move: Move, server: actionlib.SimpleActionServer) -> str:
+        """One move as a control2 goal: "" when done, PAUSED when the fixes degraded, else why to stop."""
         with self.lock:
             assert self.pose is not None and self.imu_yaw is not None
             x, y, odom_yaw = self.pose
@@ -346,6 +391,10 @@ class Mission:
                     self.client.cancel_goal()
                     self.client.wait_for_result(rospy.Duration(2.0))
                     return PREEMPTED if server.is_new_goal_available() else CANCELLED
+                if not self._fix_ok():
+                    self.client.cancel_goal()
+                    self.client.wait_for_result(rospy.Duration(2.0))
+                    return PAUSED
         finally:
             with self.lock:
                 self.cutting = False
