@@ -245,6 +245,7 @@ class Mission:
         self.pose: Optional[Tuple[float, float, float]] = None   # odom x, y (m), yaw (rad)
         self.imu_yaw: Optional[float] = None
         self.tracks: List[List[Tuple[float, float]]] = []
+        self.track_segment = -1   # the plan's segment the last track belongs to
         self.cutting = False
         self.driven = 0.0
         self.client = actionlib.SimpleActionClient("drive", DriveStraightAction)
@@ -311,7 +312,7 @@ class Mission:
         """Drive ``plan`` from segment ``first``; what it covered, however it ended."""
         started = rospy.get_time()
         with self.lock:
-            self.tracks, self.cutting, self.driven = [], False, 0.0
+            self.tracks, self.cutting, self.driven, self.track_segment = [], False, 0.0, -1
         result = CoverAreaResult(segments=len(plan.segments), stopped_in=first)
         reason = self._wait_for_inputs()
         if not reason and not self.client.wait_for_server(rospy.Duration(self.timeout)):
@@ -377,8 +378,9 @@ class Mission:
             goal.b.x, goal.b.y = move.b
             with self.lock:
                 self.cutting = move.cutting
-                if move.cutting:
-                    self.tracks.append([(x, y)])
+                if move.cutting and self.track_segment != move.segment:   # one track per cutting segment: its
+                    self.tracks.append([(x, y)])                          # corners are swept round
+                    self.track_segment = move.segment
         else:
             goal.line, goal.heading = PIVOT, angle_diff(move.heading + reference, 0.0)
         self.client.send_goal(goal)
@@ -397,6 +399,8 @@ class Mission:
                     return PAUSED
         finally:
             with self.lock:
+                if self.cutting and self.tracks and self.pose is not None:
+                    self.tracks[-1].append(self.pose[:2])   # where the move ended, whatever odometry's rate
                 self.cutting = False
         state, result = self.client.get_state(), self.client.get_result()
         if state == GoalStatus.SUCCEEDED:
