@@ -147,9 +147,9 @@
     </node>
   </group>
 
-  <!-- Coverage plans on request, in odom, WGS84 fields placed by the simulator's datum, on level ground. -->
+  <!-- Coverage plans on request and drives them through control2, fields in odom's frame on level ground (no
+       ~datum: the simulator's datum is the world's origin, not odom's, which is where the robot started). -->
   <node if="$(arg coverage)" pkg="dynamic_drive" type="coverage" name="coverage" output="screen">
-    <param name="datum" value="40.2069,-8.4254,60.0"/>
     <remap from="odom" to="$(eval 'odometry/ground_truth' if arg('pose_source') == 'ground_truth' else 'odometry/filtered')"/>
     <remap from="drive" to="control2/drive"/>
   </node>

@@ -188,13 +188,3 @@ def test_sim_launch_passes_the_physics_engine_and_the_speed_policy_on(monkeypatc
     assert params["/pybullet_sim/physics_engine"] == physics_engine
     assert params["/control2/speed_policy"] == speed_policy
 
-
-def test_the_simulators_coverage_node_places_wgs84_fields_by_the_simulators_own_datum():
-    from xml.etree import ElementTree
-
-    from dynamic_drive.simulation.gnss import WORLD_DATUM
-
-    root = ElementTree.parse(os.path.join(ROOT, "launch", "sim.launch")).getroot()
-    (node,) = [n for n in root.iter("node") if n.get("type") == "coverage"]
-    (datum,) = [p.get("value") for p in node.findall("param") if p.get("name") == "datum"]
-    assert tuple(float(v) for v in datum.split(",")) == WORLD_DATUM
