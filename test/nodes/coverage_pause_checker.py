@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """rostest checker for coverage_pause.test: a stand-in for control2's drive action and the robot's inputs."""
+import json
 import math
+import os
+import shutil
 import threading
 import time
 import unittest
@@ -22,6 +25,7 @@ from dynamic_drive.msg import (
 FIELD = "POLYGON((1 -1.5, 5 -1.5, 5 1.5, 1 1.5, 1 -1.5))"
 PARAMS = ["tool_width=1.0", "headland_passes=1"]
 PIVOT = 3
+OUTPUT = "/tmp/dynamic_drive_coverage_pause_test"   # the node's ~output_dir in coverage_pause.test
 
 
 class StandIn:
@@ -87,6 +91,7 @@ class StandIn:
 class CoveragePause(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        shutil.rmtree(OUTPUT, ignore_errors=True)
         cls.stand_in = StandIn()
         cls.client = actionlib.SimpleActionClient("coverage/cover", CoverAreaAction)
         assert cls.client.wait_for_server(rospy.Duration(60))
@@ -109,6 +114,16 @@ class CoveragePause(unittest.TestCase):
         result = self.client.get_result()
         self.assertEqual(result.stop_reason, "covered", result.message)
         self.assertGreaterEqual(result.covered_share, 0.9)   # the stand-in is where each goal sends it
+        # What the mission drove, written: its path and cutting tracks, the plan, the map.
+        with open(os.path.join(OUTPUT, "track.geojson")) as handle:
+            track = json.load(handle)
+        kinds = [f["properties"]["kind"] for f in track["features"]]
+        self.assertEqual(kinds[0], "driven")
+        self.assertIn("cutting", kinds)
+        self.assertEqual(track["properties"]["stop_reason"], "covered")
+        self.assertGreater(len(track["features"][0]["geometry"]["coordinates"]), 50)
+        self.assertTrue(os.path.getsize(os.path.join(OUTPUT, "coverage.png")) > 10000)
+        self.assertTrue(os.path.exists(os.path.join(OUTPUT, "plan.geojson")))
 
     def test_2_control2s_refusal_stops_the_mission_with_its_reason(self):
         self.stand_in.refuse = True

@@ -14,6 +14,7 @@ swaths, turns, headland passes, transits, each in its own namespace). Nothing mo
 """
 import json
 import math
+import os
 import threading
 import time
 from dataclasses import dataclass
@@ -43,10 +44,13 @@ from dynamic_drive.coverage.planner import (
     TURN,
     Plan,
     PlanError,
+    Segment,
     covered_polygon,
     plan_coverage,
 )
+from dynamic_drive.coverage.plot import coverage_map
 from dynamic_drive.coverage.terrain import HeightGrid, TerrainError
+from dynamic_drive.files import atomic_write
 from dynamic_drive.geodesy import GeodesyError, LocalEnu
 from dynamic_drive.geometry import angle_diff, yaw_from_quaternion
 from dynamic_drive.msg import (
@@ -77,6 +81,9 @@ class CoverageNodeConfig:
                                  "~pose_source is gnss, else none", choices=("auto",) + tuple(FIX_LEVELS))
     fix_timeout: float = param(1.0, "~cover with min_fix: a fix older than this (s) is no fix", 0.0, 60.0,
                                min_exclusive=True)
+    output_dir: str = param("", "~cover: write each mission's plan.geojson, track.geojson (the driven path and the "
+                                "cutting tracks, ~frame) and coverage.png (the map) here when it ends; empty: "
+                                "nothing written")
     control2_timeout: float = param(10.0, "~cover: s to wait for control2's drive action at the start, and for "
                                           "odometry and euler_angles", 0.0, 600.0, min_exclusive=True)
 
@@ -216,6 +223,8 @@ class CoverageNode:
         self.markers_pub.publish(plan_markers(plan, field, self.node_config.frame))
         result = self.mission.run(plan, config.tool_width, goal.resume_from, self.cover)
         result.geojson = json.dumps(plan_geojson(plan, field))
+        if self.node_config.output_dir:
+            self._write_mission(plan, field, config.tool_width, result)
         rospy.loginfo("coverage: mission ended (%s) in segment %d of %d, %.1f %% covered", result.stop_reason,
                       result.stopped_in, result.segments, 100.0 * result.covered_share)
         if result.stop_reason == COVERED:
@@ -225,6 +234,32 @@ class CoverageNode:
         else:
             self.cover.set_aborted(result, result.message)
 
+    def _write_mission(self, plan: Plan, field: Any, tool_width: float, result: CoverAreaResult) -> None:
+        """The mission's plan, driven path and map into ~output_dir, each file whole or not at all; a failure
+        to write is logged and does not change the result."""
+        out = self.node_config.output_dir
+        tracks, path = self.mission.driven_tracks, self.mission.driven_path
+        features = [{"type": "Feature", "properties": {"kind": "driven", "frame": "local"},
+                     "geometry": {"type": "LineString", "coordinates": [list(p) for p in path]}}]
+        features += [{"type": "Feature", "properties": {"kind": "cutting", "frame": "local"},
+                      "geometry": {"type": "LineString", "coordinates": [list(p) for p in track]}}
+                     for track in tracks if len(track) > 1]
+        covered = measure(plan.coverable, tracks, tool_width)
+        swept = covered_polygon([Segment(SWATH, tuple(t), 1.0) for t in tracks if len(t) > 1], tool_width)
+        try:
+            os.makedirs(out, exist_ok=True)
+            with atomic_write(os.path.join(out, "plan.geojson")) as handle:
+                handle.write(result.geojson)
+            with atomic_write(os.path.join(out, "track.geojson")) as handle:
+                json.dump({"type": "FeatureCollection", "features": features,
+                           "properties": {"stop_reason": result.stop_reason, "stopped_in": result.stopped_in,
+                                          "covered_share": result.covered_share}}, handle)
+            coverage_map(os.path.join(out, "coverage.png"), field, plan, swept.intersection(plan.coverable),
+                         covered.missed, path, "mission: {}, {:.1f} % covered".format(
+                             result.stop_reason, 100.0 * result.covered_share))
+        except OSError as error:
+            rospy.logerr("coverage: ~output_dir %s: mission files not written: %s", out, error)
+
     @staticmethod
     def _refused(reason: str, message: str) -> PlanCoverageResponse:
         rospy.logwarn("coverage: no plan: %s", message)
@@ -233,6 +268,7 @@ class CoverageNode:
 
 COVERED, CANCELLED, PREEMPTED = "covered", "cancelled", "preempted"
 PAUSED = "paused"   # not a stop: the move is taken up again once the fixes are back
+PATH_STEP = 0.1     # m between the driven path's points a mission writes
 FEEDBACK_PERIOD = 1.0   # s of the node's clock between a mission's feedback messages
 
 
@@ -245,6 +281,9 @@ class Mission:
         self.pose: Optional[Tuple[float, float, float]] = None   # odom x, y (m), yaw (rad)
         self.imu_yaw: Optional[float] = None
         self.tracks: List[List[Tuple[float, float]]] = []
+        self.path: List[Tuple[float, float]] = []   # the whole driven path, a point every PATH_STEP m
+        self.driven_tracks: List[List[Tuple[float, float]]] = []   # the last mission's, for its files
+        self.driven_path: List[Tuple[float, float]] = []
         self.track_segment = -1   # the plan's segment the last track belongs to
         self.cutting = False
         self.driven = 0.0
@@ -284,6 +323,8 @@ class Mission:
         with self.lock:
             if self.pose is not None:
                 self.driven += math.hypot(p.x - self.pose[0], p.y - self.pose[1])
+            if not self.path or math.hypot(p.x - self.path[-1][0], p.y - self.path[-1][1]) >= PATH_STEP:
+                self.path.append((p.x, p.y))
             self.pose = (p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
             if self.cutting and self.tracks:
                 self.tracks[-1].append((p.x, p.y))
@@ -313,6 +354,7 @@ class Mission:
         started = rospy.get_time()
         with self.lock:
             self.tracks, self.cutting, self.driven, self.track_segment = [], False, 0.0, -1
+            self.path = []
         result = CoverAreaResult(segments=len(plan.segments), stopped_in=first)
         reason = self._wait_for_inputs()
         if not reason and not self.client.wait_for_server(rospy.Duration(self.timeout)):
@@ -340,7 +382,8 @@ class Mission:
                     time_left=time_left(todo[index + 1:], self.pivot_rate, heading)))
         with self.lock:
             self.cutting = False
-            tracks, driven = [list(t) for t in self.tracks], self.driven
+            tracks, driven, self.driven_path = [list(t) for t in self.tracks], self.driven, list(self.path)
+        self.driven_tracks = tracks
         covered = measure(plan.coverable, tracks, tool_width)
         result.stop_reason = reason or COVERED
         result.stopped_in = len(plan.segments) if not reason else result.stopped_in
