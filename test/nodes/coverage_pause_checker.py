@@ -25,6 +25,7 @@ from dynamic_drive.msg import (
 FIELD = "POLYGON((1 -1.5, 5 -1.5, 5 1.5, 1 1.5, 1 -1.5))"
 PARAMS = ["tool_width=1.0", "headland_passes=1"]
 PIVOT = 3
+ROLL, PITCH = 0.05, -0.03   # rad: the stand-in stands on a slight slope
 OUTPUT = "/tmp/dynamic_drive_coverage_pause_test"   # the node's ~output_dir in coverage_pause.test
 
 
@@ -78,7 +79,7 @@ class StandIn:
                 odom.pose.pose.position.x, odom.pose.pose.position.y = self.x, self.y
                 odom.pose.pose.orientation.z = math.sin(self.yaw / 2)
                 odom.pose.pose.orientation.w = math.cos(self.yaw / 2)
-                euler = EulerAngles(yaw=self.yaw, yaw_measured=self.yaw)
+                euler = EulerAngles(roll=ROLL, pitch=PITCH, yaw=self.yaw, yaw_measured=self.yaw)
                 euler.header.stamp = odom.header.stamp
                 fix = NavSatFix()
                 fix.header.stamp, fix.status.status = odom.header.stamp, self.status
@@ -114,6 +115,10 @@ class CoveragePause(unittest.TestCase):
         result = self.client.get_result()
         self.assertEqual(result.stop_reason, "covered", result.message)
         self.assertGreaterEqual(result.covered_share, 0.9)   # the stand-in is where each goal sends it
+        self.assertAlmostEqual(result.max_turn_roll, ROLL)
+        self.assertAlmostEqual(result.max_turn_pitch, abs(PITCH))
+        self.assertTrue(0.0 < result.swath_distance < result.distance, (result.swath_distance, result.distance))
+        self.assertTrue(0.0 < result.swath_time < result.time)
         # What the mission drove, written: its path and cutting tracks, the plan, the map.
         with open(os.path.join(OUTPUT, "track.geojson")) as handle:
             track = json.load(handle)

@@ -285,6 +285,8 @@ class Mission:
         self.driven_tracks: List[List[Tuple[float, float]]] = []   # the last mission's, for its files
         self.driven_path: List[Tuple[float, float]] = []
         self.track_segment = -1   # the plan's segment the last track belongs to
+        self.kind = ""            # the kind of the segment being driven ("" between moves)
+        self.swath_distance = self.swath_time = self.turn_roll = self.turn_pitch = 0.0
         self.cutting = False
         self.driven = 0.0
         self.client = actionlib.SimpleActionClient("drive", DriveStraightAction)
@@ -322,7 +324,9 @@ class Mission:
             return
         with self.lock:
             if self.pose is not None:
-                self.driven += math.hypot(p.x - self.pose[0], p.y - self.pose[1])
+                step = math.hypot(p.x - self.pose[0], p.y - self.pose[1])
+                self.driven += step
+                self.swath_distance += step if self.kind == SWATH else 0.0
             if not self.path or math.hypot(p.x - self.path[-1][0], p.y - self.path[-1][1]) >= PATH_STEP:
                 self.path.append((p.x, p.y))
             self.pose = (p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
@@ -335,6 +339,9 @@ class Mission:
         if math.isfinite(msg.yaw_measured) and not msg.header.stamp.is_zero():
             with self.lock:
                 self.imu_yaw = msg.yaw_measured
+                if self.kind == TURN and math.isfinite(msg.roll) and math.isfinite(msg.pitch):
+                    self.turn_roll = max(self.turn_roll, abs(msg.roll))
+                    self.turn_pitch = max(self.turn_pitch, abs(msg.pitch))
 
     def _wait_for_inputs(self) -> str:
         """Wait (wall s) until odometry and euler_angles arrive on a running clock (a simulator holds its clock
@@ -354,7 +361,8 @@ class Mission:
         started = rospy.get_time()
         with self.lock:
             self.tracks, self.cutting, self.driven, self.track_segment = [], False, 0.0, -1
-            self.path = []
+            self.path, self.kind = [], ""
+            self.swath_distance = self.swath_time = self.turn_roll = self.turn_pitch = 0.0
         result = CoverAreaResult(segments=len(plan.segments), stopped_in=first)
         reason = self._wait_for_inputs()
         if not reason and not self.client.wait_for_server(rospy.Duration(self.timeout)):
@@ -369,7 +377,16 @@ class Mission:
             if reason:
                 break
             result.stopped_in = move.segment
+            kind = plan.segments[move.segment].kind
+            # a pivot is a turn wherever it is: the robot crosses headings there
+            with self.lock:
+                self.kind = TURN if move.kind != LINE_MOVE else kind
+            began = rospy.get_time()
             reason = self._drive(move, server)
+            with self.lock:
+                if self.kind == SWATH:
+                    self.swath_time += rospy.get_time() - began
+                self.kind = ""
             now = rospy.get_time()
             if now - last_feedback >= FEEDBACK_PERIOD or index == len(todo) - 1:
                 last_feedback = now
@@ -391,6 +408,9 @@ class Mission:
         result.covered_share, result.overlap = covered.share, covered.overlap
         result.missed_area = sum(p.area for p in covered.missed)
         result.time, result.distance = rospy.get_time() - started, driven
+        with self.lock:
+            result.swath_distance, result.swath_time = self.swath_distance, self.swath_time
+            result.max_turn_roll, result.max_turn_pitch = self.turn_roll, self.turn_pitch
         return result
 
     def _drive(self, move: Move, server: actionlib.SimpleActionServer) -> str:
