@@ -11,8 +11,7 @@ from nav_msgs.msg import Odometry
 
 from dynamic_drive.geometry import yaw_from_quaternion
 from dynamic_drive.lockstep import LockstepConfig
-from dynamic_drive.nodes.common import LastWord, load_config
-from dynamic_drive.nodes.timing import timing_for
+from dynamic_drive.nodes.common import LastWord, load_config, timing_for
 from dynamic_drive.teleop import ConstantCommand, TeleopConfig
 
 CONFIGS = (TeleopConfig, LockstepConfig)   # every ~parameter of the node

@@ -67,15 +67,17 @@ from dynamic_drive.msg import (
 from dynamic_drive.msg import SlipEstimate as SlipEstimateMsg
 from dynamic_drive.nodes.common import (
     WARN_PERIOD,
+    ImmediateFixes,
     LastWord,
+    LockstepFixes,
     PublishConfig,
     Throttle,
     fail_startup,
     load_config,
     make_publisher,
     static_mounts,
+    timing_for,
 )
-from dynamic_drive.nodes.timing import ImmediateFixes, LockstepFixes, timing_for
 from dynamic_drive.params import ParameterError
 
 # every ~parameter of the node, in table order (GNSS_CONFIGS: their own table, in docs/pose_sources.md)

@@ -28,8 +28,8 @@ from dynamic_drive.nodes.common import (
     load_config,
     make_publisher,
     static_mounts,
+    timing_for,
 )
-from dynamic_drive.nodes.timing import timing_for
 from dynamic_drive.orientation import NO_TRANSFORM, OrientationConfig
 from dynamic_drive.params import param
 from dynamic_drive.pipeline import DrivePipeline
