@@ -5,6 +5,9 @@ stop reason; the ground truth when there is no trajectory file), into its
 import os
 from typing import Iterator, List, Optional, Tuple
 
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+
 from dynamic_drive.campaign.grid import RunSpec
 from dynamic_drive.campaign.results import (
     RunSummary,
@@ -18,6 +21,7 @@ from dynamic_drive.campaign.results import (
 from dynamic_drive.campaign.validation import thesis_reading
 from dynamic_drive.control.states import DISTANCE_REACHED
 from dynamic_drive.geometry import Line, yaw_from_quaternion
+from dynamic_drive.msg import ControllerState, SlipEstimate
 from dynamic_drive.replay.ros1_bag import Bag1Reader
 from dynamic_drive.simulation.trajectory_file import LEFT_TERRAIN, SHUT_DOWN, read_run_ending, read_trajectory
 from dynamic_drive.teleop import TELEOP
@@ -39,9 +43,6 @@ def _bag_messages(path: str, wanted: Tuple[str, ...]) -> Iterator[Tuple[str, byt
 
 def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]], Optional[Line]]:
     """Ground-truth samples (t, x, y, yaw) and the start pose (x, y, yaw) of a run's bag (rosbag record's)."""
-    from geometry_msgs.msg import PoseStamped
-    from nav_msgs.msg import Odometry
-
     samples = []
     start = None
     for topic, raw in _bag_messages(path, ("/odometry/ground_truth", "/pybullet_sim/start_pose")):
@@ -59,10 +60,6 @@ def read_ground_truth(path: str) -> Tuple[List[Tuple[float, float, float, float]
 def read_slip(path: str) -> Tuple[List[Tuple[float, float, bool]], List[Tuple[float, float]]]:
     """control2's side-slip estimates (t, lateral m/s, valid) and the ground truth's sideways speed (t, m/s: its
     twist is in base_link) of a run's bag."""
-    from nav_msgs.msg import Odometry
-
-    from dynamic_drive.msg import SlipEstimate
-
     estimates, truth = [], []
     for topic, raw in _bag_messages(path, ("/control2/slip", "/odometry/ground_truth")):
         if topic == "/control2/slip":
@@ -76,8 +73,6 @@ def read_slip(path: str) -> Tuple[List[Tuple[float, float, bool]], List[Tuple[fl
 
 def read_stop_reason(path: str) -> str:
     """The stop reason of control2's last state in a run's bag ("" if it has none)."""
-    from dynamic_drive.msg import ControllerState
-
     reason = ""
     for _, raw in _bag_messages(path, ("/control2/state",)):
         reason = ControllerState().deserialize(raw).stop_reason
