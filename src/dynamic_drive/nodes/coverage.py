@@ -36,7 +36,7 @@ from dynamic_drive.coverage.field import WGS84, FieldError, read_field
 from dynamic_drive.coverage.fix_gate import FIX_LEVELS, FixGate
 from dynamic_drive.coverage.geojson import plan_geojson
 from dynamic_drive.coverage.measure import measure
-from dynamic_drive.coverage.mission import LINE_MOVE, Move, moves, time_left
+from dynamic_drive.coverage.mission import LINE_MOVE, MIN_LINE, Move, moves, time_left
 from dynamic_drive.coverage.planner import (
     HEADLAND,
     SWATH,
@@ -434,7 +434,7 @@ class Mission:
         if move.kind == LINE_MOVE:
             direction = math.atan2(move.b[1] - move.a[1], move.b[0] - move.a[0])
             along = (move.b[0] - x) * math.cos(direction) + (move.b[1] - y) * math.sin(direction)
-            if along < 0.05:
+            if along < MIN_LINE:
                 return ""   # already there
             goal.line, goal.distance, goal.speed = AB, along, move.speed
             goal.a.x, goal.a.y = move.a
