@@ -26,7 +26,7 @@ the commit shown, with the command its README gives.
 OUTRO = """
 Measurements without a campaign (each with the command that repeats it in its section):
 [contacts](contacts/README.md) (the ride on flat ground, rest and turns on slopes, convergence and start
-sensitivity, the cross slope by speed).
+sensitivity, the cross slope by speed); [coverage](coverage/README.md) (one coverage mission in the simulator).
 """
 
 
